@@ -1,0 +1,12 @@
+# Google Benchmark executables (bench_*.cpp) and the Table 1 runner.
+find_package(benchmark REQUIRED)
+file(GLOB SMCG_BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${SMCG_BENCHMARK_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/Surface_mesh_cut_graph/include)
+  target_link_libraries(${name} PRIVATE CGAL::Surface_mesh_cut_graph benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE NDEBUG CGAL_NDEBUG
+    SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}" SMCG_DEFAULT_MESH="${SMCG_DEFAULT_MESH}")
+  target_compile_options(${name} PRIVATE -O3)
+endforeach()

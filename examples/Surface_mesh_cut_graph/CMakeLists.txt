@@ -1,0 +1,11 @@
+# Examples: one entry point per file; the test suite runs each on the bundled mesh.
+file(GLOB SMCG_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${SMCG_EXAMPLE_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE CGAL::Surface_mesh_cut_graph)
+  target_compile_definitions(${name} PRIVATE SMCG_DEFAULT_MESH="${SMCG_DEFAULT_MESH}")
+  if(SMCG_BUILD_TESTS)
+    add_test(NAME example_${name} COMMAND ${name} ${SMCG_DEFAULT_MESH})
+  endif()
+endforeach()

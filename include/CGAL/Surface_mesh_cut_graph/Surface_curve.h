@@ -1,0 +1,43 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_SURFACE_CURVE_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_SURFACE_CURVE_H
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+
+/// A point on an edge of a triangle mesh: `(1 - t) * source(halfedge) + t * target(halfedge)`.
+/// `t == 0` and `t == 1` stand for the two vertices of the edge.
+template <class TriangleMesh>
+struct Edge_point
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+
+  halfedge_descriptor halfedge;
+  double t = 0.;
+};
+
+/// A curve drawn on the faces of a triangle mesh, such as an iso-contour or a link path.
+/// Each point lies on a mesh edge, and two consecutive points (and the last and the first when
+/// `is_closed`) lie on a common face, so the curve can be inserted into the mesh exactly by
+/// splitting the crossed edges and faces. An open curve starts and ends on border edges,
+/// or wherever its producer says (a link path ends on boundaries of the current surface).
+template <class TriangleMesh>
+struct Surface_curve
+{
+  std::vector<Edge_point<TriangleMesh> > points;
+  bool is_closed = false;
+
+  std::size_t size() const { return points.size(); }
+};
+
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_SURFACE_CURVE_H

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Installs every dependency of Surface_mesh_cut_graph from Debian packages.
+# Idempotent: packages already present are left alone. Runs as root, or through sudo.
+set -euo pipefail
+
+packages=(
+  cmake g++ make
+  libcgal-dev libcgal-demo
+  libeigen3-dev
+  libboost-graph-dev
+  libgtest-dev libgmock-dev
+  libbenchmark-dev
+  libspectra-dev
+  libsuitesparse-dev
+  libtbb-dev
+  libgmp-dev libmpfr-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all dependencies are installed"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  as_root=()
+elif command -v sudo >/dev/null 2>&1; then
+  as_root=(sudo)
+else
+  echo "setup: need root or sudo to install: ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+if [ ! -f /usr/share/doc/libcgal-dev/data.tar.gz ] && [ ! -f /usr/share/doc/libcgal-demo/data.tar.gz ]; then
+  echo "setup: CGAL's data set is missing after installing libcgal-demo" >&2
+  exit 1
+fi
+echo "setup: done"

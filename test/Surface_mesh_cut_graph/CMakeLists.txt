@@ -1,0 +1,22 @@
+# One GoogleTest executable per test file (test_*.cpp); each file tests one public header.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB SMCG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${SMCG_TEST_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PRIVATE CGAL::Surface_mesh_cut_graph GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}"
+    SMCG_DEFAULT_MESH="${SMCG_DEFAULT_MESH}"
+    SMCG_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+    $<$<TARGET_EXISTS:cut_graph>:SMCG_CUT_GRAPH_EXECUTABLE="$<TARGET_FILE:cut_graph>">)
+  if(TARGET cut_graph)
+    add_dependencies(${name} cut_graph)
+  endif()
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)

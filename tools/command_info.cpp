@@ -1,0 +1,98 @@
+// cut_graph info MESH [--json]: the topology of a mesh and whether the pipeline can take it.
+
+#include "Arguments.h"
+#include "Command_registry.h"
+#include "Json.h"
+#include "Mesh_input.h"
+
+#include <iostream>
+
+namespace cut_graph_tool {
+namespace {
+
+const char* info_help =
+  "Usage: cut_graph info MESH [--json]\n"
+  "Prints the topology of MESH: vertices V, edges E, faces F, Euler characteristic V - E + F,\n"
+  "boundary components b, connected components, genus (per component and in all), and the\n"
+  "problems that keep the cut-graph pipeline from taking it (non-triangle faces, non-manifold\n"
+  "vertices, degenerate faces, several components).\n"
+  "  --json   print a JSON object instead of text\n"
+  "Exit codes: 0 success, 1 the file cannot be read as an oriented 2-manifold (the message says why),\n"
+  "2 usage error.\n";
+
+int run_info(const std::vector<std::string>& raw)
+{
+  Arguments arguments(raw, {}, {"--json"});
+  if(arguments.positional().size() != 1)
+    throw Usage_error("expected one mesh file");
+  const std::string path = arguments.positional()[0];
+
+  Surface_mesh mesh;
+  std::string error;
+  Input_notes notes;
+  if(!read_input_mesh(path, mesh, error, &notes))
+  {
+    std::cerr << "cut_graph info: " << error << "\n";
+    return bad_input;
+  }
+  const auto topology = CGAL::Surface_mesh_cut_graph::compute_mesh_topology(mesh);
+  const auto problems = CGAL::Surface_mesh_cut_graph::check_mesh(mesh, true, 10);
+
+  if(arguments.has("--json"))
+  {
+    Json report = Json::object();
+    report["file"] = path;
+    report["vertices"] = topology.vertices;
+    report["edges"] = topology.edges;
+    report["faces"] = topology.faces;
+    report["euler_characteristic"] = topology.euler_characteristic;
+    report["boundaries"] = topology.boundaries;
+    report["components"] = topology.components;
+    report["genus"] = topology.genus;
+    Json& per_component = report["genus_per_component"] = Json::array();
+    for(long g : topology.genus_per_component)
+      per_component.push_back(g);
+    report["unreferenced_vertices"] = notes.unreferenced_vertices;
+    report["split_non_manifold_vertices"] = notes.split_non_manifold_vertices;
+    report["reoriented"] = notes.reoriented;
+    report["suitable_for_cut_graph"] = problems.empty();
+    Json& list = report["problems"] = Json::array();
+    for(const auto& problem : problems)
+      list.push_back(problem.message);
+    std::cout << report.dump() << "\n";
+  }
+  else
+  {
+    std::cout << path << "\n"
+              << "  vertices " << topology.vertices << ", edges " << topology.edges << ", faces "
+              << topology.faces << "\n"
+              << "  Euler characteristic " << topology.euler_characteristic << ", boundaries "
+              << topology.boundaries << ", components " << topology.components << ", genus "
+              << topology.genus << "\n";
+    if(topology.components > 1)
+    {
+      std::cout << "  genus per component:";
+      for(long g : topology.genus_per_component)
+        std::cout << " " << g;
+      std::cout << "\n";
+    }
+    if(notes.unreferenced_vertices > 0)
+      std::cout << "  " << notes.unreferenced_vertices << " vertices of the file are used by no face (ignored)\n";
+    if(notes.split_non_manifold_vertices > 0)
+      std::cout << "  " << notes.split_non_manifold_vertices
+                << " copies of pinched (non-manifold) vertices were made, one per extra fan of faces\n";
+    if(notes.reoriented)
+      std::cout << "  faces were reoriented consistently\n";
+    if(problems.empty())
+      std::cout << "  suitable for the cut-graph pipeline\n";
+    else
+      for(const auto& problem : problems)
+        std::cout << "  not suitable: " << problem.message << "\n";
+  }
+  return success;
+}
+
+Command_registration registration("info", {"topology summary of a mesh", info_help, run_info});
+
+} // namespace
+} // namespace cut_graph_tool
