@@ -101,16 +101,13 @@ TYPED_TEST(Mesh_topology_test, unsupported_input_is_reported_with_its_element)
     EXPECT_EQ(problems[0].kind, SMCG::Mesh_problem::non_finite_coordinate);
   }
   {
-    // Two tetrahedra sharing one vertex: a pinched, non-manifold vertex.
+    // Two triangles sharing only one vertex (a bow tie): a pinched, non-manifold vertex.
     Surface_mesh pinched;
     auto a = pinched.add_vertex(Point_3(0, 0, 0));
-    auto b = pinched.add_vertex(Point_3(1, 0, 0)), c = pinched.add_vertex(Point_3(0, 1, 0)),
-         d = pinched.add_vertex(Point_3(0, 0, 1));
-    auto e = pinched.add_vertex(Point_3(-1, 0, 0)), f = pinched.add_vertex(Point_3(0, -1, 0)),
-         g = pinched.add_vertex(Point_3(0, 0, -1));
-    for(auto t : {std::array<Surface_mesh::Vertex_index, 3>{a, c, b}, {a, b, d}, {a, e, f}, {a, g, e},
-                  {b, c, d}, {e, g, f}, {a, d, c}, {a, f, g}})
-      ASSERT_NE(pinched.add_face(t[0], t[1], t[2]), Surface_mesh::null_face());
+    auto b = pinched.add_vertex(Point_3(1, 0, 0)), c = pinched.add_vertex(Point_3(1, 1, 0));
+    auto d = pinched.add_vertex(Point_3(-1, 0, 0)), e = pinched.add_vertex(Point_3(-1, -1, 0));
+    ASSERT_NE(pinched.add_face(a, b, c), Surface_mesh::null_face());
+    ASSERT_NE(pinched.add_face(a, d, e), Surface_mesh::null_face());
     const TypeParam mesh = convert<TypeParam>(pinched);
     const auto problems = SMCG::check_mesh(mesh);
     bool found = false;

@@ -187,10 +187,15 @@ std::vector<Mesh_problem> check_mesh(const FaceGraph& graph,
   auto face_index = CGAL::get_initialized_face_index_map(graph);
   bool has_non_finite_coordinates = false;
   // A vertex is pinched when the halfedges around it (one umbrella, from halfedge(v)) are fewer than
-  // the halfedges that point to it. PMP::is_non_manifold_vertex costs O(V) per call in CGAL 5.5.
-  std::vector<std::size_t> incoming(num_vertices(graph), 0);
+  // the halfedges that point to it, or when two border halfedges point to it (a bow tie, whose
+  // umbrellas are linked through the border). PMP::is_non_manifold_vertex costs O(V) per call in 5.5.
+  std::vector<std::size_t> incoming(num_vertices(graph), 0), incoming_border(num_vertices(graph), 0);
   for(auto h : halfedges(graph))
+  {
     ++incoming[get(vertex_index, target(h, graph))];
+    if(is_border(h, graph))
+      ++incoming_border[get(vertex_index, target(h, graph))];
+  }
   for(auto v : vertices(graph))
   {
     const auto& p = get(vpm, v);
@@ -203,7 +208,8 @@ std::vector<Mesh_problem> check_mesh(const FaceGraph& graph,
     }
     if(halfedge(v, graph) == boost::graph_traits<FaceGraph>::null_halfedge())
       continue;
-    if(CGAL::halfedges_around_target(v, graph).size() != incoming[get(vertex_index, v)])
+    if(CGAL::halfedges_around_target(v, graph).size() != incoming[get(vertex_index, v)] ||
+       incoming_border[get(vertex_index, v)] > 1)
       add(Mesh_problem::non_manifold_vertex, get(vertex_index, v),
           "vertex " + std::to_string(get(vertex_index, v)) + " is non-manifold (pinched)");
   }
