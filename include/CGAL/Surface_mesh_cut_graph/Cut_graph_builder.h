@@ -1,0 +1,1195 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+/// \file Cut_graph_builder.h
+/// Section 2.2 of Patanè, Spagnuolo, Falcidieno, "Families of cut-graphs for bordered meshes with
+/// arbitrary genus": from the genus-0 surface M* with b̄ boundaries (the output of the handle
+/// cutter) to one disk M̄, by b̄ - 1 link paths, each the pre-image of the shortest segment between
+/// the outer boundary of a planar embedding and the nearest remaining hole (Fig. 5).
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_CUT_GRAPH_BUILDER_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_CUT_GRAPH_BUILDER_H
+
+#include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
+#include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Mesh_surgery.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Planar_embedding.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+
+/// Weights of the planar embeddings (see `internal::Embedding_weights`): mean-value (default),
+/// Floater's shape-preserving, uniform, cotangent (may fold: then redone with mean-value).
+using internal::Embedding_weights;
+
+/// Where a link path may start (section 2.2, "Joining boundary components with or without
+/// bifurcations" and "with a given source point"; Fig. 6).
+enum class Link_variant
+{
+  /// p anywhere on the current outer boundary, earlier link paths included (Fig. 6a).
+  bifurcations,
+  /// p only on parts of the outer boundary that came from boundaries of M*, never on a link path
+  /// nor at a link path's end (Fig. 6b): the schema has 4b̄ - 4 sides.
+  no_bifurcations,
+  /// Every link path starts at a source vertex s (Fig. 6c). If s lies on a boundary of M*, b̄ - 1
+  /// link paths (3b̄ - 2 sides); if s is interior, s is joined to each of the b̄ boundaries
+  /// (b̄ link paths, 3b̄ sides).
+  source_point
+};
+
+/// When the planar embedding is solved.
+enum class Embedding_schedule
+{
+  /// The paper's: re-embed the current surface (outer boundary on the circle) after each link.
+  paper,
+  /// One embedding of M* for all links; the uv of the vertices created by the surgery is
+  /// interpolated, so later segments see earlier link paths as slits. Valid for the bifurcation
+  /// variant by the closest-pair argument (METHOD_NOTES "One embedding can serve several links").
+  /// For the other variants a segment may have to cross a slit: the builder then re-embeds for that
+  /// step (counted in `Cut_graph_statistics::number_of_embeddings`).
+  single
+};
+
+inline const char* link_variant_name(Link_variant v)
+{
+  switch(v) {
+    case Link_variant::bifurcations: return "bifurcations";
+    case Link_variant::no_bifurcations: return "no-bifurcations";
+    case Link_variant::source_point: return "source";
+  }
+  return "unknown";
+}
+
+inline const char* embedding_schedule_name(Embedding_schedule s)
+{
+  return s == Embedding_schedule::paper ? "paper" : "single";
+}
+
+/// Options of `Cut_graph_builder::build()`.
+template <class TriangleMesh>
+struct Cut_graph_builder_options
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+
+  Link_variant variant = Link_variant::bifurcations;
+  Embedding_schedule schedule = Embedding_schedule::paper;
+  Embedding_weights weights = Embedding_weights::mean_value;
+  /// The source vertex s of M* for `Link_variant::source_point` (required there, ignored otherwise).
+  typename GT::vertex_descriptor source_point = GT::null_vertex();
+  /// A border halfedge of M* on the boundary put on the unit circle; null: the longest boundary.
+  /// With a source point on a boundary, that boundary is used instead.
+  typename GT::halfedge_descriptor outer_boundary = GT::null_halfedge();
+  /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
+  double snap_tolerance = 0.05;
+};
+
+/// Figures of one run of the builder.
+struct Cut_graph_statistics
+{
+  /// b̄: boundaries of M*.
+  std::size_t input_boundaries = 0;
+  /// Link paths inserted (b̄ - 1; b̄ with an interior source point; 1 for a closed M*).
+  std::size_t link_paths = 0;
+  /// Link paths that start on an earlier link path (only in the bifurcation variant).
+  std::size_t bifurcations = 0;
+  /// Sparse solves of a planar embedding (a cached embedding of M* counts once per builder).
+  std::size_t number_of_embeddings = 0;
+  /// Steps of the single schedule that needed a fresh embedding because the segment met a slit.
+  std::size_t reembeddings = 0;
+  /// Cotangent embeddings that folded and were redone with mean-value weights.
+  std::size_t cotangent_fallbacks = 0;
+  /// Largest number of flipped triangles over the embeddings used (0 for a bijective embedding).
+  std::size_t flipped_triangles = 0;
+  /// Largest number of flipped virtual fan triangles (holes that are not star-shaped).
+  std::size_t flipped_fan_triangles = 0;
+  /// 3D length of the link paths, and of the whole cut-graph γ (link paths + meridians) on the
+  /// refined mesh.
+  double link_path_length = 0.;
+  double cut_length = 0.;
+  /// M* is closed (b̄ = 0): γ is a single slit along a shortest edge path between two far vertices.
+  bool closed_input = false;
+  /// Wall-clock times, milliseconds.
+  double embedding_ms = 0., linking_ms = 0., surgery_ms = 0., output_ms = 0.;
+};
+
+/// The output of the builder: the disk M̄ with a label on each border halfedge, the refined (uncut)
+/// surface with γ as seam edges, γ as 3D polylines, and the figures.
+template <class TriangleMesh,
+          class Point = typename boost::property_traits<
+              typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type>
+struct Cut_graph
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<Boundary_label> >::type
+      Label_map;
+
+  /// M̄: M* refined along the link paths and cut open along them; one boundary.
+  TriangleMesh disk;
+  /// Label of every border halfedge of `disk`: the boundary of M* it comes from (input boundary
+  /// α_j or meridian side γ_i^±), or link path Γ_k^+ (walked from its start p to its end q,
+  /// `is_reversed == false`) / Γ_k^- (`is_reversed == true`).
+  Label_map labels;
+  /// The border halfedges of `disk` in boundary order (`next`), starting anywhere.
+  std::vector<halfedge_descriptor> disk_boundary;
+
+  /// The surface before the cut by γ: `disk` glued back along the link paths and, when the builder
+  /// was given the meridian gluing (`Cut_graph_builder::set_vertex_gluing`), along the meridians.
+  /// Its faces are those of `disk`.
+  TriangleMesh refined_mesh;
+  /// γ as edges of `refined_mesh` (for `CGAL::Seam_mesh`, see `mark_seam_edges`).
+  std::vector<edge_descriptor> seam_edges;
+  /// Vertex and face correspondences from `disk` to `refined_mesh` (several disk vertices, the
+  /// copies made by the cuts, map to one refined vertex).
+  std::vector<std::pair<vertex_descriptor, vertex_descriptor> > disk_to_refined_vertices;
+  std::vector<std::pair<face_descriptor, face_descriptor> > disk_to_refined_faces;
+  /// γ as 3D polylines: maximal chains of seam edges between vertices where the seam does not
+  /// continue as a simple curve (ends, branchings, the input boundaries); closed chains repeat
+  /// their first point at the end.
+  std::vector<std::vector<Point> > polylines;
+
+  Cut_graph_statistics statistics;
+
+  /// Writes `true` on the seam edges of `refined_mesh` and `false` on the others (`seam_map`: a
+  /// writable edge property map of `refined_mesh` with value type bool). O(E).
+  template <class SeamEdgeMap>
+  void mark_seam_edges(SeamEdgeMap seam_map) const
+  {
+    for(edge_descriptor e : edges(refined_mesh)) put(seam_map, e, false);
+    for(edge_descriptor e : seam_edges) put(seam_map, e, true);
+  }
+};
+
+namespace internal {
+namespace cut_graph_builder_detail {
+
+typedef std::array<double, 2> Uv;
+
+inline CGAL::Orientation orient(const Uv& a, const Uv& b, const Uv& c)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_2 P;
+  return CGAL::orientation(P(a[0], a[1]), P(b[0], b[1]), P(c[0], c[1]));
+}
+inline double signed_area(const Uv& a, const Uv& b, const Uv& c)
+{
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+/// A static bounding-volume hierarchy over 2D segments, for exact nearest-segment queries.
+/// Build O(m log m), query O(log m) on well-spread input.
+class Segment_tree
+{
+public:
+  struct Segment { Uv a, b; std::size_t id; };
+  struct Nearest { std::size_t id = std::numeric_limits<std::size_t>::max(); double t = 0.; double squared_distance = std::numeric_limits<double>::infinity(); };
+
+  void build(std::vector<Segment> segments)
+  {
+    m_segments = std::move(segments);
+    m_nodes.clear();
+    m_order.resize(m_segments.size());
+    for(std::size_t i = 0; i < m_order.size(); ++i) m_order[i] = i;
+    if(!m_segments.empty()) build_node(0, m_segments.size());
+  }
+  bool empty() const { return m_segments.empty(); }
+  const Segment& segment(std::size_t i) const { return m_segments[i]; }
+
+  /// Nearest segment to p (index into the segment list, parameter from a to b, squared distance).
+  Nearest nearest(const Uv& p) const
+  {
+    Nearest best;
+    if(m_nodes.empty()) return best;
+    std::vector<std::size_t> stack(1, 0);
+    while(!stack.empty())
+    {
+      const Node& node = m_nodes[stack.back()];
+      stack.pop_back();
+      if(box_distance(node, p) >= best.squared_distance) continue;
+      if(node.left == npos)
+      {
+        for(std::size_t k = node.begin; k < node.end; ++k)
+        {
+          const Segment& s = m_segments[m_order[k]];
+          double t;
+          const double d = point_segment(p, s.a, s.b, t);
+          if(d < best.squared_distance) { best.squared_distance = d; best.t = t; best.id = m_order[k]; }
+        }
+        continue;
+      }
+      const double dl = box_distance(m_nodes[node.left], p), dr = box_distance(m_nodes[node.right], p);
+      if(dl < dr) { stack.push_back(node.right); stack.push_back(node.left); }
+      else { stack.push_back(node.left); stack.push_back(node.right); }
+    }
+    return best;
+  }
+
+  static double point_segment(const Uv& p, const Uv& a, const Uv& b, double& t)
+  {
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    const double len2 = dx * dx + dy * dy;
+    t = len2 > 0. ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0.;
+    t = std::min(1., std::max(0., t));
+    const double x = a[0] + t * dx - p[0], y = a[1] + t * dy - p[1];
+    return x * x + y * y;
+  }
+
+private:
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  struct Node { double lo[2], hi[2]; std::size_t begin, end, left = npos, right = npos; };
+
+  static double box_distance(const Node& n, const Uv& p)
+  {
+    double d = 0.;
+    for(int c = 0; c < 2; ++c)
+    {
+      const double e = std::max(0., std::max(n.lo[c] - p[c], p[c] - n.hi[c]));
+      d += e * e;
+    }
+    return d;
+  }
+
+  std::size_t build_node(std::size_t begin, std::size_t end)
+  {
+    const std::size_t index = m_nodes.size();
+    m_nodes.push_back(Node());
+    Node node;
+    node.begin = begin;
+    node.end = end;
+    node.lo[0] = node.lo[1] = std::numeric_limits<double>::infinity();
+    node.hi[0] = node.hi[1] = -std::numeric_limits<double>::infinity();
+    for(std::size_t k = begin; k < end; ++k)
+    {
+      const Segment& s = m_segments[m_order[k]];
+      for(int c = 0; c < 2; ++c)
+      {
+        node.lo[c] = std::min(node.lo[c], std::min(s.a[c], s.b[c]));
+        node.hi[c] = std::max(node.hi[c], std::max(s.a[c], s.b[c]));
+      }
+    }
+    if(end - begin > 4)
+    {
+      const int axis = (node.hi[0] - node.lo[0] >= node.hi[1] - node.lo[1]) ? 0 : 1;
+      const std::size_t middle = begin + (end - begin) / 2;
+      std::nth_element(m_order.begin() + static_cast<std::ptrdiff_t>(begin),
+                       m_order.begin() + static_cast<std::ptrdiff_t>(middle),
+                       m_order.begin() + static_cast<std::ptrdiff_t>(end),
+                       [&](std::size_t x, std::size_t y) {
+                         return m_segments[x].a[axis] + m_segments[x].b[axis] <
+                                m_segments[y].a[axis] + m_segments[y].b[axis];
+                       });
+      node.left = build_node(begin, middle);
+      node.right = build_node(middle, end);
+    }
+    m_nodes[index] = node;
+    return index;
+  }
+
+  std::vector<Segment> m_segments;
+  std::vector<std::size_t> m_order;
+  std::vector<Node> m_nodes;
+};
+
+} // namespace cut_graph_builder_detail
+} // namespace internal
+
+/// Links the boundaries of a genus-0 surface M* into one disk (section 2.2 of the paper, Fig. 5):
+/// b̄ - 1 times, embed the current surface in the plane (its outer boundary on the unit circle,
+/// the other holes closed by virtual fans, `internal/Planar_embedding.h`), take the shortest
+/// segment [p, q] between the allowed part of the outer boundary and the nearest remaining hole
+/// (exact closest pair of polylines, with a bounding-volume hierarchy of the boundary segments),
+/// trace it face by face to its pre-image on the mesh (the link path Γ, through triangles),
+/// insert Γ as edges and cut along it.
+///
+/// The builder keeps a reference to M* and caches the embedding of M* (per outer boundary and
+/// weights), so several members of the family (variants, schedules, source points) built from one
+/// builder share that solve. A further linking strategy (e.g. a Dijkstra hybrid on the mesh graph,
+/// section 3) would replace the segment search and tracing of `build()` and reuse the rest
+/// (surgery, labels, outputs).
+///
+/// Link ends are put on vertices of the boundaries (the closest points are snapped to the nearer
+/// end of their boundary edge), so that no boundary edge of M* is split: two sides of a meridian
+/// stay vertex-to-vertex compatible and the schema's corners are vertices of M*.
+///
+/// A closed M* (b̄ = 0, a sphere) is cut along one slit, the paper's schema γ₁γ₁⁻¹: the shortest
+/// edge path (Dijkstra, 3D edge lengths) from a vertex a to the vertex b farthest from it, where
+/// a is the source point if one is given, otherwise the vertex farthest from the first vertex
+/// (a double sweep, so a and b are far apart). It counts as one link path.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` (triangles only), e.g. `Surface_mesh` or
+///         `Polyhedron_3`.
+/// \tparam VertexPointMap the vertex point map of M* (the outputs use the internal point maps of
+///         the meshes they create).
+template <class TriangleMesh,
+          class VertexPointMap = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>
+class Cut_graph_builder
+{
+public:
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef Cut_graph_builder_options<TriangleMesh> Options;
+  typedef internal::cut_graph_builder_detail::Uv Uv;
+
+  /// Reads M* and the labels of its border halfedges (`labels`: a readable halfedge property map
+  /// with value type `Boundary_label`, read on border halfedges only). The mesh must outlive the
+  /// builder and stay unchanged. Cost: O(n).
+  /// \pre `m_star` is a connected triangle mesh of genus 0 (any number of boundaries).
+  template <class BoundaryLabelMap>
+  Cut_graph_builder(const TriangleMesh& m_star, BoundaryLabelMap labels, VertexPointMap vpm)
+    : m_mesh(m_star), m_vpm(vpm)
+  {
+    initialize();
+    read_labels(labels);
+  }
+
+  /// Same, with the internal vertex point map of `m_star`.
+  template <class BoundaryLabelMap>
+  Cut_graph_builder(const TriangleMesh& m_star, BoundaryLabelMap labels)
+    : m_mesh(m_star), m_vpm(get(CGAL::vertex_point, m_star))
+  {
+    initialize();
+    read_labels(labels);
+  }
+
+  /// Same, for a genus-0 input whose boundaries are all input boundaries: boundary j (in the
+  /// order of `halfedges(m_star)`) is labelled α_j.
+  explicit Cut_graph_builder(const TriangleMesh& m_star)
+    : m_mesh(m_star), m_vpm(get(CGAL::vertex_point, m_star))
+  {
+    initialize();
+    for(std::size_t k = 0; k < m_indexed.border_loops.size(); ++k)
+      for(Boundary_label& label : m_border_labels[k])
+      {
+        label.kind = Boundary_label::input_boundary;
+        label.index = k;
+        label.is_reversed = false;
+      }
+  }
+
+  /// Tells which vertices of M* are one point of the surface before the handle cuts (the two
+  /// copies of a meridian vertex): `gluing` is a readable vertex property map of M* with an
+  /// integer value; vertices with equal values are glued in `Cut_graph::refined_mesh`, which then
+  /// is the input surface refined along γ, with the meridians among the seam edges. Without it
+  /// every vertex of M* is its own point. Cost: O(n).
+  template <class VertexGluingMap>
+  void set_vertex_gluing(VertexGluingMap gluing)
+  {
+    std::map<std::size_t, std::size_t> compress;
+    for(std::size_t i = 0; i < m_indexed.vertices.size(); ++i)
+    {
+      const std::size_t key = static_cast<std::size_t>(get(gluing, m_indexed.vertices[i]));
+      auto it = compress.insert(std::make_pair(key, compress.size())).first;
+      m_gluing[i] = it->second;
+    }
+  }
+
+  /// b̄, the number of boundaries of M*.
+  std::size_t number_of_boundaries() const { return m_indexed.border_loops.size(); }
+
+  /// Builds the disk M̄ and the cut-graph γ for `options` into `output` (whose meshes are
+  /// cleared first). Cost: the embeddings (one sparse factorization each: b̄ - 1 with the paper's
+  /// schedule, usually 1 with the single one, none when the cached embedding of M* serves), plus
+  /// O(n) per link for the bookkeeping and O(boundary size * log) for each closest pair.
+  /// \throws std::invalid_argument for a missing or invalid source point or outer boundary, and
+  ///         std::runtime_error if a segment cannot be traced even on a fresh embedding.
+  template <class Point>
+  void build(const Options& options, Cut_graph<TriangleMesh, Point>& output) const;
+
+private:
+  typedef internal::Indexed_triangle_mesh<TriangleMesh> Indexed;
+
+  template <class BoundaryLabelMap>
+  void read_labels(BoundaryLabelMap labels)
+  {
+    for(std::size_t k = 0; k < m_indexed.border_loops.size(); ++k)
+    {
+      halfedge_descriptor h = m_indexed.border_loop_halfedges[k];
+      for(std::size_t l = 0; l < m_indexed.border_loops[k].size(); ++l, h = next(h, m_mesh))
+        m_border_labels[k][l] = get(labels, h);
+    }
+  }
+
+  void initialize()
+  {
+    internal::build_indexed_triangle_mesh(m_mesh, m_vpm, m_indexed);
+    m_border_labels.resize(m_indexed.border_loops.size());
+    for(std::size_t k = 0; k < m_indexed.border_loops.size(); ++k)
+      m_border_labels[k].resize(m_indexed.border_loops[k].size());
+    m_gluing.resize(m_indexed.vertices.size());
+    for(std::size_t i = 0; i < m_gluing.size(); ++i) m_gluing[i] = i;
+  }
+
+  std::size_t index_of_vertex(vertex_descriptor v) const
+  {
+    auto vim = CGAL::get_initialized_vertex_index_map(m_mesh);
+    return static_cast<std::size_t>(get(vim, v));
+  }
+
+  const internal::Flat_planar_embedding& cached_embedding(std::size_t outer, Embedding_weights weights,
+                                                          bool& computed) const
+  {
+    const std::pair<std::size_t, int> key(outer, static_cast<int>(weights));
+    auto it = m_embeddings.find(key);
+    computed = (it == m_embeddings.end());
+    if(computed)
+    {
+      internal::Planar_embedding_options eo;
+      eo.weights = weights;
+      it = m_embeddings.emplace(key, internal::compute_flat_planar_embedding(m_indexed, outer, eo)).first;
+    }
+    return it->second;
+  }
+
+  const TriangleMesh& m_mesh;
+  VertexPointMap m_vpm;
+  Indexed m_indexed;
+  std::vector<std::vector<Boundary_label> > m_border_labels;
+  std::vector<std::size_t> m_gluing;
+  mutable std::map<std::pair<std::size_t, int>, internal::Flat_planar_embedding> m_embeddings;
+};
+
+namespace internal {
+namespace cut_graph_builder_detail {
+
+// The per-run state: the working disk and its maps. Everything the surgery creates is kept up to
+// date by the visitor.
+template <class TriangleMesh, class LabelMap>
+struct Link_state
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Uv> >::type Uv_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::pair<std::size_t, std::size_t> > >::type Stamp_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<bool> >::type Flag_map;
+
+  TriangleMesh& tm;
+  LabelMap labels;
+  Uv_map uv;
+  Id_map uncut;      // the point of the uncut surface the vertex stands for
+  Stamp_map stamp;   // (step + 1, position along the link path of that step)
+  Flag_map labelled; // border halfedge with a label
+  std::size_t next_uncut_id = 0;
+  bool uv_valid = false;
+
+  Link_state(TriangleMesh& m, LabelMap l)
+    : tm(m), labels(l),
+      uv(get(CGAL::dynamic_vertex_property_t<Uv>(), m)),
+      uncut(get(CGAL::dynamic_vertex_property_t<std::size_t>(), m)),
+      stamp(get(CGAL::dynamic_vertex_property_t<std::pair<std::size_t, std::size_t> >(), m)),
+      labelled(get(CGAL::dynamic_halfedge_property_t<bool>(), m))
+  {}
+};
+
+template <class TriangleMesh, class State>
+struct Link_visitor : public Surgery_visitor_base<TriangleMesh>
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  State& state;
+  explicit Link_visitor(State& s) : state(s) {}
+
+  void after_split_edge(vertex_descriptor v, vertex_descriptor a, vertex_descriptor b, double t)
+  {
+    const Uv ua = get(state.uv, a), ub = get(state.uv, b);
+    put(state.uv, v, Uv{(1. - t) * ua[0] + t * ub[0], (1. - t) * ua[1] + t * ub[1]});
+    put(state.uncut, v, state.next_uncut_id++);
+    put(state.stamp, v, std::make_pair(std::size_t(0), std::size_t(0)));
+    // A split border edge (not expected: link ends are snapped to vertices): both halves keep
+    // the label of the old edge.
+    for(halfedge_descriptor h : halfedges_around_target(v, state.tm))
+    {
+      if(!is_border(h, state.tm)) continue;
+      const halfedge_descriptor n = next(h, state.tm);
+      if(get(state.labelled, h) && !get(state.labelled, n)) { put(state.labels, n, get(state.labels, h)); put(state.labelled, n, true); }
+      else if(!get(state.labelled, h) && get(state.labelled, n)) { put(state.labels, h, get(state.labels, n)); put(state.labelled, h, true); }
+    }
+  }
+  void after_vertex_duplicated(vertex_descriptor original, vertex_descriptor copy)
+  {
+    put(state.uv, copy, get(state.uv, original));
+    put(state.uncut, copy, get(state.uncut, original));
+    put(state.stamp, copy, get(state.stamp, original));
+  }
+};
+
+} // namespace cut_graph_builder_detail
+} // namespace internal
+
+template <class TriangleMesh, class VertexPointMap>
+template <class Point>
+void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& options,
+                                                            Cut_graph<TriangleMesh, Point>& out) const
+{
+  using namespace internal::cut_graph_builder_detail;
+  typedef typename Cut_graph<TriangleMesh, Point>::Label_map Label_map;
+  typedef Link_state<TriangleMesh, Label_map> State;
+  typedef std::chrono::steady_clock Clock;
+  auto ms_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  const std::size_t npos = Indexed::npos;
+
+  out.statistics = Cut_graph_statistics();
+  Cut_graph_statistics& stats = out.statistics;
+  clear(out.disk);
+  clear(out.refined_mesh);
+  out.seam_edges.clear();
+  out.disk_boundary.clear();
+  out.disk_to_refined_vertices.clear();
+  out.disk_to_refined_faces.clear();
+  out.polylines.clear();
+
+  const std::size_t n_star = m_indexed.vertices.size();
+  const std::size_t loops_star = m_indexed.border_loops.size();
+  stats.input_boundaries = loops_star;
+
+  // Validate the options against M*.
+  std::size_t source_index = npos;
+  if(options.variant == Link_variant::source_point)
+  {
+    if(options.source_point == GT::null_vertex())
+      throw std::invalid_argument("Cut_graph_builder: the source-point variant needs a source vertex");
+    source_index = index_of_vertex(options.source_point);
+    if(source_index >= n_star || m_indexed.vertices[source_index] != options.source_point)
+      throw std::invalid_argument("Cut_graph_builder: the source vertex is not a vertex of M*");
+  }
+  std::size_t outer_star = npos;
+  if(loops_star > 0)
+  {
+    if(source_index != npos && m_indexed.loop_of_vertex[source_index] != npos)
+      outer_star = m_indexed.loop_of_vertex[source_index];
+    else if(options.outer_boundary != GT::null_halfedge())
+    {
+      if(!is_border(options.outer_boundary, m_mesh))
+        throw std::invalid_argument("Cut_graph_builder: the outer boundary halfedge is not a border halfedge of M*");
+      outer_star = m_indexed.loop_of_vertex[index_of_vertex(source(options.outer_boundary, m_mesh))];
+    }
+    else
+      outer_star = internal::longest_border_loop(m_indexed);
+  }
+
+  // The working disk: a copy of M* with its labels, gluing ids and (cached) embedding.
+  std::vector<vertex_descriptor> disk_vertex(n_star);
+  std::vector<halfedge_descriptor> disk_loop_start(loops_star);
+  {
+    auto vim = CGAL::get_initialized_vertex_index_map(m_mesh);
+    std::unordered_map<std::size_t, std::size_t> loop_start_of_source; // M* vertex index -> loop
+    for(std::size_t k = 0; k < loops_star; ++k)
+      loop_start_of_source[m_indexed.border_loops[k][0]] = k;
+    CGAL::copy_face_graph(m_mesh, out.disk,
+        CGAL::parameters::vertex_point_map(m_vpm)
+            .vertex_to_vertex_output_iterator(boost::make_function_output_iterator(
+                [&](const std::pair<vertex_descriptor, vertex_descriptor>& p) {
+                  disk_vertex[static_cast<std::size_t>(get(vim, p.first))] = p.second;
+                }))
+            .halfedge_to_halfedge_output_iterator(boost::make_function_output_iterator(
+                [&](const std::pair<halfedge_descriptor, halfedge_descriptor>& p) {
+                  if(!is_border(p.first, m_mesh)) return;
+                  auto it = loop_start_of_source.find(static_cast<std::size_t>(get(vim, source(p.first, m_mesh))));
+                  if(it != loop_start_of_source.end() && m_indexed.border_loop_halfedges[it->second] == p.first)
+                    disk_loop_start[it->second] = p.second;
+                })));
+  }
+  TriangleMesh& disk = out.disk;
+  out.labels = get(CGAL::dynamic_halfedge_property_t<Boundary_label>(), disk);
+  State state(disk, out.labels);
+  for(halfedge_descriptor h : halfedges(disk)) put(state.labelled, h, false);
+  for(std::size_t i = 0; i < n_star; ++i)
+  {
+    put(state.uncut, disk_vertex[i], m_gluing[i]);
+    put(state.stamp, disk_vertex[i], std::make_pair(std::size_t(0), std::size_t(0)));
+  }
+  state.next_uncut_id = n_star;
+  for(std::size_t k = 0; k < loops_star; ++k)
+  {
+    halfedge_descriptor h = disk_loop_start[k];
+    for(std::size_t l = 0; l < m_border_labels[k].size(); ++l, h = next(h, disk))
+    {
+      put(out.labels, h, m_border_labels[k][l]);
+      put(state.labelled, h, true);
+    }
+  }
+  const vertex_descriptor s = (source_index != npos) ? disk_vertex[source_index] : GT::null_vertex();
+  const std::size_t s_uncut = (source_index != npos) ? m_gluing[source_index] : npos;
+  auto vpm = get(CGAL::vertex_point, disk);
+  auto point_of = [&](vertex_descriptor v) {
+    const auto& p = get(vpm, v);
+    return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
+  auto distance3 = [&](vertex_descriptor a, vertex_descriptor b) {
+    const std::array<double, 3> x = point_of(a), y = point_of(b);
+    return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+  };
+
+  Link_visitor<TriangleMesh, State> visitor(state);
+  internal::Surgery_options surgery_options;
+  surgery_options.snap_tolerance = options.snap_tolerance;
+  std::size_t step = 0; // link paths inserted so far
+
+  // Cuts along the chain of halfedges `path` (from its start to its end), then labels the new
+  // border halfedges Γ_step^± by the direction along the path.
+  auto cut_and_label = [&](const std::vector<halfedge_descriptor>& path) {
+    for(std::size_t i = 0; i < path.size(); ++i)
+    {
+      put(state.stamp, source(path[i], disk), std::make_pair(step + 1, i));
+      put(state.stamp, target(path[i], disk), std::make_pair(step + 1, i + 1));
+      stats.link_path_length += distance3(source(path[i], disk), target(path[i], disk));
+    }
+    std::vector<edge_descriptor> cut_edges;
+    for(halfedge_descriptor h : path) cut_edges.push_back(edge(h, disk));
+    internal::cut_along_edges(disk, cut_edges, vpm, visitor);
+    // Every border halfedge at a vertex of the path; the unlabelled ones are the new sides.
+    const vertex_descriptor start = source(path.front(), disk);
+    halfedge_descriptor b = halfedge(start, disk);
+    if(!is_border(b, disk))
+      for(halfedge_descriptor h : halfedges_around_target(start, disk))
+        if(is_border(h, disk)) { b = h; break; }
+    if(!is_border(b, disk))
+      throw std::runtime_error("Cut_graph_builder: internal error, the cut left its first vertex inside");
+    for(halfedge_descriptor h : halfedges_around_face(b, disk))
+    {
+      if(get(state.labelled, h)) continue;
+      const auto ps = get(state.stamp, source(h, disk)), pt = get(state.stamp, target(h, disk));
+      if(ps.first != step + 1 || pt.first != step + 1)
+        throw std::runtime_error("Cut_graph_builder: internal error, an unlabelled border edge off the link path");
+      Boundary_label label;
+      label.kind = Boundary_label::link_path;
+      label.index = step;
+      label.is_reversed = pt.second < ps.second;
+      put(out.labels, h, label);
+      put(state.labelled, h, true);
+    }
+    ++step;
+    ++stats.link_paths;
+  };
+
+  if(loops_star == 0)
+  {
+    // Closed M*: one slit along a shortest edge path between two far-apart vertices.
+    stats.closed_input = true;
+    const Clock::time_point t0 = Clock::now();
+    auto dijkstra = [&](vertex_descriptor from, std::vector<halfedge_descriptor>* path_to_farthest) {
+      auto dist = get(CGAL::dynamic_vertex_property_t<double>(), disk);
+      auto pred = get(CGAL::dynamic_vertex_property_t<halfedge_descriptor>(), disk);
+      for(vertex_descriptor v : vertices(disk)) { put(dist, v, std::numeric_limits<double>::infinity()); put(pred, v, GT::null_halfedge()); }
+      typedef std::pair<double, vertex_descriptor> Item;
+      auto greater = [](const Item& a, const Item& b) { return a.first > b.first; };
+      std::priority_queue<Item, std::vector<Item>, decltype(greater)> queue(greater);
+      put(dist, from, 0.);
+      queue.push(Item(0., from));
+      vertex_descriptor farthest = from;
+      double far = 0.;
+      while(!queue.empty())
+      {
+        const Item it = queue.top();
+        queue.pop();
+        if(it.first > get(dist, it.second)) continue;
+        if(it.first > far) { far = it.first; farthest = it.second; }
+        for(halfedge_descriptor h : halfedges_around_target(it.second, disk))
+        {
+          const vertex_descriptor w = source(h, disk);
+          const double d = it.first + distance3(w, it.second);
+          if(d < get(dist, w)) { put(dist, w, d); put(pred, w, opposite(h, disk)); queue.push(Item(d, w)); }
+        }
+      }
+      if(path_to_farthest)
+      {
+        path_to_farthest->clear();
+        for(vertex_descriptor v = farthest; v != from; v = source(get(pred, v), disk))
+          path_to_farthest->push_back(get(pred, v));
+        std::reverse(path_to_farthest->begin(), path_to_farthest->end());
+      }
+      return farthest;
+    };
+    vertex_descriptor a = (s != GT::null_vertex()) ? s : dijkstra(*vertices(disk).begin(), nullptr);
+    std::vector<halfedge_descriptor> path;
+    dijkstra(a, &path);
+    if(path.empty())
+      throw std::runtime_error("Cut_graph_builder: closed M* with a single vertex cannot be cut");
+    stats.linking_ms += ms_since(t0);
+    const Clock::time_point t1 = Clock::now();
+    cut_and_label(path);
+    stats.surgery_ms += ms_since(t1);
+  }
+  else
+  {
+    // Representatives of the current boundary loops; `base` is the one holding the outer boundary
+    // (or the source point); npos while an interior source point is not linked yet.
+    std::vector<halfedge_descriptor> loops(disk_loop_start.begin(), disk_loop_start.end());
+    std::size_t base = outer_star;
+    const bool source_variant = options.variant == Link_variant::source_point;
+    const bool s_interior = source_variant && m_indexed.loop_of_vertex[source_index] == npos;
+    if(s_interior) base = npos;
+    bool uv_fresh = false; // the uv map is a solve of the current surface (no surgery since)
+
+    auto embed = [&](std::size_t outer_loop_representative_index) {
+      const Clock::time_point t0 = Clock::now();
+      internal::Flat_planar_embedding local;
+      const internal::Flat_planar_embedding* embedding = nullptr;
+      Indexed indexed;
+      if(step == 0)
+      {
+        // The surface is still M*: the cached embedding of M* serves.
+        bool computed = false; // the loops are still those of M*, in the same order
+        embedding = &cached_embedding(outer_loop_representative_index, options.weights, computed);
+        for(std::size_t i = 0; i < n_star; ++i) put(state.uv, disk_vertex[i], embedding->uv[i]);
+        if(computed) ++stats.number_of_embeddings;
+      }
+      else
+      {
+        internal::build_indexed_triangle_mesh(disk, vpm, indexed);
+        const vertex_descriptor v = source(loops[outer_loop_representative_index], disk);
+        std::size_t i = 0;
+        while(i < indexed.vertices.size() && indexed.vertices[i] != v) ++i;
+        internal::Planar_embedding_options eo;
+        eo.weights = options.weights;
+        local = internal::compute_flat_planar_embedding(indexed, indexed.loop_of_vertex[i], eo);
+        embedding = &local;
+        for(std::size_t j = 0; j < indexed.vertices.size(); ++j) put(state.uv, indexed.vertices[j], local.uv[j]);
+        ++stats.number_of_embeddings;
+      }
+      const internal::Planar_embedding_report& r = embedding->report;
+      if(r.fell_back_to_mean_value) ++stats.cotangent_fallbacks;
+      stats.flipped_triangles = std::max(stats.flipped_triangles, r.flipped_triangles);
+      stats.flipped_fan_triangles = std::max(stats.flipped_fan_triangles, r.flipped_fan_triangles);
+      state.uv_valid = true;
+      uv_fresh = true;
+      stats.embedding_ms += ms_since(t0);
+    };
+
+    auto is_link_junction = [&](vertex_descriptor v) {
+      for(halfedge_descriptor h : halfedges_around_target(v, disk))
+      {
+        if(is_border(h, disk) && get(state.labels, h).kind == Boundary_label::link_path) return true;
+        if(is_border(opposite(h, disk), disk) && get(state.labels, opposite(h, disk)).kind == Boundary_label::link_path) return true;
+      }
+      return false;
+    };
+
+    // Walks from vertex state or edge state towards q; see the method notes "Tracing a segment".
+    // Returns false if the segment leaves the surface (meets a boundary before q).
+    auto trace = [&](vertex_descriptor vp, vertex_descriptor vq, Surface_curve<TriangleMesh>& curve) {
+      curve.points.clear();
+      curve.is_closed = false;
+      const Uv P = get(state.uv, vp), Q = get(state.uv, vq);
+      // A face around v (or around one of its copies at the same uv, for the single schedule's
+      // slits) whose corner contains the direction towards Q: returns the halfedge h with
+      // target(h) == v of that face, and how the segment leaves the corner.
+      enum Exit { none, through_opposite_edge, along_next, along_previous };
+      auto leave_vertex = [&](vertex_descriptor v, halfedge_descriptor& corner) -> Exit {
+        const Uv V = get(state.uv, v);
+        for(halfedge_descriptor h : halfedges_around_target(v, disk))
+        {
+          if(is_border(h, disk)) continue;
+          const vertex_descriptor u = source(h, disk), w = target(next(h, disk), disk);
+          const Uv U = get(state.uv, u), W = get(state.uv, w);
+          const CGAL::Orientation ow = orient(V, W, Q), ou = orient(V, U, Q);
+          corner = h;
+          if(ow == CGAL::LEFT_TURN && ou == CGAL::RIGHT_TURN) return through_opposite_edge;
+          if(ow == CGAL::COLLINEAR && (W[0] - V[0]) * (Q[0] - V[0]) + (W[1] - V[1]) * (Q[1] - V[1]) > 0. && ou == CGAL::RIGHT_TURN)
+            return along_next;
+          if(ou == CGAL::COLLINEAR && (U[0] - V[0]) * (Q[0] - V[0]) + (U[1] - V[1]) * (Q[1] - V[1]) > 0. && ow == CGAL::LEFT_TURN)
+            return along_previous;
+        }
+        return none;
+      };
+      auto push_vertex = [&](halfedge_descriptor h_to_v) {
+        Edge_point<TriangleMesh> ep;
+        ep.halfedge = h_to_v;
+        ep.t = 1.;
+        curve.points.push_back(ep);
+      };
+      auto push_crossing = [&](halfedge_descriptor e) { // e = x -> y crossed by the line P Q
+        const double ox = signed_area(P, Q, get(state.uv, source(e, disk)));
+        const double oy = signed_area(P, Q, get(state.uv, target(e, disk)));
+        double t = (ox != oy) ? ox / (ox - oy) : 0.5;
+        t = std::min(1. - 1e-12, std::max(1e-12, t));
+        // The surgery snaps crossings near a vertex to it; near a border vertex that would make the
+        // link path touch a boundary (or slide along it to a link end): keep such crossings just
+        // outside the snapping range.
+        const double keep = std::min(0.5, 1.01 * options.snap_tolerance);
+        if(t < keep && is_border(source(e, disk), disk)) t = keep;
+        if(t > 1. - keep && is_border(target(e, disk), disk)) t = 1. - keep;
+        Edge_point<TriangleMesh> ep;
+        ep.halfedge = e;
+        ep.t = t;
+        curve.points.push_back(ep);
+      };
+
+      // Start: vp or a copy at the same uv.
+      vertex_descriptor v = vp;
+      halfedge_descriptor corner = GT::null_halfedge();
+      Exit exit = leave_vertex(v, corner);
+      if(exit == none)
+      {
+        const std::size_t id = get(state.uncut, vp);
+        // Copies of vp are border vertices with the same uncut id and the same uv.
+        for(std::size_t r = 0; r < loops.size() && exit == none; ++r)
+          for(halfedge_descriptor b : halfedges_around_face(loops[r], disk))
+          {
+            const vertex_descriptor c = target(b, disk);
+            if(c == vp || get(state.uncut, c) != id || get(state.uv, c) != P) continue;
+            exit = leave_vertex(c, corner);
+            if(exit != none) { v = c; break; }
+          }
+        if(exit == none) return false;
+      }
+      push_vertex(corner); // target(corner) == v
+      const std::size_t guard = 4 * num_faces(disk) + 16;
+      halfedge_descriptor entry = GT::null_halfedge(); // edge state: halfedge of the current face crossed into
+      for(std::size_t iteration = 0; iteration < guard; ++iteration)
+      {
+        if(entry == GT::null_halfedge())
+        {
+          // Vertex state at v, leaving through `exit` of the face of `corner`.
+          const halfedge_descriptor h = corner;
+          if(exit == along_next || exit == along_previous)
+          {
+            const halfedge_descriptor along = (exit == along_next) ? next(h, disk) : opposite(h, disk); // v -> w or v -> u
+            const vertex_descriptor w = target(along, disk);
+            push_vertex(along);
+            if(w == vq) return true;
+            if(is_border(w, disk)) return false;
+            v = w;
+            exit = leave_vertex(v, corner);
+            if(exit == none) return false;
+            continue;
+          }
+          const halfedge_descriptor crossed = next(next(h, disk), disk); // w -> u
+          const face_descriptor f = face(h, disk);
+          (void)f;
+          if(target(next(h, disk), disk) == vq) { push_vertex(next(h, disk)); return true; }
+          if(source(h, disk) == vq) { push_vertex(opposite(h, disk)); return true; }
+          push_crossing(crossed);
+          entry = opposite(crossed, disk);
+          if(is_border(entry, disk)) return false;
+        }
+        // Edge state: entered the face of `entry` (x -> y, x left of P Q, y right).
+        const halfedge_descriptor g = entry;
+        const vertex_descriptor z = target(next(g, disk), disk);
+        if(z == vq) { push_vertex(next(g, disk)); return true; }
+        const CGAL::Orientation o = orient(P, Q, get(state.uv, z));
+        if(o == CGAL::COLLINEAR)
+        {
+          push_vertex(next(g, disk));
+          if(is_border(z, disk)) return false;
+          v = z;
+          entry = GT::null_halfedge();
+          exit = leave_vertex(v, corner);
+          if(exit == none) return false;
+          continue;
+        }
+        const halfedge_descriptor crossed = (o == CGAL::LEFT_TURN) ? next(g, disk) : next(next(g, disk), disk);
+        push_crossing(crossed);
+        entry = opposite(crossed, disk);
+        if(is_border(entry, disk)) return false;
+      }
+      return false;
+    };
+
+    while(true)
+    {
+      // Current loops: mark each border vertex with its loop.
+      const Clock::time_point t_link = Clock::now();
+      if(source_variant && base == npos)
+      {
+        // s interior: it becomes a border vertex after its first link.
+        if(is_border(s, disk))
+          for(std::size_t r = 0; r < loops.size(); ++r)
+            for(halfedge_descriptor b : halfedges_around_face(loops[r], disk))
+              if(target(b, disk) == s) base = r;
+      }
+      const bool done = (base != npos && loops.size() == 1);
+      if(done) break;
+
+      bool traced = false;
+      Surface_curve<TriangleMesh> curve;
+      std::size_t target_loop = npos;
+      vertex_descriptor vp = GT::null_vertex(), vq = GT::null_vertex();
+      for(int attempt = 0; attempt < 2 && !traced; ++attempt)
+      {
+        const bool need_embedding = !state.uv_valid || attempt == 1 ||
+                                    (options.schedule == Embedding_schedule::paper && !uv_fresh);
+        if(need_embedding)
+        {
+          if(attempt == 1 && uv_fresh)
+            break; // a fresh embedding already failed
+          if(attempt == 1) ++stats.reembeddings;
+          stats.linking_ms += ms_since(t_link);
+          embed(base == npos ? outer_star : base);
+        }
+        const Clock::time_point t0 = Clock::now();
+        // Allowed set A (segments and/or points) on the base loop, targets T: the other loops.
+        std::vector<Segment_tree::Segment> a_segments, t_segments;
+        std::vector<halfedge_descriptor> a_halfedges, t_halfedges;
+        std::vector<std::pair<Uv, vertex_descriptor> > a_points;
+        std::vector<std::size_t> t_loop_of_segment;
+        for(std::size_t r = 0; r < loops.size(); ++r)
+        {
+          const bool is_base = (r == base);
+          for(halfedge_descriptor b : halfedges_around_face(loops[r], disk))
+          {
+            const vertex_descriptor x = source(b, disk), y = target(b, disk);
+            const Uv X = get(state.uv, x), Y = get(state.uv, y);
+            if(!is_base)
+            {
+              t_segments.push_back(Segment_tree::Segment{X, Y, t_segments.size()});
+              t_halfedges.push_back(b);
+              t_loop_of_segment.push_back(r);
+              continue;
+            }
+            if(source_variant)
+            {
+              if(get(state.uncut, y) == s_uncut) a_points.emplace_back(get(state.uv, y), y);
+              continue;
+            }
+            const bool allowed = options.variant == Link_variant::bifurcations ||
+                                 get(state.labels, b).kind != Boundary_label::link_path;
+            if(!allowed) continue;
+            a_segments.push_back(Segment_tree::Segment{X, Y, a_segments.size()});
+            a_halfedges.push_back(b);
+            if(options.variant == Link_variant::bifurcations || !is_link_junction(y))
+              a_points.emplace_back(Y, y);
+          }
+        }
+        if(source_variant && base == npos) a_points.emplace_back(get(state.uv, s), s);
+        if(t_segments.empty()) throw std::runtime_error("Cut_graph_builder: internal error, no target boundary");
+        if(a_points.empty() && a_segments.empty())
+          throw std::runtime_error("Cut_graph_builder: no allowed part of the outer boundary is left");
+        Segment_tree t_tree, a_tree;
+        t_tree.build(t_segments);
+        a_tree.build(a_segments);
+        // Exact closest pair of two sets of disjoint segments: it is attained at an end point of
+        // one of them, so query each end point against the other set.
+        double best = std::numeric_limits<double>::infinity();
+        vp = vq = GT::null_vertex();
+        for(const auto& ap : a_points)
+        {
+          const Segment_tree::Nearest nq = t_tree.nearest(ap.first);
+          if(nq.squared_distance < best)
+          {
+            best = nq.squared_distance;
+            vp = ap.second;
+            const halfedge_descriptor e = t_halfedges[nq.id];
+            vq = (nq.t < 0.5) ? source(e, disk) : target(e, disk);
+            target_loop = t_loop_of_segment[nq.id];
+          }
+        }
+        if(!a_tree.empty())
+          for(std::size_t k = 0; k < t_segments.size(); ++k)
+          {
+            const Segment_tree::Nearest np = a_tree.nearest(t_segments[k].b);
+            if(np.squared_distance < best)
+            {
+              best = np.squared_distance;
+              const halfedge_descriptor e = a_halfedges[np.id];
+              vertex_descriptor first = (np.t < 0.5) ? source(e, disk) : target(e, disk);
+              vertex_descriptor second = (np.t < 0.5) ? target(e, disk) : source(e, disk);
+              if(options.variant == Link_variant::no_bifurcations && is_link_junction(first)) std::swap(first, second);
+              vp = first;
+              vq = target(t_halfedges[k], disk);
+              target_loop = t_loop_of_segment[k];
+            }
+          }
+        if(vp == GT::null_vertex() || vq == GT::null_vertex())
+          throw std::runtime_error("Cut_graph_builder: no closest pair found");
+        traced = trace(vp, vq, curve);
+        stats.linking_ms += ms_since(t0);
+      }
+      if(!traced)
+        throw std::runtime_error("Cut_graph_builder: the segment of link path " + std::to_string(step) +
+                                 " leaves the surface even on a fresh embedding (invalid embedding?)");
+      if(options.variant == Link_variant::bifurcations && is_link_junction(vp)) ++stats.bifurcations;
+
+      const Clock::time_point t1 = Clock::now();
+      std::vector<Surface_curve<TriangleMesh> > curves(1, curve);
+      std::vector<std::vector<halfedge_descriptor> > paths =
+          internal::insert_curves(disk, curves, vpm, surgery_options, visitor);
+      if(paths.empty() || paths[0].empty())
+        throw std::runtime_error("Cut_graph_builder: link path " + std::to_string(step) + " has no edge");
+      uv_fresh = false;
+      if(options.schedule == Embedding_schedule::paper) state.uv_valid = false;
+      cut_and_label(paths[0]);
+      stats.surgery_ms += ms_since(t1);
+      // The target loop merged into the base loop (a slit from an interior s leaves it as the base).
+      if(base == npos)
+        base = target_loop;
+      else
+      {
+        loops.erase(loops.begin() + static_cast<std::ptrdiff_t>(target_loop));
+        if(target_loop < base) --base;
+      }
+    }
+  }
+
+  // Outputs.
+  const Clock::time_point t_out = Clock::now();
+  {
+    halfedge_descriptor start = GT::null_halfedge();
+    for(halfedge_descriptor h : halfedges(disk))
+      if(is_border(h, disk)) { start = h; break; }
+    if(start != GT::null_halfedge())
+      for(halfedge_descriptor h : halfedges_around_face(start, disk)) out.disk_boundary.push_back(h);
+  }
+  // The refined mesh: the disk's faces with the copies of each uncut point merged.
+  {
+    std::unordered_map<std::size_t, vertex_descriptor> refined_of_uncut;
+    auto rvpm = get(CGAL::vertex_point, out.refined_mesh);
+    for(vertex_descriptor v : vertices(disk))
+    {
+      const std::size_t id = get(state.uncut, v);
+      auto it = refined_of_uncut.find(id);
+      if(it == refined_of_uncut.end())
+      {
+        const vertex_descriptor r = add_vertex(out.refined_mesh);
+        put(rvpm, r, get(vpm, v));
+        it = refined_of_uncut.emplace(id, r).first;
+      }
+      out.disk_to_refined_vertices.emplace_back(v, it->second);
+    }
+    // Faces in breadth-first order over the disk, so that each new face meets the added ones along
+    // an edge where possible (Euler::add_face copes with the remaining pinched intermediate fans).
+    auto visited = get(CGAL::dynamic_face_property_t<bool>(), disk);
+    for(face_descriptor f : faces(disk)) put(visited, f, false);
+    std::vector<vertex_descriptor> corners;
+    for(face_descriptor seed : faces(disk))
+    {
+      if(get(visited, seed)) continue;
+      std::queue<face_descriptor> queue;
+      queue.push(seed);
+      put(visited, seed, true);
+      while(!queue.empty())
+      {
+        const face_descriptor f = queue.front();
+        queue.pop();
+        corners.clear();
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, disk), disk))
+          corners.push_back(refined_of_uncut[get(state.uncut, target(h, disk))]);
+        const face_descriptor rf = CGAL::Euler::add_face(corners, out.refined_mesh);
+        if(rf == boost::graph_traits<TriangleMesh>::null_face())
+          throw std::runtime_error("Cut_graph_builder: gluing the disk back failed at a face (non-manifold gluing)");
+        out.disk_to_refined_faces.emplace_back(f, rf);
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, disk), disk))
+        {
+          const halfedge_descriptor o = opposite(h, disk);
+          if(!is_border(o, disk) && !get(visited, face(o, disk))) { put(visited, face(o, disk), true); queue.push(face(o, disk)); }
+        }
+      }
+    }
+    // Seam edges: border edges of the disk that are interior in the refined mesh.
+    for(halfedge_descriptor b : out.disk_boundary)
+    {
+      const vertex_descriptor x = refined_of_uncut[get(state.uncut, source(b, disk))];
+      const vertex_descriptor y = refined_of_uncut[get(state.uncut, target(b, disk))];
+      // b runs x -> y outside the disk; the refined face next to it holds y -> x.
+      const std::pair<halfedge_descriptor, bool> hr = halfedge(y, x, out.refined_mesh);
+      if(!hr.second)
+        throw std::runtime_error("Cut_graph_builder: internal error, a disk border edge is missing in the refined mesh");
+      if(is_border(opposite(hr.first, out.refined_mesh), out.refined_mesh)) continue;
+      // Each seam edge appears twice on the disk boundary (its two sides): keep it once.
+      if(get(state.uncut, source(b, disk)) < get(state.uncut, target(b, disk)))
+        out.seam_edges.push_back(edge(hr.first, out.refined_mesh));
+    }
+    // Polylines: chains of seam edges between vertices of seam degree != 2.
+    auto seam_flag = get(CGAL::dynamic_edge_property_t<bool>(), out.refined_mesh);
+    auto used = get(CGAL::dynamic_edge_property_t<bool>(), out.refined_mesh);
+    for(edge_descriptor e : edges(out.refined_mesh)) { put(seam_flag, e, false); put(used, e, false); }
+    for(edge_descriptor e : out.seam_edges) put(seam_flag, e, true);
+    auto seam_degree = [&](vertex_descriptor v) {
+      std::size_t d = 0;
+      for(halfedge_descriptor h : halfedges_around_target(v, out.refined_mesh))
+        if(get(seam_flag, edge(h, out.refined_mesh))) ++d;
+      return d;
+    };
+    auto walk = [&](halfedge_descriptor h) { // h: first seam halfedge, walked from its source
+      std::vector<Point> line(1, get(rvpm, source(h, out.refined_mesh)));
+      while(true)
+      {
+        put(used, edge(h, out.refined_mesh), true);
+        const vertex_descriptor v = target(h, out.refined_mesh);
+        line.push_back(get(rvpm, v));
+        stats.cut_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(rvpm, source(h, out.refined_mesh)), get(rvpm, v))));
+        if(seam_degree(v) != 2) break;
+        halfedge_descriptor nh = GT::null_halfedge();
+        for(halfedge_descriptor g : halfedges_around_source(v, out.refined_mesh))
+          if(get(seam_flag, edge(g, out.refined_mesh)) && !get(used, edge(g, out.refined_mesh))) { nh = g; break; }
+        if(nh == GT::null_halfedge()) break; // closed chain
+        h = nh;
+      }
+      out.polylines.push_back(line);
+    };
+    for(edge_descriptor e : out.seam_edges)
+    {
+      if(get(used, e)) continue;
+      for(int side = 0; side < 2; ++side)
+      {
+        const halfedge_descriptor h = side == 0 ? halfedge(e, out.refined_mesh) : opposite(halfedge(e, out.refined_mesh), out.refined_mesh);
+        if(seam_degree(source(h, out.refined_mesh)) != 2) { walk(h); break; }
+      }
+    }
+    // Remaining: chains that start at seam-degree-2 vertices only (closed loops), and the pieces
+    // of chains with both ends at degree != 2 starting from the other end (walked above).
+    for(edge_descriptor e : out.seam_edges)
+    {
+      if(get(used, e)) continue;
+      const halfedge_descriptor h = halfedge(e, out.refined_mesh);
+      if(seam_degree(source(h, out.refined_mesh)) != 2)
+        walk(h);
+      else if(seam_degree(target(h, out.refined_mesh)) != 2)
+        walk(opposite(h, out.refined_mesh));
+      else
+        walk(h);
+    }
+  }
+  stats.output_ms += ms_since(t_out);
+}
+
+/// One-call form: builds the disk M̄ and the cut-graph γ of `m_star` (labels of its border
+/// halfedges in `labels`) into `output`. See `Cut_graph_builder`.
+template <class TriangleMesh, class BoundaryLabelMap, class Point>
+void build_cut_graph(const TriangleMesh& m_star, BoundaryLabelMap labels, Cut_graph<TriangleMesh, Point>& output,
+                     const Cut_graph_builder_options<TriangleMesh>& options = Cut_graph_builder_options<TriangleMesh>())
+{
+  Cut_graph_builder<TriangleMesh> builder(m_star, labels);
+  builder.build(options, output);
+}
+
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_CUT_GRAPH_BUILDER_H

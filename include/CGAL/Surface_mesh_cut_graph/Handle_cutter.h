@@ -1,0 +1,758 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_HANDLE_CUTTER_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_HANDLE_CUTTER_H
+
+#include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
+#include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
+#include <CGAL/Surface_mesh_cut_graph/Reeb_graph_2_manifold.h>
+#include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Mesh_surgery.h>
+
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+
+/// Which contour of a handle arc becomes its meridian (a degree of freedom of the family, section 2.1).
+enum class Meridian_choice
+{
+  shortest, ///< the contour of smallest 3D length along the path
+  middle,   ///< the contour in the middle of the path of internal nodes
+  index     ///< the contour at position `Handle_cutter_options::meridian_index` along the path (clamped)
+};
+
+inline std::string to_string(Meridian_choice choice)
+{
+  return choice == Meridian_choice::shortest ? "shortest" : choice == Meridian_choice::middle ? "middle" : "index";
+}
+
+/// Options of `Handle_cutter`.
+struct Handle_cutter_options
+{
+  Meridian_choice meridian = Meridian_choice::shortest;
+  std::size_t meridian_index = 0; ///< used with `Meridian_choice::index`
+  /// Relative parameter along an edge under which a contour crossing snaps to the vertex.
+  double snap_tolerance = 0.05;
+  /// Options of the Reeb graphs rebuilt on the cut surface after a merging cut.
+  Reeb_graph_options reeb_graph_options;
+  /// Bound on the number of rounds (Reeb graph rebuilds + 1); each round makes progress.
+  std::size_t maximum_rounds = 1000;
+};
+
+/// One cut made by `Handle_cutter`.
+struct Handle_cut
+{
+  enum Kind
+  {
+    genus_lowering, ///< keeps the surface connected and lowers its genus by one
+    merging         ///< an open contour between two different boundaries: merges them, genus unchanged
+  };
+  Kind kind = genus_lowering;
+  std::size_t meridian = 0;      ///< index i of the labels gamma_i^+ / gamma_i^- of its two sides
+  bool is_closed = true;         ///< closed loop (adds two boundaries) or open arc (adds one, or merges two)
+  double level = 0.;             ///< value of f on the contour
+  double length = 0.;            ///< 3D length of the inserted curve (after snapping)
+  std::size_t round = 0;         ///< 0: on the caller's Reeb graph; r > 0: on the r-th rebuilt graph
+  std::size_t reeb_node = 0;     ///< its contour node in the Reeb graph of its round
+  std::size_t path_position = 0; ///< position of the contour among the internal nodes of its path
+  std::size_t path_size = 0;     ///< number of contour nodes on the path
+  Meridian_choice choice = Meridian_choice::shortest; ///< the rule that picked it
+  std::size_t number_of_edges = 0; ///< edges of the refined mesh along the cut
+};
+
+/// Where a vertex of the cut surface lies on the input mesh: in input face `face` (index in the
+/// order of `faces(input)`), with barycentric coordinates w.r.t. the corners
+/// `source(halfedge(f)), target(halfedge(f)), target(next(halfedge(f)))` of that face (their input
+/// vertex indices are given by `Handle_cutter::input_face_vertices`). Vertices on an input edge
+/// or vertex have the corresponding coordinates equal to 0.
+struct Input_location
+{
+  std::size_t face = 0;
+  std::array<double, 3> barycentric = {{1., 0., 0.}};
+};
+
+/// Thrown when no iso-contour of f can make progress towards genus 0.
+struct No_handle_cut_error : std::runtime_error
+{
+  explicit No_handle_cut_error(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// \brief Cuts the g handles of a mesh along meridian iso-contours of a scalar field f (section 2.1
+/// of Patanè, Spagnuolo, Falcidieno, "Families of cut-graphs for bordered meshes with arbitrary
+/// genus"), giving a genus-0 surface M* with 2g + b boundaries when every meridian is a closed loop.
+///
+/// The walk of the paper: from the branching nodes of R_G, along the paths of internal (contour)
+/// nodes, a path is a handle candidate when cutting one of its contours keeps M connected and lowers
+/// the genus (of its connected component). Both conditions are decided on the graph, without trial cuts: a set of contour cuts
+/// keeps M connected exactly when the Reeb graph with those contour nodes split in two stays
+/// connected (a bridge check after each accepted cut, O(V + E) on the graph); a closed contour then
+/// lowers the genus by one, and an open contour does when both its ends lie on the same boundary.
+/// An open contour between two different boundaries merges them (genus unchanged): it is used only
+/// when no genus-lowering contour is left, and the Reeb graph of f is then rebuilt on the cut
+/// surface (f interpolated on the new vertices) before going on. All cuts of one round are inserted
+/// into the mesh at once (`internal::insert_curves`, crossings near vertices snapped) and cut
+/// (`internal::cut_along_edges`); the resulting topology is checked after each round.
+///
+/// Outputs: the cut surface `mesh()`, the list of cuts, a `Boundary_label` for every border
+/// halfedge (input boundary alpha_j, or side gamma_i^+ / gamma_i^- of cut i) with the halfedge
+/// of the other side (`partner`), and for every vertex its `Input_location` on the input mesh.
+///
+/// Cost: O(n) to copy and label the mesh, plus per round O(R + m) for the walk (R the size of the
+/// Reeb graph, m the size of the chosen contours; bridge checks O(g R) in all) and the local surgery;
+/// a rebuild after a merging cut costs one Reeb graph construction.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` whose faces are triangles, with an internal
+/// writable vertex point map (`Surface_mesh`, `Polyhedron_3`).
+template <class TriangleMesh, class VertexScalarMap,
+          class VertexPointMap = typename CGAL::GetVertexPointMap<TriangleMesh>::const_type>
+class Handle_cutter
+{
+public:
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  typedef typename Graph_traits::edge_descriptor edge_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+  typedef Reeb_graph_2_manifold<TriangleMesh, VertexScalarMap, VertexPointMap> Input_reeb_graph;
+
+  /// Cuts a copy of `reeb_graph.mesh()` (the input stays untouched); `mesh()` is the copy.
+  /// Several connected components are cut independently (each keeps connected).
+  /// \throws `No_handle_cut_error` if no contour of f can lower the genus or merge two boundaries
+  /// while genus is left; `std::runtime_error` if the cuts do not give the topology the Reeb graph
+  /// predicts (a Reeb graph that does not match the mesh); `std::invalid_argument` from the surgery
+  /// on contours that touch.
+  explicit Handle_cutter(const Input_reeb_graph& reeb_graph,
+                         const Handle_cutter_options& options = Handle_cutter_options())
+    : options_(options), work_(&own_)
+  {
+    std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> > h2h;
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor> > v2v;
+    std::vector<std::pair<face_descriptor, face_descriptor> > f2f;
+    CGAL::copy_face_graph(reeb_graph.mesh(), own_,
+                          parameters::vertex_point_map(reeb_graph.vertex_point_map())
+                            .halfedge_to_halfedge_output_iterator(std::back_inserter(h2h))
+                            .vertex_to_vertex_output_iterator(std::back_inserter(v2v))
+                            .face_to_face_output_iterator(std::back_inserter(f2f)));
+    std::map<halfedge_descriptor, halfedge_descriptor> halfedge_map(h2h.begin(), h2h.end());
+    initialize(reeb_graph, v2v, f2f);
+    run(reeb_graph, [&](halfedge_descriptor h) { return halfedge_map.at(h); });
+  }
+
+  /// Cuts `tm` in place; `tm` must be the mesh of `reeb_graph` (which is invalid afterwards).
+  /// \pre `&tm == &reeb_graph.mesh()` and the Reeb graph's vertex point map is the internal one of `tm`.
+  Handle_cutter(TriangleMesh& tm, const Input_reeb_graph& reeb_graph,
+                const Handle_cutter_options& options = Handle_cutter_options())
+    : options_(options), work_(&tm)
+  {
+    if(&tm != &reeb_graph.mesh())
+      throw std::invalid_argument("Handle_cutter: in-place cutting needs the mesh of the Reeb graph");
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor> > v2v;
+    std::vector<std::pair<face_descriptor, face_descriptor> > f2f;
+    for(vertex_descriptor v : vertices(tm)) v2v.emplace_back(v, v);
+    for(face_descriptor f : faces(tm)) f2f.emplace_back(f, f);
+    initialize(reeb_graph, v2v, f2f);
+    run(reeb_graph, [](halfedge_descriptor h) { return h; });
+  }
+
+  Handle_cutter(const Handle_cutter&) = delete;
+  Handle_cutter& operator=(const Handle_cutter&) = delete;
+
+  /// The cut surface M* (the copy, or the caller's mesh when cutting in place).
+  const TriangleMesh& mesh() const { return *work_; }
+  /// The cuts, in the order they were made; cut i labels the sides gamma_i^+ and gamma_i^-.
+  const std::vector<Handle_cut>& cuts() const { return cuts_; }
+  std::size_t number_of_cuts() const { return cuts_.size(); }
+  /// Number of Reeb graphs built on the cut surface (one per merging round).
+  std::size_t number_of_rebuilds() const { return rebuilds_; }
+  /// Topology of the input and of M*.
+  const Mesh_topology& input_topology() const { return input_topology_; }
+  const Mesh_topology& result_topology() const { return result_topology_; }
+  /// Boundaries M* must have according to the cuts: b + 2 per closed and + 1 per open
+  /// genus-lowering cut, - 1 per merging cut.
+  std::size_t expected_number_of_boundaries() const
+  {
+    long b = long(input_topology_.boundaries);
+    for(const Handle_cut& cut : cuts_)
+      b += cut.kind == Handle_cut::merging ? -1 : (cut.is_closed ? 2 : 1);
+    return std::size_t(b);
+  }
+
+  /// The label of a border halfedge of `mesh()` (unset for non-border halfedges).
+  Boundary_label label(halfedge_descriptor h) const { return get(labels_, h); }
+  /// For a border halfedge on a side of a cut, the border halfedge of the other side along the same
+  /// piece of curve (running the other way); the null halfedge for input boundaries. When a later
+  /// round splits a side, every piece points to a halfedge of the other side that overlaps it.
+  halfedge_descriptor partner(halfedge_descriptor h) const { return get(partners_, h); }
+  /// Where vertex v of `mesh()` lies on the input mesh.
+  Input_location input_location(vertex_descriptor v) const { return get(locations_, v); }
+  /// Value of f at a vertex of `mesh()` (interpolated on the new vertices).
+  double function_value(vertex_descriptor v) const { return get(values_, v); }
+  /// Input vertex indices (order of `vertices(input)`) of the corners of input face `face`, in the
+  /// order used by `Input_location::barycentric`.
+  const std::array<std::size_t, 3>& input_face_vertices(std::size_t face) const { return input_faces_.at(face); }
+
+private:
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<double> >::type Value_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Input_location> >::type Location_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<Boundary_label> >::type Label_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<halfedge_descriptor> >::type Partner_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type Work_point_map;
+  typedef Reeb_graph_2_manifold<TriangleMesh, Value_map, Work_point_map> Work_reeb_graph;
+
+  // A contour node of a Reeb graph, on the working mesh.
+  struct Candidate_node
+  {
+    bool has_contour = false;
+    Surface_curve<TriangleMesh> curve;
+    double level = 0., length = 0.;
+    bool is_closed = false;
+  };
+
+  // The Reeb graph with some contour nodes split in two (the effect of the cuts decided so far).
+  struct Split_graph
+  {
+    std::size_t number_of_nodes = 0;
+    std::vector<std::pair<std::size_t, std::size_t> > arcs;
+    std::vector<std::vector<std::size_t> > incident; // node -> arcs
+    std::vector<bool> bridge;
+
+    void compute_bridges()
+    {
+      // Iterative Tarjan lowpoint over a multigraph: skip the arc we came by, not the node.
+      const std::size_t n = number_of_nodes;
+      const std::size_t unset = std::size_t(-1);
+      std::vector<std::size_t> order(n, unset), low(n, 0);
+      bridge.assign(arcs.size(), false);
+      std::size_t counter = 0;
+      struct Frame { std::size_t node, via, next; };
+      for(std::size_t root = 0; root < n; ++root)
+      {
+        if(order[root] != unset) continue;
+        std::vector<Frame> stack(1, Frame{root, unset, 0});
+        order[root] = low[root] = counter++;
+        while(!stack.empty())
+        {
+          Frame& top = stack.back();
+          if(top.next < incident[top.node].size())
+          {
+            const std::size_t a = incident[top.node][top.next++];
+            if(a == top.via) continue;
+            const std::size_t other = arcs[a].first == top.node ? arcs[a].second : arcs[a].first;
+            if(order[other] == unset)
+            {
+              order[other] = low[other] = counter++;
+              stack.push_back(Frame{other, a, 0});
+            }
+            else
+              low[top.node] = (std::min)(low[top.node], order[other]);
+          }
+          else
+          {
+            const Frame done = top;
+            stack.pop_back();
+            if(!stack.empty())
+            {
+              Frame& parent = stack.back();
+              low[parent.node] = (std::min)(low[parent.node], low[done.node]);
+              if(low[done.node] > order[parent.node]) bridge[done.via] = true;
+            }
+          }
+        }
+      }
+    }
+
+    // Splits contour node c (degree 2): its second arc gets a new end node.
+    void split(std::size_t c)
+    {
+      if(incident[c].size() < 2) return;
+      const std::size_t a = incident[c][1];
+      const std::size_t fresh = number_of_nodes++;
+      incident.emplace_back();
+      if(arcs[a].first == c) arcs[a].first = fresh; else arcs[a].second = fresh;
+      incident[fresh].push_back(a);
+      incident[c].erase(incident[c].begin() + 1);
+      compute_bridges();
+    }
+  };
+
+  struct Choice
+  {
+    std::size_t node = 0, position = 0, path_size = 0;
+    Handle_cut::Kind kind = Handle_cut::genus_lowering;
+  };
+
+  // Visitor of the surgery: carries f, input locations, labels and partners onto the new elements.
+  struct Surgery_visitor : internal::Surgery_visitor_base<TriangleMesh>
+  {
+    Handle_cutter* self = nullptr;
+    std::map<halfedge_descriptor, std::pair<std::size_t, halfedge_descriptor> > cut_edges; // canonical -> (cut, curve-oriented)
+
+    void after_split_edge(vertex_descriptor v, vertex_descriptor a, vertex_descriptor b, double t)
+    {
+      TriangleMesh& tm = *self->work_;
+      put(self->values_, v, (1. - t) * get(self->values_, a) + t * get(self->values_, b));
+      put(self->locations_, v, self->interpolate(get(self->locations_, a), get(self->locations_, b), t));
+      // A split border edge: the new border piece inherits the label and partner of the old one.
+      std::vector<halfedge_descriptor> border;
+      for(halfedge_descriptor h : halfedges_around_target(v, tm))
+      {
+        if(is_border(h, tm)) border.push_back(h);
+        if(is_border(opposite(h, tm), tm)) border.push_back(opposite(h, tm));
+      }
+      Boundary_label label;
+      halfedge_descriptor partner = Graph_traits::null_halfedge();
+      for(halfedge_descriptor h : border)
+        if(get(self->labels_, h).is_set()) { label = get(self->labels_, h); partner = get(self->partners_, h); }
+      for(halfedge_descriptor h : border)
+        if(!get(self->labels_, h).is_set()) { put(self->labels_, h, label); put(self->partners_, h, partner); }
+    }
+    void after_vertex_duplicated(vertex_descriptor original, vertex_descriptor copy)
+    {
+      put(self->values_, copy, get(self->values_, original));
+      put(self->locations_, copy, get(self->locations_, original));
+    }
+    void after_cut_edge(halfedge_descriptor kept, halfedge_descriptor fresh)
+    {
+      TriangleMesh& tm = *self->work_;
+      auto it = cut_edges.find((std::min)(kept, opposite(kept, tm)));
+      if(it == cut_edges.end()) return;
+      const std::size_t i = it->second.first;
+      const bool kept_is_along = (kept == it->second.second);
+      // opposite(kept) runs against the curve when kept runs along it, and conversely.
+      Boundary_label a, b;
+      a.kind = b.kind = Boundary_label::meridian;
+      a.index = b.index = i;
+      a.is_reversed = kept_is_along;
+      b.is_reversed = !kept_is_along;
+      put(self->labels_, opposite(kept, tm), a);
+      put(self->labels_, opposite(fresh, tm), b);
+      put(self->partners_, opposite(kept, tm), opposite(fresh, tm));
+      put(self->partners_, opposite(fresh, tm), opposite(kept, tm));
+    }
+  };
+
+  template <class V2V, class F2F>
+  void initialize(const Input_reeb_graph& reeb_graph, const V2V& v2v, const F2F& f2f)
+  {
+    TriangleMesh& tm = *work_;
+    const TriangleMesh& input = reeb_graph.mesh();
+    values_ = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+    locations_ = get(CGAL::dynamic_vertex_property_t<Input_location>(), tm);
+    labels_ = get(CGAL::dynamic_halfedge_property_t<Boundary_label>(), tm);
+    partners_ = get(CGAL::dynamic_halfedge_property_t<halfedge_descriptor>(), tm);
+    for(halfedge_descriptor h : halfedges(tm))
+    {
+      put(labels_, h, Boundary_label());
+      put(partners_, h, Graph_traits::null_halfedge());
+    }
+
+    // Input numbering: vertices and faces in the order of the input's iteration.
+    auto input_vertex_index = CGAL::get_initialized_vertex_index_map(input);
+    auto input_face_index = CGAL::get_initialized_face_index_map(input);
+    input_faces_.assign(num_faces(input), std::array<std::size_t, 3>());
+    vertex_faces_.assign(num_vertices(input), std::vector<std::size_t>());
+    for(face_descriptor f : faces(input))
+    {
+      const std::size_t fi = get(input_face_index, f);
+      const halfedge_descriptor h = halfedge(f, input);
+      input_faces_[fi] = {{get(input_vertex_index, source(h, input)), get(input_vertex_index, target(h, input)),
+                           get(input_vertex_index, target(next(h, input), input))}};
+      for(std::size_t c = 0; c < 3; ++c) vertex_faces_[input_faces_[fi][c]].push_back(fi);
+    }
+    for(const auto& vv : v2v)
+    {
+      const std::size_t vi = get(input_vertex_index, vv.first);
+      put(values_, vv.second, double(get(reeb_graph.function(), vv.first)));
+      Input_location location;
+      if(!vertex_faces_[vi].empty())
+      {
+        location.face = vertex_faces_[vi].front();
+        for(std::size_t c = 0; c < 3; ++c) location.barycentric[c] = (input_faces_[location.face][c] == vi) ? 1. : 0.;
+      }
+      put(locations_, vv.second, location);
+    }
+    (void)f2f;
+
+    // Input boundaries alpha_j.
+    input_topology_ = compute_mesh_topology(tm);
+    std::size_t j = 0;
+    for(halfedge_descriptor h : halfedges(tm))
+    {
+      if(!is_border(h, tm) || get(labels_, h).is_set()) continue;
+      Boundary_label label;
+      label.kind = Boundary_label::input_boundary;
+      label.index = j++;
+      for(halfedge_descriptor b : halfedges_around_face(h, tm)) put(labels_, b, label);
+    }
+  }
+
+  // Re-expresses a location in input face `face`, when its support (the corners with a non-zero
+  // coordinate) is made of corners of that face.
+  bool express_in_face(const Input_location& location, std::size_t face, Input_location& result) const
+  {
+    result.face = face;
+    result.barycentric = {{0., 0., 0.}};
+    for(std::size_t c = 0; c < 3; ++c)
+    {
+      const double w = location.barycentric[c];
+      if(w == 0.) continue;
+      const std::size_t v = input_faces_[location.face][c];
+      bool found = false;
+      for(std::size_t d = 0; d < 3; ++d)
+        if(input_faces_[face][d] == v) { result.barycentric[d] += w; found = true; }
+      if(!found) return false;
+    }
+    return true;
+  }
+
+  Input_location interpolate(const Input_location& a, const Input_location& b, double t) const
+  {
+    // The two ends of a mesh edge lie on a common input face; look for it around their supports.
+    std::vector<std::size_t> candidates = {a.face, b.face};
+    for(std::size_t c = 0; c < 3; ++c)
+      if(a.barycentric[c] != 0.)
+        for(std::size_t f : vertex_faces_[input_faces_[a.face][c]]) candidates.push_back(f);
+    for(std::size_t f : candidates)
+    {
+      Input_location ea, eb;
+      if(express_in_face(a, f, ea) && express_in_face(b, f, eb))
+      {
+        Input_location result;
+        result.face = f;
+        for(std::size_t c = 0; c < 3; ++c) result.barycentric[c] = (1. - t) * ea.barycentric[c] + t * eb.barycentric[c];
+        return result;
+      }
+    }
+    // Not reached for edges of a refinement of the input; keep a's face as a fallback.
+    return a;
+  }
+
+  // Boundary cycle index of every border halfedge of the working mesh.
+  std::map<halfedge_descriptor, std::size_t> border_cycles() const
+  {
+    const TriangleMesh& tm = *work_;
+    std::map<halfedge_descriptor, std::size_t> cycle;
+    std::size_t k = 0;
+    for(halfedge_descriptor h : halfedges(tm))
+    {
+      if(!is_border(h, tm) || cycle.count(h)) continue;
+      for(halfedge_descriptor b : halfedges_around_face(h, tm)) cycle[b] = k;
+      ++k;
+    }
+    return cycle;
+  }
+
+  // The boundary on which an end point of an open contour lies.
+  std::size_t end_boundary(const Edge_point<TriangleMesh>& p, const std::map<halfedge_descriptor, std::size_t>& cycles) const
+  {
+    const TriangleMesh& tm = *work_;
+    halfedge_descriptor h = p.halfedge;
+    if(!is_border(h, tm)) h = opposite(h, tm);
+    auto it = cycles.find(h);
+    return it == cycles.end() ? std::size_t(-1) : it->second;
+  }
+
+  // The walk of section 2.1 on one Reeb graph: returns the contours to cut in this round.
+  std::vector<Choice> plan_round(const std::vector<Candidate_node>& nodes,
+                                 const std::vector<std::pair<std::size_t, std::size_t> >& arcs, long genus) const
+  {
+    const std::map<halfedge_descriptor, std::size_t> cycles = border_cycles();
+    Split_graph graph;
+    graph.number_of_nodes = nodes.size();
+    graph.arcs = arcs;
+    graph.incident.assign(nodes.size(), std::vector<std::size_t>());
+    for(std::size_t a = 0; a < arcs.size(); ++a)
+    {
+      graph.incident[arcs[a].first].push_back(a);
+      graph.incident[arcs[a].second].push_back(a);
+    }
+    graph.compute_bridges();
+
+    // Paths of contour nodes between strip nodes, in the order of a walk from the branching nodes.
+    std::vector<std::vector<std::size_t> > paths;
+    std::vector<std::size_t> path_first_arc;
+    {
+      std::vector<bool> arc_seen(arcs.size(), false), node_seen(nodes.size(), false);
+      std::vector<std::size_t> order;
+      for(std::size_t i = 0; i < nodes.size(); ++i)
+        if(!nodes[i].has_contour && graph.incident[i].size() >= 3) order.push_back(i);
+      for(std::size_t i = 0; i < nodes.size(); ++i)
+        if(!nodes[i].has_contour && graph.incident[i].size() < 3) order.push_back(i);
+      for(std::size_t i = 0; i < nodes.size(); ++i)
+        if(nodes[i].has_contour) order.push_back(i); // cycles without strip nodes (not expected)
+      for(std::size_t root : order)
+      {
+        if(node_seen[root]) continue;
+        std::vector<std::size_t> stack(1, root);
+        node_seen[root] = true;
+        while(!stack.empty())
+        {
+          const std::size_t s = stack.back();
+          stack.pop_back();
+          for(std::size_t a0 : graph.incident[s])
+          {
+            if(arc_seen[a0]) continue;
+            std::vector<std::size_t> path;
+            std::size_t a = a0, at = s;
+            while(true)
+            {
+              arc_seen[a] = true;
+              const std::size_t other = arcs[a].first == at ? arcs[a].second : arcs[a].first;
+              if(!nodes[other].has_contour || graph.incident[other].size() != 2 || other == s)
+              {
+                if(!node_seen[other]) { node_seen[other] = true; stack.push_back(other); }
+                break;
+              }
+              node_seen[other] = true;
+              path.push_back(other);
+              const std::size_t next_arc = graph.incident[other][0] == a ? graph.incident[other][1] : graph.incident[other][0];
+              if(arc_seen[next_arc]) break;
+              at = other;
+              a = next_arc;
+            }
+            if(!path.empty()) { paths.push_back(path); path_first_arc.push_back(a0); }
+          }
+        }
+      }
+    }
+
+    std::vector<Choice> chosen;
+    std::set<std::size_t> touched_boundaries; // boundaries changed by an open cut of this round
+    std::vector<Choice> merging_candidates;
+    long genus_left = genus;
+    auto is_eligible_open = [&](std::size_t n, bool same) {
+      const Candidate_node& node = nodes[n];
+      if(node.is_closed || node.curve.points.empty()) return false;
+      const std::size_t b1 = end_boundary(node.curve.points.front(), cycles);
+      const std::size_t b2 = end_boundary(node.curve.points.back(), cycles);
+      if(b1 == std::size_t(-1) || b2 == std::size_t(-1)) return false;
+      if(touched_boundaries.count(b1) || touched_boundaries.count(b2)) return false;
+      return same ? b1 == b2 : b1 != b2;
+    };
+    auto pick = [&](const std::vector<std::size_t>& path, const std::vector<bool>& eligible) {
+      std::size_t best = std::size_t(-1);
+      if(options_.meridian == Meridian_choice::shortest)
+      {
+        for(std::size_t k = 0; k < path.size(); ++k)
+          if(eligible[k] && (best == std::size_t(-1) || nodes[path[k]].length < nodes[path[best]].length)) best = k;
+        return best;
+      }
+      const std::size_t target = options_.meridian == Meridian_choice::middle
+                                   ? path.size() / 2 : (std::min)(options_.meridian_index, path.size() - 1);
+      for(std::size_t d = 0; d < path.size(); ++d)
+      {
+        if(target >= d && eligible[target - d]) return target - d;
+        if(target + d < path.size() && eligible[target + d]) return target + d;
+      }
+      return best;
+    };
+    auto boundaries_of = [&](std::size_t n) {
+      return std::make_pair(end_boundary(nodes[n].curve.points.front(), cycles),
+                            end_boundary(nodes[n].curve.points.back(), cycles));
+    };
+
+    for(std::size_t p = 0; p < paths.size() && genus_left > 0; ++p)
+    {
+      const std::vector<std::size_t>& path = paths[p];
+      // Every arc of a path is in series with the others: one bridge test decides for all.
+      if(graph.bridge[graph.incident[path.front()][0]]) continue;
+      std::vector<bool> lowering(path.size()), merging(path.size());
+      bool any_lowering = false, any_merging = false;
+      for(std::size_t k = 0; k < path.size(); ++k)
+      {
+        lowering[k] = nodes[path[k]].is_closed || is_eligible_open(path[k], true);
+        merging[k] = is_eligible_open(path[k], false);
+        any_lowering |= lowering[k];
+        any_merging |= merging[k];
+      }
+      if(any_lowering)
+      {
+        const std::size_t k = pick(path, lowering);
+        chosen.push_back(Choice{path[k], k, path.size(), Handle_cut::genus_lowering});
+        if(!nodes[path[k]].is_closed) touched_boundaries.insert(boundaries_of(path[k]).first);
+        graph.split(path[k]);
+        --genus_left;
+      }
+      else if(any_merging)
+      {
+        const std::size_t k = pick(path, merging);
+        merging_candidates.push_back(Choice{path[k], k, path.size(), Handle_cut::merging});
+      }
+    }
+    // No genus-lowering contour left but genus left: one merging cut, then a rebuild.
+    if(genus_left > 0)
+      for(const Choice& c : merging_candidates)
+      {
+        if(graph.bridge[graph.incident[c.node][0]] || !is_eligible_open(c.node, false)) continue;
+        chosen.push_back(c);
+        break;
+      }
+    return chosen;
+  }
+
+  // Inserts and cuts the chosen contours, recording the cuts.
+  void execute(const std::vector<Candidate_node>& nodes, const std::vector<Choice>& chosen, std::size_t round)
+  {
+    TriangleMesh& tm = *work_;
+    Work_point_map vpm = get(CGAL::vertex_point, tm);
+    std::vector<Surface_curve<TriangleMesh> > curves;
+    for(const Choice& c : chosen) curves.push_back(nodes[c.node].curve);
+    Surgery_visitor visitor;
+    visitor.self = this;
+    internal::Surgery_options surgery_options;
+    surgery_options.snap_tolerance = options_.snap_tolerance;
+    const std::vector<std::vector<halfedge_descriptor> > chains =
+      internal::insert_curves(tm, curves, vpm, surgery_options, visitor);
+    std::vector<edge_descriptor> edges_to_cut;
+    for(std::size_t c = 0; c < chosen.size(); ++c)
+    {
+      Handle_cut cut;
+      cut.kind = chosen[c].kind;
+      cut.meridian = cuts_.size();
+      cut.is_closed = nodes[chosen[c].node].is_closed;
+      cut.level = nodes[chosen[c].node].level;
+      cut.round = round;
+      cut.reeb_node = chosen[c].node;
+      cut.path_position = chosen[c].position;
+      cut.path_size = chosen[c].path_size;
+      cut.choice = options_.meridian;
+      cut.number_of_edges = chains[c].size();
+      for(halfedge_descriptor h : chains[c])
+      {
+        cut.length += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, tm)), get(vpm, target(h, tm)))));
+        visitor.cut_edges[(std::min)(h, opposite(h, tm))] = std::make_pair(cut.meridian, h);
+        edges_to_cut.push_back(edge(h, tm));
+      }
+      cuts_.push_back(cut);
+    }
+    internal::cut_along_edges(tm, edges_to_cut, vpm, visitor);
+  }
+
+  template <class ReebGraph>
+  static std::vector<std::pair<std::size_t, std::size_t> > arcs_of(const ReebGraph& reeb_graph)
+  {
+    std::vector<std::pair<std::size_t, std::size_t> > arcs;
+    for(const auto& arc : reeb_graph.arcs()) arcs.emplace_back(arc.source, arc.target);
+    return arcs;
+  }
+
+  template <class ReebGraph, class TranslateHalfedge>
+  static std::vector<Candidate_node> nodes_of(const ReebGraph& reeb_graph, const TranslateHalfedge& translate)
+  {
+    std::vector<Candidate_node> nodes(reeb_graph.number_of_nodes());
+    for(std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const auto& node = reeb_graph.node(i);
+      nodes[i].has_contour = node.has_contour;
+      nodes[i].level = node.level;
+      nodes[i].length = node.length;
+      nodes[i].is_closed = node.is_closed;
+      if(node.has_contour)
+      {
+        nodes[i].curve.is_closed = node.contour.is_closed;
+        for(const auto& p : node.contour.points)
+          nodes[i].curve.points.push_back(Edge_point<TriangleMesh>{translate(p.halfedge), p.t});
+      }
+    }
+    return nodes;
+  }
+
+  template <class TranslateHalfedge>
+  void run(const Input_reeb_graph& input_reeb_graph, const TranslateHalfedge& translate)
+  {
+    long genus = input_topology_.genus;
+    std::size_t round = 0;
+    std::vector<Candidate_node> nodes = nodes_of(input_reeb_graph, translate);
+    std::vector<std::pair<std::size_t, std::size_t> > arcs = arcs_of(input_reeb_graph);
+    std::size_t loops = input_reeb_graph.number_of_loops();
+    while(genus > 0)
+    {
+      if(round >= options_.maximum_rounds)
+        throw No_handle_cut_error("Handle_cutter: no progress after " + std::to_string(round) +
+                                  " rounds; genus " + std::to_string(genus) + " left");
+      const std::vector<Choice> chosen = plan_round(nodes, arcs, genus);
+      if(chosen.empty())
+        throw No_handle_cut_error(
+          "Handle_cutter: no iso-contour of f can lower the genus or merge two boundaries (genus " +
+          std::to_string(genus) + " left, the Reeb graph has " + std::to_string(loops) +
+          " loops); try another function (a geodesic, harmonic or Laplacian-eigenfunction field) or more levels");
+      long lowering = 0;
+      for(const Choice& c : chosen) lowering += c.kind == Handle_cut::genus_lowering ? 1 : 0;
+      execute(nodes, chosen, round);
+      const Mesh_topology topology = compute_mesh_topology(*work_);
+      if(topology.components != input_topology_.components || topology.genus != genus - lowering)
+        throw std::runtime_error("Handle_cutter: the cuts of round " + std::to_string(round) + " gave " +
+                                 std::to_string(topology.components) + " components and genus " +
+                                 std::to_string(topology.genus) + " instead of " +
+                                 std::to_string(input_topology_.components) + " and " +
+                                 std::to_string(genus - lowering) +
+                                 " (the Reeb graph does not match the mesh topology)");
+      genus = topology.genus;
+      ++round;
+      if(genus > 0)
+      {
+        // Rebuild R_G of f on the cut surface (f interpolated on the new vertices).
+        TriangleMesh& tm = *work_;
+        Work_reeb_graph rebuilt(tm, values_, options_.reeb_graph_options,
+                                parameters::vertex_point_map(get(CGAL::vertex_point, tm)));
+        ++rebuilds_;
+        nodes = nodes_of(rebuilt, [](halfedge_descriptor h) { return h; });
+        arcs = arcs_of(rebuilt);
+        loops = rebuilt.number_of_loops();
+      }
+    }
+    result_topology_ = compute_mesh_topology(*work_);
+  }
+
+  Handle_cutter_options options_;
+  TriangleMesh own_;
+  TriangleMesh* work_;
+  Value_map values_;
+  Location_map locations_;
+  Label_map labels_;
+  Partner_map partners_;
+  std::vector<std::array<std::size_t, 3> > input_faces_;
+  std::vector<std::vector<std::size_t> > vertex_faces_;
+  std::vector<Handle_cut> cuts_;
+  std::size_t rebuilds_ = 0;
+  Mesh_topology input_topology_, result_topology_;
+};
+
+// Class template argument deduction from the Reeb graph.
+template <class TriangleMesh, class VertexScalarMap, class VertexPointMap>
+Handle_cutter(const Reeb_graph_2_manifold<TriangleMesh, VertexScalarMap, VertexPointMap>&)
+  -> Handle_cutter<TriangleMesh, VertexScalarMap, VertexPointMap>;
+template <class TriangleMesh, class VertexScalarMap, class VertexPointMap>
+Handle_cutter(const Reeb_graph_2_manifold<TriangleMesh, VertexScalarMap, VertexPointMap>&, const Handle_cutter_options&)
+  -> Handle_cutter<TriangleMesh, VertexScalarMap, VertexPointMap>;
+template <class TriangleMesh, class VertexScalarMap, class VertexPointMap>
+Handle_cutter(TriangleMesh&, const Reeb_graph_2_manifold<TriangleMesh, VertexScalarMap, VertexPointMap>&)
+  -> Handle_cutter<TriangleMesh, VertexScalarMap, VertexPointMap>;
+template <class TriangleMesh, class VertexScalarMap, class VertexPointMap>
+Handle_cutter(TriangleMesh&, const Reeb_graph_2_manifold<TriangleMesh, VertexScalarMap, VertexPointMap>&,
+              const Handle_cutter_options&)
+  -> Handle_cutter<TriangleMesh, VertexScalarMap, VertexPointMap>;
+
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_HANDLE_CUTTER_H

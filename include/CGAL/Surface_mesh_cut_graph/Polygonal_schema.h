@@ -1,0 +1,726 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_POLYGONAL_SCHEMA_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_POLYGONAL_SCHEMA_H
+
+/// \file Polygonal_schema.h
+/// The polygonal schema of a cut surface (section 2.2 of Patanè, Spagnuolo, Falcidieno,
+/// "Families of cut-graphs for bordered meshes with arbitrary genus"): the cyclic word of labelled
+/// sides read along the single boundary of the disk M̄, and the purely combinatorial gluing of that
+/// word back into a closed or bordered surface (Euler characteristic, boundaries, genus,
+/// orientability), which is how the schema is checked.
+///
+/// Notation of a side (used by `Polygonal_schema::to_string()` and `Polygonal_schema::from_string()`):
+///
+/// | text    | side                                                                   |
+/// |---------|------------------------------------------------------------------------|
+/// | `a3`    | α_3, a piece of input boundary 3 (a free side: it is never glued)      |
+/// | `g2+`   | γ_2^+, the copy of meridian 2 walked along the meridian's orientation  |
+/// | `g2-`   | γ_2^-, the copy of meridian 2 walked against it                        |
+/// | `G1+`   | Γ_1^+, the copy of link path 1 walked from its start to its end        |
+/// | `G1-`   | Γ_1^-, the copy of link path 1 walked from its end to its start        |
+///
+/// Indices are printed 1-based (`Boundary_label::index + 1`), as in the paper. When a copy is split
+/// into several sides (a boundary of M* reached by several link paths, a link path carrying a
+/// bifurcation), each side prints its rank along the copy in the curve's direction, 0-based:
+/// `g2+#1`. A meridian is a closed curve and a link path an open one unless the side says
+/// otherwise with a trailing `*` (`g3+*` is a piece of an open meridian, one whose ends lie on an input
+/// boundary). The paper's torus γ₁β₁γ₁⁻¹β₁⁻¹ reads `g1+ G1+ g1- G1-` once its longitude is a link path.
+
+#include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstddef>
+#include <iterator>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+
+/// One side of a polygonal schema: a maximal run of border halfedges of the disk that carry the
+/// same `Boundary_label`.
+struct Polygonal_schema_side
+{
+  Boundary_label label;
+  /// Rank of this side among the sides of the same copy (same label), in the curve's direction,
+  /// 0-based. A closed curve's ranks are cyclic: only their cyclic order matters.
+  std::size_t piece = 0;
+  /// Whether the underlying meridian or link path is a closed curve (ignored for input boundaries).
+  bool is_on_closed_curve = false;
+  /// Number of mesh edges of the side (0 for a word read from text).
+  std::size_t number_of_edges = 0;
+};
+
+/// The surface obtained by gluing the paired sides of a polygonal schema.
+struct Glued_surface
+{
+  std::size_t vertices = 0;
+  std::size_t edges = 0;
+  std::size_t faces = 1;
+  long euler_characteristic = 0;
+  std::size_t boundaries = 0;
+  bool is_orientable = true;
+  /// Whether every point of the glued complex has a disk or half-disk neighbourhood. A word read
+  /// from a valid cut always glues to a manifold; `false` flags a malformed word.
+  bool is_manifold = true;
+  /// Orientable genus `(2 - χ - b) / 2`, or, for a non-orientable surface, the number of cross-caps
+  /// `2 - χ - b`.
+  long genus = 0;
+};
+
+namespace internal {
+
+inline bool same_curve_copy(const Boundary_label& a, const Boundary_label& b)
+{
+  return a.kind == b.kind && a.index == b.index && a.is_reversed == b.is_reversed;
+}
+
+inline Boundary_label make_label(Boundary_label::Kind kind, std::size_t index, bool is_reversed)
+{
+  Boundary_label label;
+  label.kind = kind;
+  label.index = index;
+  label.is_reversed = is_reversed;
+  return label;
+}
+
+inline bool default_closedness(Boundary_label::Kind kind) { return kind == Boundary_label::meridian; }
+
+// Exact rational position in [0, 1] along a curve: split points of two copies are compared exactly.
+struct Curve_position
+{
+  long numerator;
+  long denominator;
+  bool operator<(const Curve_position& other) const
+  { return numerator * other.denominator < other.numerator * denominator; }
+  bool operator==(const Curve_position& other) const
+  { return numerator * other.denominator == other.numerator * denominator; }
+};
+
+class Schema_union_find
+{
+public:
+  explicit Schema_union_find(std::size_t n = 0) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  std::size_t add() { parent_.push_back(parent_.size()); return parent_.size() - 1; }
+  std::size_t find(std::size_t i)
+  {
+    while(parent_[i] != i) { parent_[i] = parent_[parent_[i]]; i = parent_[i]; }
+    return i;
+  }
+  void unite(std::size_t a, std::size_t b) { a = find(a); b = find(b); if(a != b) parent_[b] = a; }
+  std::size_t size() const { return parent_.size(); }
+  std::size_t number_of_classes()
+  {
+    std::size_t count = 0;
+    for(std::size_t i = 0; i < parent_.size(); ++i)
+      if(find(i) == i) ++count;
+    return count;
+  }
+private:
+  std::vector<std::size_t> parent_;
+};
+
+inline std::string side_to_string(const Polygonal_schema_side& side, bool print_piece)
+{
+  std::string text;
+  switch(side.label.kind)
+  {
+  case Boundary_label::input_boundary: text = "a"; break;
+  case Boundary_label::meridian: text = "g"; break;
+  case Boundary_label::link_path: text = "G"; break;
+  }
+  text += std::to_string(side.label.index + 1);
+  if(side.label.kind != Boundary_label::input_boundary)
+    text += side.label.is_reversed ? "-" : "+";
+  if(print_piece)
+    text += "#" + std::to_string(side.piece);
+  if(side.label.kind != Boundary_label::input_boundary &&
+     side.is_on_closed_curve != default_closedness(side.label.kind))
+    text += "*";
+  return text;
+}
+
+// Sort key used to choose the canonical rotation of a word.
+inline std::tuple<int, std::size_t, int, std::size_t> side_key(const Polygonal_schema_side& side)
+{
+  return std::make_tuple(static_cast<int>(side.label.kind), side.label.index,
+                         side.label.is_reversed ? 1 : 0, side.piece);
+}
+
+// Number of sides of each copy (kind, index, is_reversed) of a word.
+inline std::map<std::tuple<int, std::size_t, bool>, std::size_t>
+count_copy_pieces(const std::vector<Polygonal_schema_side>& sides)
+{
+  std::map<std::tuple<int, std::size_t, bool>, std::size_t> count;
+  for(const Polygonal_schema_side& side : sides)
+    ++count[std::make_tuple(static_cast<int>(side.label.kind), side.label.index, side.label.is_reversed)];
+  return count;
+}
+
+} // namespace internal
+
+/// A polygonal schema: the cyclic word of sides met when walking once around the boundary of a
+/// disk M̄, rotated to a canonical start. Section 2.2 of the paper. `compute_polygonal_schema()`
+/// walks along the border halfedges (for faces oriented counter-clockwise, clockwise around the
+/// disk); a side's sign is the `Boundary_label::is_reversed` of its border halfedges.
+class Polygonal_schema
+{
+public:
+  /// The sides in boundary order; the word is cyclic.
+  std::vector<Polygonal_schema_side> sides;
+
+  /// Number of sides of the polygon.
+  std::size_t number_of_sides() const { return sides.size(); }
+
+  /// Rotates the word so that it starts at its lexicographically smallest rotation, with sides
+  /// ordered by (kind: input boundary < meridian < link path, index, + before -, piece). Two
+  /// schemas that differ by a rotation then compare equal. Returns the index (in the old word)
+  /// of the new first side. Cost: O(n^2) for n sides in the worst case (words are short).
+  std::size_t rotate_to_canonical_start()
+  {
+    const std::size_t n = sides.size();
+    if(n == 0) return 0;
+    std::size_t best = 0;
+    for(std::size_t start = 1; start < n; ++start)
+    {
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        const auto a = internal::side_key(sides[(start + k) % n]);
+        const auto b = internal::side_key(sides[(best + k) % n]);
+        if(a < b) { best = start; break; }
+        if(b < a) break;
+      }
+    }
+    std::rotate(sides.begin(), sides.begin() + static_cast<std::ptrdiff_t>(best), sides.end());
+    return best;
+  }
+
+  /// Prints the word in the notation of the file comment, sides separated by one space, e.g.
+  /// `a1 G1+ g1+#0 G2+ g2+ G2- g1+#1 G1-`. The rank of a piece is printed only when its copy
+  /// has several sides.
+  std::string to_string() const
+  {
+    const auto pieces = internal::count_copy_pieces(sides);
+    std::string text;
+    for(const Polygonal_schema_side& side : sides)
+    {
+      if(!text.empty()) text += ' ';
+      const bool several = pieces.at(std::make_tuple(static_cast<int>(side.label.kind),
+                                                     side.label.index, side.label.is_reversed)) > 1;
+      text += internal::side_to_string(side, several);
+    }
+    return text;
+  }
+
+  /// Reads a word written in the notation of the file comment (whitespace-separated sides).
+  /// The paper's inverse notation is accepted too: `g1^-1` is `g1-`, and a meridian or link path
+  /// without a sign is `+`. Pieces without an explicit `#rank` are ranked in word order for a `+`
+  /// copy and in reverse word order for a `-` copy (which is the order a planar boundary walk
+  /// produces; for an open curve cut into several sides give the ranks explicitly).
+  /// The word is kept in the given order (call `rotate_to_canonical_start()` to normalise it).
+  /// \throws std::invalid_argument on a side that cannot be read or inconsistent ranks.
+  static Polygonal_schema from_string(const std::string& text)
+  {
+    Polygonal_schema schema;
+    std::vector<bool> has_rank;
+    std::istringstream in(text);
+    std::string token;
+    while(in >> token)
+    {
+      Polygonal_schema_side side;
+      std::size_t pos = 0;
+      const char letter = token[0];
+      Boundary_label::Kind kind;
+      if(letter == 'a') kind = Boundary_label::input_boundary;
+      else if(letter == 'g') kind = Boundary_label::meridian;
+      else if(letter == 'G') kind = Boundary_label::link_path;
+      else throw std::invalid_argument("polygonal schema: side '" + token + "' must start with a, g or G");
+      ++pos;
+      std::size_t digits = pos;
+      while(digits < token.size() && std::isdigit(static_cast<unsigned char>(token[digits]))) ++digits;
+      if(digits == pos)
+        throw std::invalid_argument("polygonal schema: side '" + token + "' has no index");
+      const std::size_t index = std::stoul(token.substr(pos, digits - pos));
+      if(index == 0)
+        throw std::invalid_argument("polygonal schema: side '" + token + "' has index 0 (indices are 1-based)");
+      pos = digits;
+      bool reversed = false, signed_side = false;
+      if(token.compare(pos, 3, "^-1") == 0) { reversed = true; signed_side = true; pos += 3; }
+      else if(pos < token.size() && (token[pos] == '+' || token[pos] == '-'))
+      { reversed = (token[pos] == '-'); signed_side = true; ++pos; }
+      bool ranked = false;
+      std::size_t piece = 0;
+      if(pos < token.size() && token[pos] == '#')
+      {
+        ++pos;
+        std::size_t end = pos;
+        while(end < token.size() && std::isdigit(static_cast<unsigned char>(token[end]))) ++end;
+        if(end == pos)
+          throw std::invalid_argument("polygonal schema: side '" + token + "' has '#' without a rank");
+        piece = std::stoul(token.substr(pos, end - pos));
+        ranked = true;
+        pos = end;
+      }
+      bool toggled = false;
+      if(pos < token.size() && token[pos] == '*') { toggled = true; ++pos; }
+      if(pos != token.size())
+        throw std::invalid_argument("polygonal schema: cannot read side '" + token + "'");
+      if(kind == Boundary_label::input_boundary && signed_side)
+        throw std::invalid_argument("polygonal schema: input boundary side '" + token + "' takes no sign");
+      side.label = internal::make_label(kind, index - 1, reversed);
+      side.piece = piece;
+      side.is_on_closed_curve = internal::default_closedness(kind) != toggled;
+      schema.sides.push_back(side);
+      has_rank.push_back(ranked);
+    }
+
+    // Infer the ranks that were not given, copy by copy.
+    std::map<std::tuple<int, std::size_t, bool>, std::vector<std::size_t> > copies;
+    for(std::size_t i = 0; i < schema.sides.size(); ++i)
+    {
+      const Boundary_label& l = schema.sides[i].label;
+      copies[std::make_tuple(static_cast<int>(l.kind), l.index, l.is_reversed)].push_back(i);
+    }
+    for(auto& copy : copies)
+    {
+      const std::vector<std::size_t>& members = copy.second;
+      std::size_t ranked = 0;
+      for(std::size_t i : members) ranked += has_rank[i] ? 1 : 0;
+      if(ranked != 0 && ranked != members.size())
+        throw std::invalid_argument("polygonal schema: some sides of '" +
+          internal::side_to_string(schema.sides[members[0]], false) + "' have a '#rank' and others do not");
+      if(ranked == 0)
+      {
+        const std::size_t k = members.size();
+        for(std::size_t j = 0; j < k; ++j)
+          schema.sides[members[j]].piece = std::get<2>(copy.first) ? (k - j) % k : j;
+      }
+    }
+    return schema;
+  }
+
+  /// Glues the word back into a surface, purely combinatorially (no mesh): the polygon is one
+  /// face; every meridian and link-path copy is identified with its partner (γ_i^+ with γ_i^-,
+  /// Γ_k^+ with Γ_k^-), pieces of a copy being placed along the curve in the order of their ranks;
+  /// input-boundary sides stay free. The polygon's corners are then identified into vertices
+  /// (union-find), which gives χ = V - E + 1, the number of boundary cycles made by the free
+  /// sides, orientability (each pair must be walked in opposite directions) and the genus. The
+  /// link of every vertex is checked too, so a word that glues to a pinched complex is reported
+  /// with `is_manifold == false`. Cost: O(n α(n)) for n sides, plus a sort per curve.
+  ///
+  /// Where the split points of the two copies of a curve lie relative to each other does not
+  /// matter: moving them is an isotopy of the gluing map, so any placement gives the same surface.
+  ///
+  /// \throws std::invalid_argument if a meridian or link path has a single side (an unpaired
+  /// side), if two copies cannot be told apart (more than two sides of one curve, all with the
+  /// same orientation), if the ranks of a copy are not 0..k-1, or if the sides of one curve
+  /// disagree on whether it is closed. Two single sides with the same orientation are glued
+  /// (the result is then non-orientable).
+  Glued_surface glue() const
+  {
+    typedef internal::Curve_position Position;
+    const std::size_t n = sides.size();
+    Glued_surface result;
+    if(n == 0)
+      throw std::invalid_argument("polygonal schema: the word is empty");
+
+    // Group the paired sides by curve, then split each curve into its two copies.
+    std::map<std::pair<int, std::size_t>, std::vector<std::size_t> > curves;
+    for(std::size_t i = 0; i < n; ++i)
+      if(sides[i].label.kind != Boundary_label::input_boundary)
+        curves[std::make_pair(static_cast<int>(sides[i].label.kind), sides[i].label.index)].push_back(i);
+
+    struct Curve
+    {
+      bool is_closed = false;
+      std::vector<Position> positions;   // sorted split points of both copies, in [0, 1]
+    };
+    std::vector<Curve> curve_data;
+    std::vector<std::size_t> curve_of_side(n, std::size_t(-1));
+    std::vector<std::size_t> pieces_of_side(n, 1), piece_of_side(n, 0);
+    for(std::size_t i = 0; i < n; ++i) piece_of_side[i] = sides[i].piece;
+
+    for(const auto& curve : curves)
+    {
+      const std::vector<std::size_t>& members = curve.second;
+      const std::string name = internal::side_to_string(sides[members[0]], false);
+      std::array<std::vector<std::size_t>, 2> copies;
+      for(std::size_t i : members)
+        copies[sides[i].label.is_reversed ? 1 : 0].push_back(i);
+      if(copies[0].empty() || copies[1].empty())
+      {
+        if(members.size() == 1)
+          throw std::invalid_argument("polygonal schema: side '" + name + "' has no partner (unpaired side)");
+        if(members.size() != 2)
+          throw std::invalid_argument("polygonal schema: the " + std::to_string(members.size()) +
+            " sides of '" + name + "' all have the same orientation: cannot tell its two copies apart");
+        copies[0] = std::vector<std::size_t>(1, members[0]);
+        copies[1] = std::vector<std::size_t>(1, members[1]);
+        piece_of_side[members[0]] = piece_of_side[members[1]] = 0;
+        result.is_orientable = false;
+      }
+      Curve data;
+      data.is_closed = sides[members[0]].is_on_closed_curve;
+      for(std::size_t i : members)
+        if(sides[i].is_on_closed_curve != data.is_closed)
+          throw std::invalid_argument("polygonal schema: the sides of '" + name +
+                                      "' disagree on whether the curve is closed");
+      for(std::size_t c = 0; c < 2; ++c)
+      {
+        const std::size_t k = copies[c].size();
+        std::vector<bool> seen(k, false);
+        for(std::size_t i : copies[c])
+        {
+          if(piece_of_side[i] >= k || seen[piece_of_side[i]])
+            throw std::invalid_argument("polygonal schema: the ranks of the " + std::to_string(k) +
+              " sides of copy '" + internal::side_to_string(sides[i], false) + "' are not 0.." +
+              std::to_string(k - 1));
+          seen[piece_of_side[i]] = true;
+          pieces_of_side[i] = k;
+        }
+        for(std::size_t r = 0; r <= k; ++r)
+          data.positions.push_back(Position{static_cast<long>(r), static_cast<long>(k)});
+      }
+      std::sort(data.positions.begin(), data.positions.end());
+      data.positions.erase(std::unique(data.positions.begin(), data.positions.end()), data.positions.end());
+      for(std::size_t i : members)
+        curve_of_side[i] = curve_data.size();
+      curve_data.push_back(data);
+    }
+
+    // Union-find elements: the n polygon corners (corner i starts side i), then the points of
+    // each curve at its split positions (a closed curve's position 1 is its position 0).
+    internal::Schema_union_find vertex_sets(n);
+    std::vector<std::size_t> first_point(curve_data.size());
+    for(std::size_t c = 0; c < curve_data.size(); ++c)
+    {
+      first_point[c] = vertex_sets.size();
+      const std::size_t count = curve_data[c].positions.size() - (curve_data[c].is_closed ? 1 : 0);
+      for(std::size_t j = 0; j < count; ++j) vertex_sets.add();
+    }
+    auto point_index = [&](std::size_t c, std::size_t j) {
+      if(curve_data[c].is_closed && j + 1 == curve_data[c].positions.size()) j = 0;
+      return first_point[c] + j;
+    };
+    auto position_index = [&](std::size_t c, const Position& p) {
+      const auto& positions = curve_data[c].positions;
+      return static_cast<std::size_t>(std::lower_bound(positions.begin(), positions.end(), p) -
+                                      positions.begin());
+    };
+
+    // Subdivide the polygon boundary: every side becomes a run of sub-edges between consecutive
+    // positions of its curve. A sub-edge is (glued edge id, walked forward along the curve?).
+    // Glued edge ids: first the free sides, then each curve's intervals.
+    struct Sub_edge { std::size_t edge; bool forward; std::size_t start_vertex; std::size_t end_vertex; };
+    std::vector<Sub_edge> boundary_walk;
+    std::size_t number_of_edges = 0;
+    std::vector<std::size_t> first_interval(curve_data.size());
+    for(std::size_t c = 0; c < curve_data.size(); ++c)
+    {
+      first_interval[c] = number_of_edges; // placeholder, shifted below
+      number_of_edges += curve_data[c].positions.size() - 1;
+    }
+    std::size_t free_edges = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(curve_of_side[i] == std::size_t(-1)) ++free_edges;
+    for(std::size_t c = 0; c < curve_data.size(); ++c)
+      first_interval[c] += free_edges;
+    number_of_edges += free_edges;
+
+    std::size_t next_free_edge = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t start_corner = i, end_corner = (i + 1) % n;
+      const std::size_t c = curve_of_side[i];
+      if(c == std::size_t(-1))
+      {
+        boundary_walk.push_back(Sub_edge{next_free_edge++, true, start_corner, end_corner});
+        continue;
+      }
+      const long k = static_cast<long>(pieces_of_side[i]);
+      const long r = static_cast<long>(piece_of_side[i]);
+      // A '+' side is walked along the curve, a '-' side against it.
+      const bool forward = !sides[i].label.is_reversed;
+      const std::size_t low = position_index(c, Position{r, k});
+      const std::size_t high = position_index(c, Position{r + 1, k});
+      vertex_sets.unite(forward ? start_corner : end_corner, point_index(c, low));
+      vertex_sets.unite(forward ? end_corner : start_corner, point_index(c, high));
+      std::vector<Sub_edge> run;
+      for(std::size_t j = low; j < high; ++j)
+        run.push_back(Sub_edge{first_interval[c] + j, forward, point_index(c, j), point_index(c, j + 1)});
+      if(!forward)
+      {
+        std::reverse(run.begin(), run.end());
+        for(Sub_edge& s : run) std::swap(s.start_vertex, s.end_vertex);
+      }
+      boundary_walk.insert(boundary_walk.end(), run.begin(), run.end());
+    }
+
+    result.vertices = vertex_sets.number_of_classes();
+    result.edges = number_of_edges;
+    result.faces = 1;
+    result.euler_characteristic = static_cast<long>(result.vertices) - static_cast<long>(result.edges) + 1;
+
+    // Links of the vertices: nodes are edge ends (edge, 0 = low end / 1 = high end); each
+    // boundary point between consecutive sub-edges is a wedge joining the two ends it separates.
+    internal::Schema_union_find link_sets(2 * number_of_edges);
+    const std::size_t m = boundary_walk.size();
+    for(std::size_t t = 0; t < m; ++t)
+    {
+      const Sub_edge& in_edge = boundary_walk[t];
+      const Sub_edge& out_edge = boundary_walk[(t + 1) % m];
+      const std::size_t in_end = 2 * in_edge.edge + (in_edge.forward ? 1 : 0);
+      const std::size_t out_end = 2 * out_edge.edge + (out_edge.forward ? 0 : 1);
+      link_sets.unite(in_end, out_end);
+      vertex_sets.unite(in_edge.end_vertex, out_edge.start_vertex);
+    }
+    // A manifold has exactly one link (a circle or an arc) per vertex.
+    result.is_manifold = (link_sets.number_of_classes() == result.vertices) &&
+                         (vertex_sets.number_of_classes() == result.vertices);
+
+    // Boundary cycles: the free sides, joined at shared vertices.
+    std::map<std::size_t, std::size_t> free_vertex;
+    internal::Schema_union_find boundary_sets(0);
+    std::vector<std::size_t> free_edge_set;
+    for(const Sub_edge& s : boundary_walk)
+    {
+      if(s.edge >= free_edges) continue;
+      const std::size_t element = boundary_sets.add();
+      for(std::size_t v : {vertex_sets.find(s.start_vertex), vertex_sets.find(s.end_vertex)})
+      {
+        auto found = free_vertex.find(v);
+        if(found == free_vertex.end()) free_vertex.emplace(v, element);
+        else boundary_sets.unite(found->second, element);
+      }
+    }
+    result.boundaries = boundary_sets.number_of_classes();
+    // A manifold boundary vertex bounds exactly two free edge ends.
+    std::map<std::size_t, std::size_t> free_ends;
+    for(const Sub_edge& s : boundary_walk)
+      if(s.edge < free_edges)
+      {
+        ++free_ends[vertex_sets.find(s.start_vertex)];
+        ++free_ends[vertex_sets.find(s.end_vertex)];
+      }
+    for(const auto& v : free_ends)
+      if(v.second != 2) result.is_manifold = false;
+
+    const long two_minus = 2 - result.euler_characteristic - static_cast<long>(result.boundaries);
+    if(result.is_orientable)
+    {
+      if(two_minus % 2 != 0) result.is_manifold = false;
+      result.genus = two_minus / 2;
+    }
+    else
+      result.genus = two_minus;
+    return result;
+  }
+
+  /// The number of sides of the canonical schema (eq. (1) of the paper) of an orientable surface
+  /// of genus `g` with `b` boundaries: 4g + 3b, and 2 for the sphere (γ₁γ₁⁻¹).
+  static long canonical_number_of_sides(long g, long b)
+  {
+    return (g == 0 && b == 0) ? 2 : 4 * g + 3 * b;
+  }
+
+  /// Number of redundant edges: the number of sides minus that of the canonical schema of the
+  /// glued surface, `number_of_sides() - canonical_number_of_sides(g, b)`, as in section 2.2
+  /// (4g + b - 4 without bifurcations when g >= 1, 2g through an interior source point).
+  /// The value is signed: it is negative when the word is shorter than eq. (1), which happens because eq. (1)
+  /// gives every boundary its own link path while a word may use one boundary as its base
+  /// (3b̄ - 2 sides through a source point on a boundary, 1 side for a disk).
+  /// \throws what `glue()` throws.
+  long number_of_redundant_edges() const
+  {
+    const Glued_surface surface = glue();
+    return static_cast<long>(number_of_sides()) -
+           canonical_number_of_sides(surface.genus, static_cast<long>(surface.boundaries));
+  }
+};
+
+/// Reads the polygonal schema of the disk `disk` (the mesh cut along its cut-graph) by walking its
+/// single boundary along its border halfedges (`next()` of a halfedge with no face): consecutive border halfedges with the same label (kind, index, orientation)
+/// form one side. Pieces of one copy are ranked along the curve by chaining their end points
+/// (the two copies of a cut curve and the pieces of one copy meet at points with equal
+/// coordinates), which also tells whether the curve is closed. The word is rotated to its
+/// canonical start. Cost: O(n log n) for a boundary of n edges.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`.
+/// \tparam BorderLabelMap a readable property map, key `halfedge_descriptor`, value `Boundary_label`;
+///         it is read on border halfedges only (those with no incident face).
+/// \param side_halfedges if not null, receives the first border halfedge of each side, in word order.
+/// \param np optional `vertex_point_map`.
+/// \pre `disk` has exactly one boundary cycle.
+/// \throws std::invalid_argument if the mesh has no boundary or several boundary cycles.
+template <class TriangleMesh, class BorderLabelMap,
+          class NamedParameters = parameters::Default_named_parameters>
+Polygonal_schema compute_polygonal_schema(
+  const TriangleMesh& disk, BorderLabelMap labels,
+  std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>* side_halfedges = nullptr,
+  const NamedParameters& np = parameters::default_values())
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vpm;
+  Vpm vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                             get_const_property_map(vertex_point, disk));
+
+  // Find the boundary cycle(s).
+  halfedge_descriptor start = GT::null_halfedge();
+  std::size_t cycles = 0;
+  {
+    auto visited = get(CGAL::dynamic_halfedge_property_t<bool>(), disk);
+    for(halfedge_descriptor h : halfedges(disk)) put(visited, h, false);
+    for(halfedge_descriptor h : halfedges(disk))
+    {
+      if(!is_border(h, disk) || get(visited, h)) continue;
+      ++cycles;
+      start = h;
+      for(halfedge_descriptor c : halfedges_around_face(h, disk)) put(visited, c, true);
+    }
+  }
+  if(cycles != 1)
+    throw std::invalid_argument("compute_polygonal_schema: the cut mesh has " + std::to_string(cycles) +
+                                " boundary cycles; a disk has exactly one");
+
+  std::vector<halfedge_descriptor> cycle;
+  for(halfedge_descriptor h : halfedges_around_face(start, disk)) cycle.push_back(h);
+  const std::size_t length = cycle.size();
+  // Start the walk at a label change so that no side straddles the start.
+  std::size_t offset = 0;
+  for(std::size_t i = 0; i < length; ++i)
+    if(!internal::same_curve_copy(get(labels, cycle[(i + length - 1) % length]), get(labels, cycle[i])))
+    { offset = i; break; }
+  std::rotate(cycle.begin(), cycle.begin() + static_cast<std::ptrdiff_t>(offset), cycle.end());
+
+  Polygonal_schema schema;
+  std::vector<halfedge_descriptor> first_of_side, last_of_side;
+  for(std::size_t i = 0; i < length; ++i)
+  {
+    const Boundary_label label = get(labels, cycle[i]);
+    if(i == 0 || !internal::same_curve_copy(label, schema.sides.back().label))
+    {
+      Polygonal_schema_side side;
+      side.label = label;
+      side.is_on_closed_curve = internal::default_closedness(label.kind);
+      schema.sides.push_back(side);
+      first_of_side.push_back(cycle[i]);
+      last_of_side.push_back(cycle[i]);
+    }
+    ++schema.sides.back().number_of_edges;
+    last_of_side.back() = cycle[i];
+  }
+
+  // Rank the pieces of each copy by chaining their end points along the curve's direction.
+  typedef typename boost::property_traits<Vpm>::reference Point_reference;
+  auto key = [&](halfedge_descriptor h, bool at_target) {
+    Point_reference p = get(vpm, at_target ? target(h, disk) : source(h, disk));
+    return std::make_tuple(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  std::map<std::tuple<int, std::size_t, bool>, std::vector<std::size_t> > copies;
+  for(std::size_t i = 0; i < schema.sides.size(); ++i)
+  {
+    const Boundary_label& l = schema.sides[i].label;
+    if(l.kind != Boundary_label::input_boundary)
+      copies[std::make_tuple(static_cast<int>(l.kind), l.index, l.is_reversed)].push_back(i);
+  }
+  for(auto& copy : copies)
+  {
+    const std::vector<std::size_t>& members = copy.second;
+    const bool reversed = std::get<2>(copy.first);
+    // Curve-direction start and end of each piece.
+    std::vector<std::tuple<double, double, double> > curve_start, curve_end;
+    for(std::size_t i : members)
+    {
+      const auto walk_start = key(first_of_side[i], false);
+      const auto walk_end = key(last_of_side[i], true);
+      curve_start.push_back(reversed ? walk_end : walk_start);
+      curve_end.push_back(reversed ? walk_start : walk_end);
+    }
+    const std::size_t k = members.size();
+    std::vector<std::size_t> successor(k, std::size_t(-1));
+    std::vector<std::size_t> predecessor_count(k, 0);
+    bool chain_is_ambiguous = false;
+    for(std::size_t a = 0; a < k; ++a)
+      for(std::size_t b = 0; b < k; ++b)
+        if(curve_end[a] == curve_start[b] && (a != b || k == 1))
+        {
+          if(successor[a] != std::size_t(-1)) chain_is_ambiguous = true;
+          successor[a] = b;
+          ++predecessor_count[b];
+        }
+    std::size_t first = std::size_t(-1);
+    for(std::size_t a = 0; a < k; ++a)
+      if(predecessor_count[a] == 0) { if(first != std::size_t(-1)) chain_is_ambiguous = true; first = a; }
+    bool closed = (first == std::size_t(-1));
+    std::vector<std::size_t> order;
+    if(!chain_is_ambiguous)
+    {
+      std::size_t current = closed ? 0 : first;
+      for(std::size_t step = 0; step < k && current != std::size_t(-1); ++step)
+      {
+        order.push_back(current);
+        current = successor[current];
+      }
+      if(order.size() != k) chain_is_ambiguous = true;
+      if(!closed && successor[order.back()] != std::size_t(-1)) chain_is_ambiguous = true;
+    }
+    if(chain_is_ambiguous)
+    {
+      // Fall back to the order of a planar boundary walk: word order, reversed for a '-' copy.
+      order.clear();
+      for(std::size_t j = 0; j < k; ++j) order.push_back(reversed ? (k - j) % k : j);
+      closed = internal::default_closedness(static_cast<Boundary_label::Kind>(std::get<0>(copy.first)));
+    }
+    for(std::size_t r = 0; r < k; ++r)
+    {
+      schema.sides[members[order[r]]].piece = r;
+      schema.sides[members[order[r]]].is_on_closed_curve = closed;
+    }
+  }
+  // Both copies of a curve must agree: a closed curve seen closed on one copy is closed.
+  std::map<std::pair<int, std::size_t>, bool> curve_closed;
+  for(const Polygonal_schema_side& side : schema.sides)
+    if(side.label.kind != Boundary_label::input_boundary)
+    {
+      auto it = curve_closed.emplace(std::make_pair(static_cast<int>(side.label.kind), side.label.index),
+                                     side.is_on_closed_curve).first;
+      it->second = it->second || side.is_on_closed_curve;
+    }
+  for(Polygonal_schema_side& side : schema.sides)
+    if(side.label.kind != Boundary_label::input_boundary)
+      side.is_on_closed_curve = curve_closed[std::make_pair(static_cast<int>(side.label.kind), side.label.index)];
+
+  const std::size_t rotation = schema.rotate_to_canonical_start();
+  if(side_halfedges != nullptr)
+  {
+    side_halfedges->clear();
+    for(std::size_t i = 0; i < first_of_side.size(); ++i)
+      side_halfedges->push_back(first_of_side[(rotation + i) % first_of_side.size()]);
+  }
+  return schema;
+}
+
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_POLYGONAL_SCHEMA_H

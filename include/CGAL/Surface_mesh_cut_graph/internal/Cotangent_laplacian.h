@@ -1,0 +1,338 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Cotangent stiffness matrix (Pinkall and Polthier 1993), lumped mass matrix, and a Dirichlet-
+// constrained solve, generic over FaceGraph models. CGAL 5.5 has no public version of these (the heat
+// method's are private).
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_COTANGENT_LAPLACIAN_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_COTANGENT_LAPLACIAN_H
+
+#include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <utility>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+namespace internal {
+
+/// What the Laplacian assembly met on the way; nothing is changed silently.
+struct Cotangent_laplacian_statistics
+{
+  /// Faces whose area is zero to round-off (see `is_degenerate_triangle`): they contribute
+  /// neither stiffness nor mass.
+  std::size_t number_of_degenerate_faces = 0;
+  /// Edges whose cotangent weight w_ij is negative (obtuse opposite angles, non-Delaunay edge): kept
+  /// as is, since L stays positive semi-definite, but then the discrete maximum principle can fail.
+  std::size_t number_of_negative_weights = 0;
+};
+
+typedef std::array<double, 3> Vector3d;
+
+inline Vector3d sub3(const Vector3d& a, const Vector3d& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline double dot3(const Vector3d& a, const Vector3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vector3d cross3(const Vector3d& a, const Vector3d& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double norm3(const Vector3d& a) { return std::sqrt(dot3(a, a)); }
+
+template <class Point>
+Vector3d to_vector3d(const Point& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+/// A triangle is degenerate when twice its area is below 1e-12 times the sum of its squared edge
+/// lengths: its cotangents would then be dominated by round-off (or infinite). The test is scale
+/// invariant, so it does not depend on the mesh's units.
+inline bool is_degenerate_triangle(const Vector3d& p0, const Vector3d& p1, const Vector3d& p2)
+{
+  const Vector3d e0 = sub3(p2, p1), e1 = sub3(p0, p2), e2 = sub3(p1, p0);
+  const double double_area = norm3(cross3(e2, sub3(p2, p0)));
+  const double scale = dot3(e0, e0) + dot3(e1, e1) + dot3(e2, e2);
+  return !(double_area > 1e-12 * scale); // also catches NaN
+}
+
+/// The three halfedges and vertex indices of a triangle face; throws if the face is not a triangle.
+template <class FaceGraph, class VertexIndexMap>
+std::array<std::size_t, 3>
+triangle_vertex_indices(const FaceGraph& tm,
+                        typename boost::graph_traits<FaceGraph>::face_descriptor f,
+                        const VertexIndexMap& vim,
+                        std::array<typename boost::graph_traits<FaceGraph>::halfedge_descriptor, 3>& halfedges)
+{
+  typename boost::graph_traits<FaceGraph>::halfedge_descriptor h = halfedge(f, tm);
+  halfedges = {h, next(h, tm), next(next(h, tm), tm)};
+  if(next(halfedges[2], tm) != h)
+    throw std::invalid_argument("cotangent Laplacian: the mesh has a face that is not a triangle "
+                                "(triangulate it first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces)");
+  // halfedges[k] points to the k-th vertex
+  const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
+  for(const auto& hk : halfedges)
+    if(static_cast<std::size_t>(get(vim, target(hk, tm))) >= n)
+      throw std::invalid_argument("cotangent Laplacian: a vertex index is not in 0.." + std::to_string(n - 1) +
+                                  " (a Surface_mesh with removed elements needs collect_garbage())");
+  return {static_cast<std::size_t>(get(vim, target(halfedges[0], tm))),
+          static_cast<std::size_t>(get(vim, target(halfedges[1], tm))),
+          static_cast<std::size_t>(get(vim, target(halfedges[2], tm)))};
+}
+
+/// Half the cotangent of the angle opposite halfedge `h` in its face (0 for a border halfedge or a
+/// degenerate face). Throws if the face is not a triangle.
+template <class FaceGraph, class VertexPointMap>
+double half_cotangent_opposite(const FaceGraph& tm, const VertexPointMap& vpm,
+                               typename boost::graph_traits<FaceGraph>::halfedge_descriptor h)
+{
+  if(is_border(h, tm)) return 0.;
+  const auto h1 = next(h, tm), h2 = next(h1, tm);
+  if(next(h2, tm) != h)
+    throw std::invalid_argument("cotangent Laplacian: the mesh has a face that is not a triangle "
+                                "(triangulate it first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces)");
+  const Vector3d pi = to_vector3d(get(vpm, source(h, tm))), pj = to_vector3d(get(vpm, target(h, tm)));
+  const Vector3d pk = to_vector3d(get(vpm, target(h1, tm)));
+  if(is_degenerate_triangle(pi, pj, pk)) return 0.;
+  const Vector3d u = sub3(pi, pk), v = sub3(pj, pk);
+  return 0.5 * dot3(u, v) / norm3(cross3(u, v));
+}
+
+/// Cotangent stiffness matrix L (n x n, n = number of vertices, rows in the order of `vim`):
+/// L_ij = -w_ij for each edge ij, L_ii = sum_j w_ij, with w_ij = (cot a_ij + cot b_ij) / 2, a and b
+/// the angles opposite ij; a boundary edge has only one opposite angle and gets cot a / 2.
+/// L is symmetric positive semi-definite with the constants in its kernel; it is the discrete
+/// Dirichlet energy, so the Laplace-Beltrami operator is -M^{-1} L.
+/// Degenerate triangles (see `is_degenerate_triangle`) contribute nothing and are counted in
+/// `statistics`; a vertex all of whose faces are degenerate gets an empty row.
+/// Cost: O(n), filled column by column (no triplet sort). Precondition: a triangle mesh (checked:
+/// throws std::invalid_argument); `vim` a bijection onto 0..n-1.
+template <class FaceGraph, class VertexPointMap, class VertexIndexMap>
+Sparse_matrix cotangent_stiffness_matrix(const FaceGraph& tm, const VertexPointMap& vpm,
+                                         const VertexIndexMap& vim,
+                                         Cotangent_laplacian_statistics* statistics = nullptr)
+{
+  typedef typename boost::graph_traits<FaceGraph>::vertex_descriptor vertex_descriptor;
+  const Eigen::Index n = static_cast<Eigen::Index>(num_vertices(tm));
+  std::vector<vertex_descriptor> by_index(static_cast<std::size_t>(n));
+  Eigen::VectorXi column_sizes(n);
+  for(vertex_descriptor v : vertices(tm))
+  {
+    const Eigen::Index i = static_cast<Eigen::Index>(get(vim, v));
+    if(i < 0 || i >= n)
+      throw std::invalid_argument("cotangent Laplacian: vertex index " + std::to_string(i) + " is not in 0.." +
+                                  std::to_string(n - 1) + " (a Surface_mesh with removed elements needs collect_garbage())");
+    by_index[std::size_t(i)] = v;
+    column_sizes[i] = 1 + static_cast<int>(halfedge(v, tm) == boost::graph_traits<FaceGraph>::null_halfedge()
+                                           ? 0 : CGAL::halfedges_around_target(halfedge(v, tm), tm).size());
+  }
+  Sparse_matrix L(n, n);
+  L.reserve(column_sizes);
+  std::vector<std::pair<Eigen::Index, double> > column;
+  for(Eigen::Index j = 0; j < n; ++j)
+  {
+    const vertex_descriptor v = by_index[std::size_t(j)];
+    column.clear();
+    double diagonal = 0;
+    if(halfedge(v, tm) != boost::graph_traits<FaceGraph>::null_halfedge())
+      for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+      {
+        // h runs from neighbour i to v; its two sides hold the two angles opposite edge iv
+        const double w = half_cotangent_opposite(tm, vpm, h) + half_cotangent_opposite(tm, vpm, opposite(h, tm));
+        column.emplace_back(static_cast<Eigen::Index>(get(vim, source(h, tm))), -w);
+        diagonal += w;
+      }
+    column.emplace_back(j, diagonal);
+    std::sort(column.begin(), column.end(),
+              [](const std::pair<Eigen::Index, double>& a, const std::pair<Eigen::Index, double>& b) { return a.first < b.first; });
+    for(const auto& entry : column) L.insert(entry.first, j) = entry.second; // rows ascending: appended at the end
+  }
+  L.makeCompressed();
+  if(statistics != nullptr)
+  {
+    Cotangent_laplacian_statistics stats;
+    std::array<typename boost::graph_traits<FaceGraph>::halfedge_descriptor, 3> hs;
+    for(auto f : faces(tm))
+    {
+      triangle_vertex_indices(tm, f, vim, hs);
+      if(is_degenerate_triangle(to_vector3d(get(vpm, target(hs[0], tm))), to_vector3d(get(vpm, target(hs[1], tm))),
+                                to_vector3d(get(vpm, target(hs[2], tm)))))
+        ++stats.number_of_degenerate_faces;
+    }
+    for(Eigen::Index c = 0; c < L.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(L, c); it; ++it)
+        if(it.row() > it.col() && it.value() > 0) ++stats.number_of_negative_weights;
+    *statistics = stats;
+  }
+  return L;
+}
+
+/// Lumped (barycentric) vertex areas: a third of the area of each incident face; degenerate faces
+/// count for nothing (consistent with `cotangent_stiffness_matrix`). Cost O(n).
+/// Precondition: a triangle mesh (checked).
+template <class FaceGraph, class VertexPointMap, class VertexIndexMap>
+Eigen::VectorXd lumped_vertex_areas(const FaceGraph& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
+{
+  Eigen::VectorXd areas = Eigen::VectorXd::Zero(Eigen::Index(num_vertices(tm)));
+  std::array<typename boost::graph_traits<FaceGraph>::halfedge_descriptor, 3> hs;
+  for(auto f : faces(tm))
+  {
+    const std::array<std::size_t, 3> id = triangle_vertex_indices(tm, f, vim, hs);
+    const Vector3d p0 = to_vector3d(get(vpm, target(hs[0], tm)));
+    const Vector3d p1 = to_vector3d(get(vpm, target(hs[1], tm)));
+    const Vector3d p2 = to_vector3d(get(vpm, target(hs[2], tm)));
+    if(is_degenerate_triangle(p0, p1, p2)) continue;
+    const double third = norm3(cross3(sub3(p1, p0), sub3(p2, p0))) / 6.;
+    for(std::size_t i : id) areas[Eigen::Index(i)] += third;
+  }
+  return areas;
+}
+
+/// The lumped mass matrix M = diag(lumped_vertex_areas) as a sparse matrix.
+inline Sparse_matrix diagonal_matrix(const Eigen::VectorXd& diagonal)
+{
+  Sparse_matrix M(diagonal.size(), diagonal.size());
+  M.reserve(Eigen::VectorXi::Constant(diagonal.size(), 1));
+  for(Eigen::Index i = 0; i < diagonal.size(); ++i) M.insert(i, i) = diagonal[i];
+  M.makeCompressed();
+  return M;
+}
+
+template <class FaceGraph, class VertexPointMap, class VertexIndexMap>
+Sparse_matrix lumped_mass_matrix(const FaceGraph& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
+{
+  return diagonal_matrix(lumped_vertex_areas(tm, vpm, vim));
+}
+
+/// Dirichlet problem for a symmetric positive semi-definite matrix L: given values x_C at the
+/// constrained rows C, find the free values x_F with (L x)_F = b_F, i.e. L_FF x_F = b_F - L_FC x_C.
+/// L_FF is factored once (sparse Cholesky) in the constructor; `solve` then costs one back-solve and
+/// can be called with other values (or several columns of values at once).
+/// Throws std::invalid_argument when a connected component of the matrix graph (for a Laplacian: of
+/// the mesh, where vertices only in degenerate faces are isolated) holds no constrained row, and
+/// Linear_solver_error if the factorization fails otherwise. L must be column-major and symmetric.
+class Dirichlet_problem
+{
+public:
+  /// `constrained[i]` is true for a row of C. Throws std::invalid_argument if nothing is constrained
+  /// or nothing is free.
+  Dirichlet_problem(const Sparse_matrix& L, const std::vector<bool>& constrained)
+    : m_n(L.rows()), m_free_index(std::size_t(L.rows()), -1), m_constrained_index(std::size_t(L.rows()), -1)
+  {
+    if(L.rows() != L.cols() || std::size_t(L.rows()) != constrained.size())
+      throw std::invalid_argument("Dirichlet problem: matrix and constraint mask sizes differ");
+    for(Eigen::Index i = 0; i < m_n; ++i)
+    {
+      if(constrained[std::size_t(i)]) m_constrained_index[std::size_t(i)] = m_number_of_constrained++;
+      else m_free_index[std::size_t(i)] = m_number_of_free++;
+    }
+    if(m_number_of_constrained == 0)
+      throw std::invalid_argument("Dirichlet problem: no constrained vertex (the solution would not be unique)");
+    if(m_number_of_free == 0)
+      throw std::invalid_argument("Dirichlet problem: every vertex is constrained, nothing to solve");
+
+    check_every_component_is_constrained(L, constrained);
+
+    std::vector<Eigen::Triplet<double> > ff, fc;
+    for(int c = 0; c < L.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(L, c); it; ++it)
+      {
+        const Eigen::Index r = it.row();
+        if(m_free_index[std::size_t(r)] < 0) continue;
+        if(m_free_index[std::size_t(c)] >= 0)
+          ff.emplace_back(int(m_free_index[std::size_t(r)]), int(m_free_index[std::size_t(c)]), it.value());
+        else
+          fc.emplace_back(int(m_free_index[std::size_t(r)]), int(m_constrained_index[std::size_t(c)]), it.value());
+      }
+    Sparse_matrix Lff(m_number_of_free, m_number_of_free);
+    Lff.setFromTriplets(ff.begin(), ff.end());
+    m_Lfc.resize(m_number_of_free, m_number_of_constrained);
+    m_Lfc.setFromTriplets(fc.begin(), fc.end());
+    try {
+      m_solver.compute(Lff);
+    } catch(const Linear_solver_error& e) {
+      throw Linear_solver_error(std::string("Dirichlet problem: the free block of the Laplacian cannot be "
+                                            "factored (is there a connected component without any "
+                                            "constrained vertex?): ") + e.what());
+    }
+  }
+
+  Eigen::Index number_of_free() const { return m_number_of_free; }
+  Eigen::Index number_of_constrained() const { return m_number_of_constrained; }
+
+  /// Full solution (n rows, one column per set of values). `values` has one row per row of L; only the
+  /// rows of C are read. `rhs`, if given, is b (n rows, same columns), read at the free rows.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& values, const Eigen::MatrixXd* rhs = nullptr) const
+  {
+    if(values.rows() != m_n || (rhs != nullptr && (rhs->rows() != m_n || rhs->cols() != values.cols())))
+      throw std::invalid_argument("Dirichlet problem: values or right-hand side of the wrong size");
+    Eigen::MatrixXd xc(m_number_of_constrained, values.cols());
+    Eigen::MatrixXd bf = Eigen::MatrixXd::Zero(m_number_of_free, values.cols());
+    for(Eigen::Index i = 0; i < m_n; ++i)
+    {
+      if(m_constrained_index[std::size_t(i)] >= 0) xc.row(m_constrained_index[std::size_t(i)]) = values.row(i);
+      else if(rhs != nullptr) bf.row(m_free_index[std::size_t(i)]) = rhs->row(i);
+    }
+    bf -= m_Lfc * xc;
+    const Eigen::MatrixXd xf = m_solver.solve(bf);
+    Eigen::MatrixXd x(m_n, values.cols());
+    for(Eigen::Index i = 0; i < m_n; ++i)
+    {
+      if(m_constrained_index[std::size_t(i)] >= 0) x.row(i) = xc.row(m_constrained_index[std::size_t(i)]);
+      else x.row(i) = xf.row(m_free_index[std::size_t(i)]);
+    }
+    return x;
+  }
+
+  Eigen::VectorXd solve(const Eigen::VectorXd& values) const
+  {
+    return solve(Eigen::MatrixXd(values)).col(0);
+  }
+
+private:
+  // A component of the matrix graph without a constraint makes L_FF singular; the Cholesky
+  // factorization need not notice (round-off leaves a tiny positive pivot), so check it directly.
+  static void check_every_component_is_constrained(const Sparse_matrix& L, const std::vector<bool>& constrained)
+  {
+    const std::size_t n = constrained.size();
+    std::vector<bool> reached(n, false);
+    std::vector<Eigen::Index> stack;
+    for(std::size_t i = 0; i < n; ++i)
+      if(constrained[i] && !reached[i]) { reached[i] = true; stack.push_back(Eigen::Index(i)); }
+    while(!stack.empty())
+    {
+      const Eigen::Index c = stack.back();
+      stack.pop_back();
+      for(Sparse_matrix::InnerIterator it(L, c); it; ++it)
+        if(it.value() != 0 && !reached[std::size_t(it.row())]) { reached[std::size_t(it.row())] = true; stack.push_back(it.row()); }
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      if(!reached[i])
+        throw std::invalid_argument("Dirichlet problem: vertex " + std::to_string(i) + " lies in a connected component "
+                                    "without any constrained vertex (the solution there is not unique)");
+  }
+
+  Eigen::Index m_n;
+  Eigen::Index m_number_of_free = 0, m_number_of_constrained = 0;
+  std::vector<Eigen::Index> m_free_index, m_constrained_index;
+  Sparse_matrix m_Lfc;
+  Symmetric_sparse_solver m_solver;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_COTANGENT_LAPLACIAN_H

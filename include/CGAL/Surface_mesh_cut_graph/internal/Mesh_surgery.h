@@ -1,0 +1,655 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_MESH_SURGERY_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_MESH_SURGERY_H
+
+// Mesh surgery shared by the handle cutter (meridians, section 2.1) and the cut-graph builder
+// (link paths, section 2.2): insert curves drawn on the faces of a triangle mesh as chains of
+// edges, then cut the mesh open along a set of edges.
+
+#include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+namespace internal {
+
+/// Options of `insert_curves()`.
+struct Surgery_options
+{
+  /// Relative parameter along an edge: a crossing with `t < snap_tolerance` or
+  /// `t > 1 - snap_tolerance` is moved to the vertex, so that no sliver triangle appears, unless
+  /// snapping would make the curves touch themselves or each other or run along an edge.
+  double snap_tolerance = 0.05;
+};
+
+/// No-op visitor of the surgery; derive from it and hide the members you need.
+template <class TriangleMesh>
+struct Surgery_visitor_base
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+
+  /// `new_v` was inserted on the edge `(a, b)`, at the point `(1 - t) * a + t * b`.
+  void after_split_edge(vertex_descriptor /*new_v*/, vertex_descriptor /*a*/, vertex_descriptor /*b*/,
+                        double /*t*/) {}
+  /// `new_h` is a new edge drawn inside an old face (a piece of a curve or a re-triangulation diagonal).
+  void after_split_face(halfedge_descriptor /*new_h*/) {}
+  /// `copy` is a new vertex at the position of `original`, made when cutting along edges.
+  void after_vertex_duplicated(vertex_descriptor /*original*/, vertex_descriptor /*copy*/) {}
+  /// The cut edge of `h` was opened: `h` keeps its face, `h_new` is the new halfedge that took the
+  /// place of `opposite(h)` in the face on the other side; `opposite(h)` and `opposite(h_new)` are
+  /// the two border halfedges (the two sides of the cut). Called before the border is stitched.
+  void after_cut_edge(halfedge_descriptor /*h*/, halfedge_descriptor /*h_new*/) {}
+};
+
+namespace surgery_detail {
+
+template <class Point>
+std::array<double, 3> to_array(const Point& p)
+{
+  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+}
+
+inline double angle_at(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                       const std::array<double, 3>& c) // angle at a of the triangle (a, b, c)
+{
+  double u[3], v[3];
+  for(int i = 0; i < 3; ++i) { u[i] = b[i] - a[i]; v[i] = c[i] - a[i]; }
+  const double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  const double nv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if(nu == 0. || nv == 0.) return 0.;
+  double c_angle = (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (nu * nv);
+  c_angle = (std::max)(-1., (std::min)(1., c_angle));
+  return std::acos(c_angle);
+}
+
+inline double minimum_angle(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                            const std::array<double, 3>& c)
+{
+  return (std::min)(angle_at(a, b, c), (std::min)(angle_at(b, c, a), angle_at(c, a, b)));
+}
+
+// The index of a vertex, for error messages only (O(n) on models without stored indices).
+template <class TM>
+std::string vertex_name(typename boost::graph_traits<TM>::vertex_descriptor v, const TM& tm)
+{
+  return std::to_string(get(CGAL::get_initialized_vertex_index_map(tm), v));
+}
+
+// The halfedge of face(h)'s cycle whose next is h (works on any face degree).
+template <class TM>
+typename boost::graph_traits<TM>::halfedge_descriptor
+previous_in_cycle(typename boost::graph_traits<TM>::halfedge_descriptor h, const TM& tm)
+{
+  typename boost::graph_traits<TM>::halfedge_descriptor p = h;
+  while(next(p, tm) != h) p = next(p, tm);
+  return p;
+}
+
+// Joins u and w by an edge inside the face that holds both (or returns the edge that already
+// joins them). The face is searched around u: with disjoint curves only one face holds both.
+template <class TM, class Visitor>
+typename boost::graph_traits<TM>::halfedge_descriptor
+connect_vertices(typename boost::graph_traits<TM>::vertex_descriptor u,
+                 typename boost::graph_traits<TM>::vertex_descriptor w, TM& tm, Visitor& visitor)
+{
+  typedef typename boost::graph_traits<TM>::halfedge_descriptor halfedge_descriptor;
+  std::pair<halfedge_descriptor, bool> existing = halfedge(u, w, tm);
+  if(existing.second) return existing.first;
+  for(halfedge_descriptor hu : halfedges_around_target(u, tm))
+  {
+    if(is_border(hu, tm)) continue;
+    for(halfedge_descriptor hw : halfedges_around_face(hu, tm))
+    {
+      if(target(hw, tm) != w) continue;
+      halfedge_descriptor hnew = Euler::split_face(hu, hw, tm); // from u to w
+      visitor.after_split_face(hnew);
+      return hnew;
+    }
+  }
+  throw std::invalid_argument("insert_curves: two consecutive curve points (vertices " +
+                              vertex_name(u, tm) + " and " + vertex_name(w, tm) +
+                              ") do not lie on a common face");
+}
+
+// Triangulates the polygonal face of h (convex and planar: a piece of an old triangle) by the
+// diagonals that maximise the smallest angle (dynamic programming, O(k^3) for k corners).
+template <class TM, class VPM, class Visitor>
+void triangulate_face(typename boost::graph_traits<TM>::halfedge_descriptor h, TM& tm, VPM vpm,
+                      Visitor& visitor)
+{
+  typedef typename boost::graph_traits<TM>::vertex_descriptor vertex_descriptor;
+  std::vector<vertex_descriptor> corners;
+  for(auto hf : halfedges_around_face(h, tm)) corners.push_back(target(hf, tm));
+  const std::size_t k = corners.size();
+  if(k <= 3) return;
+  std::vector<std::array<double, 3> > p(k);
+  for(std::size_t i = 0; i < k; ++i) p[i] = to_array(get(vpm, corners[i]));
+
+  std::vector<double> best(k * k, std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> split(k * k, 0);
+  for(std::size_t length = 2; length < k; ++length)
+    for(std::size_t i = 0; i + length < k; ++i)
+    {
+      const std::size_t j = i + length;
+      double value = -1.;
+      for(std::size_t m = i + 1; m < j; ++m)
+      {
+        double q = minimum_angle(p[i], p[m], p[j]);
+        if(m > i + 1) q = (std::min)(q, best[i * k + m]);
+        if(j > m + 1) q = (std::min)(q, best[m * k + j]);
+        if(q > value) { value = q; split[i * k + j] = m; }
+      }
+      best[i * k + j] = value;
+    }
+
+  std::vector<std::pair<std::size_t, std::size_t> > diagonals, stack(1, std::make_pair(std::size_t(0), k - 1));
+  while(!stack.empty())
+  {
+    std::pair<std::size_t, std::size_t> ij = stack.back();
+    stack.pop_back();
+    if(ij.second < ij.first + 2) continue;
+    const std::size_t m = split[ij.first * k + ij.second];
+    if(m > ij.first + 1) { diagonals.emplace_back(ij.first, m); stack.emplace_back(ij.first, m); }
+    if(ij.second > m + 1) { diagonals.emplace_back(m, ij.second); stack.emplace_back(m, ij.second); }
+  }
+  // Insert the diagonals inside the pieces of this face only (two corners on one old edge also
+  // lie on the neighbouring face).
+  std::vector<typename boost::graph_traits<TM>::face_descriptor> pieces(1, face(h, tm));
+  for(const auto& d : diagonals)
+  {
+    const vertex_descriptor u = corners[d.first], w = corners[d.second];
+    bool done = false;
+    for(std::size_t f = 0; f < pieces.size() && !done; ++f)
+    {
+      typename boost::graph_traits<TM>::halfedge_descriptor hu = halfedge(pieces[f], tm), hw = hu;
+      bool has_u = false, has_w = false;
+      for(auto hf : halfedges_around_face(halfedge(pieces[f], tm), tm))
+      {
+        if(target(hf, tm) == u) { hu = hf; has_u = true; }
+        if(target(hf, tm) == w) { hw = hf; has_w = true; }
+      }
+      if(!has_u || !has_w) continue;
+      auto hnew = Euler::split_face(hu, hw, tm);
+      pieces.push_back(face(opposite(hnew, tm), tm));
+      visitor.after_split_face(hnew);
+      done = true;
+    }
+    CGAL_assertion(done);
+  }
+}
+
+} // namespace surgery_detail
+
+/// Inserts `curves` into `tm` as chains of edges (sections 2.1 and 2.2: meridians and link paths
+/// are cut through triangles). Splits the crossed edges (several points on one edge are sorted by
+/// parameter), splits the crossed faces, and re-triangulates every face left with more than three
+/// corners by the diagonals that maximise the smallest angle. Crossings closer to a vertex than
+/// `options.snap_tolerance` (relative parameter) are moved to the vertex unless that would make the
+/// curves touch themselves or each other, or make a piece of curve run along an edge.
+/// Points with `t == 0` or `t == 1` are vertices; consecutive equal vertices are merged.
+///
+/// \returns for each curve the halfedges it now runs along, in curve order: the whole cycle for a
+/// closed curve, from the first to the last point for an open one.
+/// \pre the curves refer to the current `tm`, are pairwise disjoint and simple, every face of `tm`
+/// is a triangle, and two consecutive points of a curve lie on a common face.
+/// Cost: O(m log m + sum over crossed faces of k^3), m the number of curve points, k the number of
+/// corners of a crossed face after the edge splits (small).
+/// \throws std::invalid_argument if the curves do not satisfy the preconditions.
+template <class TriangleMesh, class VertexPointMap, class Visitor>
+std::vector<std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor> >
+insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >& curves, VertexPointMap vpm,
+              const Surgery_options& options, Visitor& visitor)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+  const vertex_descriptor null_vertex = GT::null_vertex();
+  const double tolerance = options.snap_tolerance;
+
+  // One item per curve point: its edge (parameter w.r.t. halfedge(edge)), the vertex it is at
+  // (forced when t is 0 or 1), the vertex it may snap to, and whether it snapped.
+  struct Item
+  {
+    halfedge_descriptor e;   // the canonical halfedge of the edge (see canonical())
+    double t = 0.;           // w.r.t. e
+    vertex_descriptor forced; // null unless the point is a vertex
+    vertex_descriptor candidate; // snapping target or null
+    bool snapped = false;
+  };
+  // Edges are keyed by the smaller of their two halfedges: edge descriptors of some models
+  // (Polyhedron_3) compare by the halfedge they were made from.
+  auto canonical = [&](halfedge_descriptor h) { return (std::min)(h, opposite(h, tm)); };
+  std::vector<std::vector<Item> > items(curves.size());
+  for(std::size_t c = 0; c < curves.size(); ++c)
+  {
+    for(const Edge_point<TriangleMesh>& ep : curves[c].points)
+    {
+      Item item;
+      item.e = canonical(ep.halfedge);
+      const halfedge_descriptor h0 = item.e;
+      item.t = (ep.halfedge == h0) ? ep.t : 1. - ep.t;
+      if(!(ep.t >= 0. && ep.t <= 1.))
+        throw std::invalid_argument("insert_curves: curve " + std::to_string(c) +
+                                    " has a point with parameter outside [0, 1]");
+      item.forced = (item.t <= 0.) ? source(h0, tm) : (item.t >= 1.) ? target(h0, tm) : null_vertex;
+      item.candidate = item.forced;
+      if(item.forced == null_vertex)
+      {
+        if(item.t < tolerance) item.candidate = source(h0, tm);
+        else if(item.t > 1. - tolerance) item.candidate = target(h0, tm);
+      }
+      items[c].push_back(item);
+    }
+  }
+
+  // Every edge point of every curve, per edge, for the "nothing between the point and the vertex" test.
+  std::map<halfedge_descriptor, std::vector<std::pair<double, std::pair<std::size_t, std::size_t> > > > on_edge;
+  for(std::size_t c = 0; c < items.size(); ++c)
+    for(std::size_t i = 0; i < items[c].size(); ++i)
+      if(items[c][i].forced == null_vertex)
+        on_edge[items[c][i].e].push_back(std::make_pair(items[c][i].t, std::make_pair(c, i)));
+  for(auto& entry : on_edge) std::sort(entry.second.begin(), entry.second.end());
+
+  // Forced vertices may be used by one curve only.
+  std::map<vertex_descriptor, std::size_t> vertex_owner; // vertex -> curve
+  for(std::size_t c = 0; c < items.size(); ++c)
+    for(const Item& item : items[c])
+      if(item.forced != null_vertex)
+      {
+        auto inserted = vertex_owner.insert(std::make_pair(item.forced, c));
+        if(!inserted.second && inserted.first->second != c)
+          throw std::invalid_argument("insert_curves: curves " + std::to_string(inserted.first->second) +
+                                      " and " + std::to_string(c) + " both pass through vertex " +
+                                      surgery_detail::vertex_name(item.forced, tm));
+      }
+
+  auto is_incident = [&](halfedge_descriptor h, vertex_descriptor v) {
+    return source(h, tm) == v || target(h, tm) == v;
+  };
+
+  // Runs: maximal groups of cyclically consecutive items with the same candidate vertex.
+  struct Run { std::size_t curve, first, size; vertex_descriptor v; bool accepted; };
+  std::vector<Run> runs;
+  for(std::size_t c = 0; c < items.size(); ++c)
+  {
+    std::vector<Item>& its = items[c];
+    const std::size_t n = its.size();
+    if(n == 0) continue;
+    const bool closed = curves[c].is_closed;
+    // Start after a change of candidate so that a run does not wrap around the start (closed).
+    std::size_t start = 0;
+    if(closed)
+    {
+      std::size_t s = 0;
+      while(s < n && its[s].candidate == its[(s + n - 1) % n].candidate) ++s;
+      if(s == n) continue; // the whole curve has one candidate: never snap it to a point
+      start = s;
+    }
+    std::size_t i = 0;
+    while(i < n)
+    {
+      const std::size_t first = (start + i) % n;
+      const vertex_descriptor v = its[first].candidate;
+      std::size_t size = 1;
+      while(i + size < n && its[(start + i + size) % n].candidate == v) ++size;
+      bool has_snap = false;
+      for(std::size_t k = 0; k < size; ++k) has_snap |= (its[(first + k) % n].forced == null_vertex);
+      if(v != null_vertex && has_snap) runs.push_back(Run{c, first, size, v, false});
+      i += size;
+    }
+  }
+
+  auto location_vertex = [&](const Item& item) -> vertex_descriptor {
+    return item.forced != null_vertex ? item.forced : (item.snapped ? item.candidate : null_vertex);
+  };
+
+  // True when no other curve point lies on item (c, i)'s edge between it and the end vertex v.
+  auto is_first_from = [&](std::size_t c, std::size_t i, vertex_descriptor v) {
+    const Item& item = items[c][i];
+    const bool toward_source = (v == source(item.e, tm));
+    for(const auto& entry : on_edge[item.e])
+    {
+      if(entry.second == std::make_pair(c, i)) continue;
+      if(toward_source ? entry.first <= item.t : entry.first >= item.t) return false;
+    }
+    return true;
+  };
+
+  // Conditions of a snap, all static (so the result does not depend on an iteration order beyond
+  // "first come, first served" for a vertex):
+  // - the vertex is free (or forced on this very run) and is not on the border, unless the run
+  //   holds an end of an open curve (a curve must not touch the border in its middle);
+  // - no other point lies on an item's edge between the item and the vertex, so the move sweeps
+  //   over no other curve;
+  // - a neighbour of the run on an edge incident to the vertex is the first point from the vertex
+  //   on that edge: the curve will then run along the piece of edge between them.
+  std::set<vertex_descriptor> taken;
+  for(Run& run : runs)
+  {
+    const std::vector<Item>& its = items[run.curve];
+    const std::size_t n = its.size();
+    const bool closed = curves[run.curve].is_closed;
+    bool ok = taken.count(run.v) == 0;
+    auto owner = vertex_owner.find(run.v);
+    bool forced_here = false, holds_end = false;
+    for(std::size_t k = 0; k < run.size; ++k)
+    {
+      const std::size_t idx = (run.first + k) % n;
+      forced_here |= (its[idx].forced == run.v);
+      holds_end |= (!closed && (idx == 0 || idx + 1 == n));
+    }
+    if(owner != vertex_owner.end() && !forced_here) ok = false;
+    if(ok && !holds_end && !forced_here && is_border(run.v, tm)) ok = false;
+    for(std::size_t k = 0; ok && k < run.size; ++k)
+    {
+      const std::size_t idx = (run.first + k) % n;
+      if(its[idx].forced == null_vertex && !is_first_from(run.curve, idx, run.v)) ok = false;
+    }
+    const bool has_neighbor[2] = {closed || run.first > 0, closed || run.first + run.size < n};
+    const std::size_t neighbors[2] = {(run.first + n - 1) % n, (run.first + run.size) % n};
+    for(int s = 0; ok && s < 2; ++s)
+    {
+      if(!has_neighbor[s]) continue;
+      const Item& nb = its[neighbors[s]];
+      if(nb.forced == null_vertex && is_incident(nb.e, run.v) && !is_first_from(run.curve, neighbors[s], run.v))
+        ok = false;
+    }
+    if(ok)
+    {
+      run.accepted = true;
+      taken.insert(run.v);
+      for(std::size_t k = 0; k < run.size; ++k) items[run.curve][(run.first + k) % n].snapped = true;
+    }
+  }
+
+  // The locations of each curve, with consecutive equal vertices merged.
+  // A location is a vertex of tm, or an index into the list of edge points.
+  struct Location { vertex_descriptor v; std::size_t edge_point; };
+  struct Edge_point_record { halfedge_descriptor e; double t; vertex_descriptor v; };
+  std::vector<Edge_point_record> edge_points;
+  std::vector<std::vector<Location> > locations(curves.size());
+  for(std::size_t c = 0; c < items.size(); ++c)
+  {
+    const bool closed = curves[c].is_closed;
+    std::vector<Edge_point_record> records;
+    auto build = [&]() {
+      locations[c].clear();
+      records.clear();
+      for(const Item& item : items[c])
+      {
+        const vertex_descriptor v = location_vertex(item);
+        if(v != null_vertex)
+        {
+          if(!locations[c].empty() && locations[c].back().v == v) continue;
+          locations[c].push_back(Location{v, 0});
+        }
+        else
+        {
+          locations[c].push_back(Location{null_vertex, records.size()});
+          records.push_back(Edge_point_record{item.e, item.t, null_vertex});
+        }
+      }
+      if(closed && locations[c].size() > 1 && locations[c].front().v != null_vertex &&
+         locations[c].front().v == locations[c].back().v)
+        locations[c].pop_back();
+    };
+    build();
+    // Snapping must not shrink a curve to a point or a doubled edge.
+    const std::size_t minimum = closed ? 3 : 2;
+    if(locations[c].size() < minimum && items[c].size() >= minimum)
+    {
+      for(Item& item : items[c]) item.snapped = false;
+      build();
+    }
+    for(Location& l : locations[c])
+      if(l.v == null_vertex) l.edge_point += edge_points.size();
+    edge_points.insert(edge_points.end(), records.begin(), records.end());
+  }
+
+  // Checks: no vertex used twice, no two consecutive edge points on one edge. A vertex next to an
+  // edge point on an incident edge is fine: the curve runs along the piece of edge between them.
+  {
+    std::map<vertex_descriptor, std::size_t> used;
+    for(std::size_t c = 0; c < locations.size(); ++c)
+    {
+      const std::vector<Location>& loc = locations[c];
+      const std::size_t n = loc.size();
+      for(std::size_t i = 0; i < n; ++i)
+        if(loc[i].v != null_vertex)
+        {
+          auto inserted = used.insert(std::make_pair(loc[i].v, c));
+          if(!inserted.second)
+            throw std::invalid_argument("insert_curves: curve " + std::to_string(c) + " passes through vertex " +
+                                        surgery_detail::vertex_name(loc[i].v, tm) + " already used by curve " +
+                                        std::to_string(inserted.first->second));
+        }
+      const std::size_t segments = curves[c].is_closed ? n : (n == 0 ? 0 : n - 1);
+      for(std::size_t i = 0; i < segments; ++i)
+      {
+        const Location& a = loc[i];
+        const Location& b = loc[(i + 1) % n];
+        if(a.v == null_vertex && b.v == null_vertex)
+        {
+          const Edge_point_record& pa = edge_points[a.edge_point];
+          const Edge_point_record& pb = edge_points[b.edge_point];
+          if(pa.e == pb.e)
+            throw std::invalid_argument("insert_curves: curve " + std::to_string(c) +
+                                        " has two consecutive points on one edge");
+        }
+      }
+    }
+  }
+
+  // Split the crossed edges, several points per edge in increasing parameter.
+  {
+    std::map<halfedge_descriptor, std::vector<std::pair<double, std::size_t> > > per_edge;
+    for(std::size_t k = 0; k < edge_points.size(); ++k)
+      per_edge[edge_points[k].e].push_back(std::make_pair(edge_points[k].t, k));
+    for(auto& entry : per_edge)
+    {
+      std::vector<std::pair<double, std::size_t> >& list = entry.second;
+      std::sort(list.begin(), list.end());
+      for(std::size_t k = 1; k < list.size(); ++k)
+        if(list[k].first == list[k - 1].first)
+          throw std::invalid_argument("insert_curves: two curve points coincide on an edge");
+      halfedge_descriptor h = entry.first;
+      const vertex_descriptor a = source(h, tm), b = target(h, tm);
+      const Point pa = get(vpm, a), pb = get(vpm, b);
+      for(const auto& tk : list)
+      {
+        const double t = tk.first;
+        halfedge_descriptor hnew = Euler::split_edge(h, tm); // source(h) -> new vertex, then h
+        const vertex_descriptor v = target(hnew, tm);
+        put(vpm, v, Point((1. - t) * pa.x() + t * pb.x(), (1. - t) * pa.y() + t * pb.y(),
+                          (1. - t) * pa.z() + t * pb.z()));
+        edge_points[tk.second].v = v;
+        visitor.after_split_edge(v, a, b, t);
+      }
+    }
+  }
+
+  // Draw each curve piece inside its face.
+  std::vector<std::vector<vertex_descriptor> > chains(curves.size());
+  for(std::size_t c = 0; c < locations.size(); ++c)
+    for(const Location& l : locations[c])
+      chains[c].push_back(l.v != null_vertex ? l.v : edge_points[l.edge_point].v);
+  std::vector<std::vector<halfedge_descriptor> > result(curves.size());
+  for(std::size_t c = 0; c < chains.size(); ++c)
+  {
+    const std::size_t n = chains[c].size();
+    const std::size_t segments = curves[c].is_closed ? n : (n == 0 ? 0 : n - 1);
+    for(std::size_t i = 0; i < segments; ++i)
+      surgery_detail::connect_vertices(chains[c][i], chains[c][(i + 1) % n], tm, visitor);
+  }
+
+  // Re-triangulate the faces around the curves.
+  {
+    std::set<face_descriptor> to_triangulate;
+    for(const auto& chain : chains)
+      for(vertex_descriptor v : chain)
+        for(halfedge_descriptor h : halfedges_around_target(v, tm))
+          if(!is_border(h, tm) && degree(face(h, tm), tm) > 3) to_triangulate.insert(face(h, tm));
+    // Faces next to a split edge whose other side holds no curve piece also have > 3 corners;
+    // they are reached above because every split-edge vertex is on some chain.
+    for(face_descriptor f : to_triangulate)
+      surgery_detail::triangulate_face(halfedge(f, tm), tm, vpm, visitor);
+  }
+
+  for(std::size_t c = 0; c < chains.size(); ++c)
+  {
+    const std::size_t n = chains[c].size();
+    const std::size_t segments = curves[c].is_closed ? n : (n == 0 ? 0 : n - 1);
+    for(std::size_t i = 0; i < segments; ++i)
+    {
+      std::pair<halfedge_descriptor, bool> h = halfedge(chains[c][i], chains[c][(i + 1) % n], tm);
+      CGAL_assertion(h.second);
+      result[c].push_back(h.first);
+    }
+  }
+  return result;
+}
+
+/// Cuts `tm` open along `edges` (any set: closed loops, open paths ending on the border, trees with
+/// branchings). Around each vertex, every fan of faces between two consecutive cut (or border)
+/// edges gets its own vertex (the first fan keeps the original), and each cut edge becomes two border
+/// edges: `halfedge(e, tm)` keeps its face and the other side gets a new halfedge (reported by
+/// `visitor.after_cut_edge`). Border edges in `edges` are ignored.
+/// Cost: O(sum of the degrees of the vertices on the cut).
+/// \pre `tm` is a manifold surface mesh.
+template <class TriangleMesh, class EdgeRange, class VertexPointMap, class Visitor>
+void cut_along_edges(TriangleMesh& tm, const EdgeRange& edges, VertexPointMap vpm, Visitor& visitor)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+
+  // Cut edges keyed by the smaller of their halfedges (edge descriptors of Polyhedron_3 compare
+  // by the halfedge they were made from).
+  auto canonical = [&](halfedge_descriptor h) { return (std::min)(h, opposite(h, tm)); };
+  std::map<halfedge_descriptor, halfedge_descriptor> cut; // canonical -> halfedge(e), which keeps its face
+  for(edge_descriptor e : edges)
+    if(!is_border(e, tm)) cut.insert(std::make_pair(canonical(halfedge(e, tm)), halfedge(e, tm)));
+  if(cut.empty()) return;
+  auto is_cut = [&](halfedge_descriptor h) { return cut.count(canonical(h)) != 0; };
+
+  std::set<vertex_descriptor> touched;
+  for(const auto& ch : cut)
+  {
+    touched.insert(source(ch.second, tm));
+    touched.insert(target(ch.second, tm));
+  }
+
+  // 1. Fans of faces (wedges) around each touched vertex, read on the unmodified mesh: corner
+  //    halfedges (incoming, with a face) between two separators (cut edges or border) share a vertex.
+  std::vector<halfedge_descriptor> border_halfedges; // incoming border halfedges at touched vertices
+  std::vector<std::pair<halfedge_descriptor, vertex_descriptor> > new_targets;
+  for(vertex_descriptor v : touched)
+  {
+    halfedge_descriptor start = halfedge(v, tm), h = start;
+    // Start the rotation at a separator.
+    do
+    {
+      if(is_border(h, tm) || is_cut(h)) break;
+      h = opposite(next(h, tm), tm);
+    } while(h != start);
+    start = h;
+    std::size_t wedge = 0;
+    bool need_new = true, first = true;
+    vertex_descriptor current = v;
+    do
+    {
+      if(is_border(h, tm))
+      {
+        border_halfedges.push_back(h);
+        need_new = true;
+      }
+      else
+      {
+        if(is_cut(h)) need_new = true;
+        if(need_new)
+        {
+          if(!first)
+          {
+            current = add_vertex(tm);
+            put(vpm, current, get(vpm, v));
+            visitor.after_vertex_duplicated(v, current);
+          }
+          first = false;
+          need_new = false;
+          ++wedge;
+        }
+        if(current != v) new_targets.push_back(std::make_pair(h, current));
+      }
+      h = opposite(next(h, tm), tm);
+    } while(h != start);
+  }
+  for(const auto& ht : new_targets) set_target(ht.first, ht.second, tm);
+
+  // 2. Open each cut edge: a new halfedge takes the place of opposite(h) in its face; opposite(h)
+  //    and the new opposite become border halfedges.
+  const typename GT::face_descriptor null_face = GT::null_face();
+  for(const auto& ch : cut)
+  {
+    const halfedge_descriptor h = ch.second;
+    const halfedge_descriptor ho = opposite(h, tm);
+    const halfedge_descriptor p = surgery_detail::previous_in_cycle(ho, tm);
+    const halfedge_descriptor n = next(ho, tm);
+    const typename GT::face_descriptor f = face(ho, tm);
+    const halfedge_descriptor nh = halfedge(add_edge(tm), tm);
+    const halfedge_descriptor nho = opposite(nh, tm);
+    set_target(nh, target(ho, tm), tm);
+    set_face(nh, f, tm);
+    set_next(p, nh, tm);
+    set_next(nh, n, tm);
+    if(halfedge(f, tm) == ho) set_halfedge(f, nh, tm);
+    set_face(ho, null_face, tm);
+    set_face(nho, null_face, tm);
+    border_halfedges.push_back(ho);
+    border_halfedges.push_back(nho);
+    visitor.after_cut_edge(h, nh);
+  }
+
+  // 3. Border halfedges: target from the face on their other side, next by turning through the fan.
+  for(halfedge_descriptor b : border_halfedges)
+    set_target(b, target(surgery_detail::previous_in_cycle(opposite(b, tm), tm), tm), tm);
+  for(halfedge_descriptor b : border_halfedges)
+  {
+    halfedge_descriptor y = surgery_detail::previous_in_cycle(opposite(b, tm), tm);
+    while(!is_border(opposite(y, tm), tm))
+      y = surgery_detail::previous_in_cycle(opposite(y, tm), tm);
+    set_next(b, opposite(y, tm), tm);
+  }
+  for(halfedge_descriptor b : border_halfedges) set_halfedge(target(b, tm), b, tm);
+}
+
+} // namespace internal
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_MESH_SURGERY_H

@@ -1,0 +1,150 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Small wrappers around the sparse direct solvers the package uses, so that algorithm code does not
+// depend on which back-end (CHOLMOD / UMFPACK or Eigen's own) is available.
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_SPARSE_LINEAR_SOLVERS_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_SPARSE_LINEAR_SOLVERS_H
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#include <Eigen/UmfPackSupport>
+#else
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#endif
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+namespace internal {
+
+typedef Eigen::SparseMatrix<double> Sparse_matrix;
+
+/// Thrown when a factorization or a solve fails (singular or indefinite matrix, out of memory).
+class Linear_solver_error : public std::runtime_error
+{
+public:
+  explicit Linear_solver_error(const std::string& what) : std::runtime_error(what) {}
+};
+
+inline const char* eigen_info_message(Eigen::ComputationInfo info)
+{
+  switch(info) {
+    case Eigen::Success: return "success";
+    case Eigen::NumericalIssue: return "numerical issue (matrix singular or not positive definite)";
+    case Eigen::NoConvergence: return "no convergence";
+    case Eigen::InvalidInput: return "invalid input";
+  }
+  return "unknown error";
+}
+
+/// Base of both solvers: factor once, then solve as many right-hand sides as needed.
+/// `Solver` is an Eigen sparse direct solver type. Not copyable (CHOLMOD's are not).
+template <class Solver>
+class Sparse_direct_solver
+{
+public:
+  explicit Sparse_direct_solver(const char* name) : m_name(name), m_solver(new Solver())
+  {
+    silence(*m_solver);
+  }
+
+  /// Analyses and factors `A` (square, compressed or not). Cost: one sparse factorization.
+  /// Throws `Linear_solver_error` if the factorization fails (for the symmetric solver: `A` not
+  /// positive definite within round-off). Returns true on success.
+  bool compute(const Sparse_matrix& A)
+  {
+    if(A.rows() != A.cols())
+      throw std::invalid_argument(std::string(m_name) + ": the matrix is not square (" +
+                                  std::to_string(A.rows()) + " x " + std::to_string(A.cols()) + ")");
+    m_size = A.rows();
+    m_factored = false;
+    m_solver->compute(A);
+    if(m_solver->info() != Eigen::Success)
+      throw Linear_solver_error(std::string(m_name) + ": factorization of a " + std::to_string(A.rows()) +
+                                " x " + std::to_string(A.cols()) + " matrix failed: " +
+                                eigen_info_message(m_solver->info()));
+    m_factored = true;
+    return true;
+  }
+
+  bool is_factored() const { return m_factored; }
+  Eigen::Index size() const { return m_size; }
+
+  /// Solves A x = b with the factorization of the last `compute()`; `b` may hold several columns.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return solve_impl<Eigen::VectorXd>(b); }
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const { return solve_impl<Eigen::MatrixXd>(B); }
+
+  /// The underlying Eigen solver (for callers that need more, e.g. an in-place solve).
+  Solver& eigen_solver() { return *m_solver; }
+
+private:
+  // CHOLMOD prints warnings (e.g. "not positive definite") by default; the library must not print,
+  // the failure is reported through info() and the exception instead.
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+  template <class M, int UpLo>
+  static void silence(Eigen::CholmodSupernodalLLT<M, UpLo>& solver) { solver.cholmod().print = 0; }
+  template <class M>
+  static void silence(Eigen::UmfPackLU<M>& solver) { solver.umfpackControl()(UMFPACK_PRL) = 0; }
+#endif
+  template <class Other>
+  static void silence(Other&) {}
+
+  template <class Dense>
+  Dense solve_impl(const Dense& b) const
+  {
+    if(!m_factored)
+      throw Linear_solver_error(std::string(m_name) + ": solve() called before a successful compute()");
+    if(b.rows() != m_size)
+      throw std::invalid_argument(std::string(m_name) + ": right-hand side has " + std::to_string(b.rows()) +
+                                  " rows, the matrix has " + std::to_string(m_size));
+    Dense x = m_solver->solve(b);
+    if(m_solver->info() != Eigen::Success)
+      throw Linear_solver_error(std::string(m_name) + ": solve failed: " + eigen_info_message(m_solver->info()));
+    return x;
+  }
+
+  const char* m_name;
+  std::unique_ptr<Solver> m_solver; // CHOLMOD solvers are neither copyable nor movable
+  Eigen::Index m_size = 0;
+  bool m_factored = false;
+};
+
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+typedef Eigen::CholmodSupernodalLLT<Sparse_matrix> Symmetric_eigen_solver;
+typedef Eigen::UmfPackLU<Sparse_matrix> General_eigen_solver;
+#else
+// LDLT also accepts semi-definite matrices that are regular after the constraints are applied.
+typedef Eigen::SimplicialLDLT<Sparse_matrix> Symmetric_eigen_solver;
+typedef Eigen::SparseLU<Sparse_matrix, Eigen::COLAMDOrdering<int> > General_eigen_solver;
+#endif
+
+/// Sparse Cholesky of a symmetric positive definite matrix (CHOLMOD supernodal LL^T when available,
+/// Eigen's SimplicialLDLT otherwise). Only the lower triangle of the matrix is read, but passing the
+/// full symmetric matrix is fine.
+class Symmetric_sparse_solver : public Sparse_direct_solver<Symmetric_eigen_solver>
+{
+public:
+  Symmetric_sparse_solver() : Sparse_direct_solver<Symmetric_eigen_solver>("symmetric sparse solver") {}
+};
+
+/// Sparse LU of a general square matrix (UMFPACK when available, Eigen's SparseLU otherwise).
+class General_sparse_solver : public Sparse_direct_solver<General_eigen_solver>
+{
+public:
+  General_sparse_solver() : Sparse_direct_solver<General_eigen_solver>("general sparse solver") {}
+};
+
+} // namespace internal
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_SPARSE_LINEAR_SOLVERS_H

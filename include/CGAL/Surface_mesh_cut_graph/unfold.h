@@ -1,0 +1,558 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_UNFOLD_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_UNFOLD_H
+
+/// \file unfold.h
+/// The final unfolding of the disk M̄ (end of section 2.2 of the paper): the refined mesh is
+/// opened along its cut-graph γ (a seam edge map) with `CGAL::Seam_mesh`, parameterized with
+/// CGAL's Surface_mesh_parameterization, and measured (Sander et al. 2001 stretch, flipped
+/// triangles, disk check).
+///
+/// Include the header of the mesh type (`CGAL/Surface_mesh.h`, `CGAL/Polyhedron_3.h` with
+/// `CGAL/boost/graph/graph_traits_Polyhedron_3.h`) before this one: `CGAL::Seam_mesh` calls the
+/// mesh's graph functions with qualified names, which see only the overloads declared earlier.
+
+#include <CGAL/boost/graph/Seam_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_authalic_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_conformal_map_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Error_code.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/Eigen_solver_traits.h>
+
+#include <Eigen/SparseLU>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+
+/// The parameterization method of the unfolding (CGAL's Surface_mesh_parameterization).
+enum class Parameterization_method
+{
+  mean_value,          ///< Floater's mean-value coordinates, fixed convex border (the default; one-to-one)
+  tutte_barycentric,   ///< Tutte's barycentric (uniform) mapping, fixed convex border (one-to-one)
+  discrete_conformal,  ///< Eck et al.'s discrete conformal map (cotangent weights), fixed border
+  discrete_authalic,   ///< Desbrun et al.'s discrete authalic map, fixed border
+  lscm,                ///< least-squares conformal maps, free border (two vertices pinned)
+  arap                 ///< as-rigid-as-possible, free border, LSCM initialisation
+};
+
+/// The name of a method as the report and the command line spell it.
+inline const char* parameterization_method_name(Parameterization_method method)
+{
+  switch(method)
+  {
+  case Parameterization_method::mean_value: return "mean-value";
+  case Parameterization_method::tutte_barycentric: return "tutte-barycentric";
+  case Parameterization_method::discrete_conformal: return "discrete-conformal";
+  case Parameterization_method::discrete_authalic: return "discrete-authalic";
+  case Parameterization_method::lscm: return "lscm";
+  case Parameterization_method::arap: return "arap";
+  }
+  return "unknown";
+}
+
+/// Parses a name written by `parameterization_method_name()`.
+/// \throws std::invalid_argument for an unknown name.
+inline Parameterization_method parameterization_method_from_name(const std::string& name)
+{
+  for(Parameterization_method m : {Parameterization_method::mean_value, Parameterization_method::tutte_barycentric,
+                                   Parameterization_method::discrete_conformal,
+                                   Parameterization_method::discrete_authalic, Parameterization_method::lscm,
+                                   Parameterization_method::arap})
+    if(name == parameterization_method_name(m))
+      return m;
+  throw std::invalid_argument("unknown parameterization method '" + name +
+    "' (expected mean-value, tutte-barycentric, discrete-conformal, discrete-authalic, lscm or arap)");
+}
+
+/// The convex shape the border is fixed on, for the fixed-border methods (mean-value, Tutte,
+/// discrete conformal, discrete authalic); free-border methods (LSCM, ARAP) ignore it.
+enum class Border_shape
+{
+  circle,   ///< by arc length on a circle
+  square    ///< by arc length on a square, the first corner at the border vertex SMP starts from
+};
+
+/// Options of `unfold()`.
+struct Unfolding_options
+{
+  Parameterization_method method = Parameterization_method::mean_value;
+  Border_shape border = Border_shape::circle;
+  /// CGAL puts a circular border on the circle of centre (0.5, 0.5) and radius 0.5 (a square
+  /// border on [0, 1]^2). When true, the result is mapped by uv -> 2 uv - (1, 1): the unit circle
+  /// centred at the origin (the square [-1, 1]^2). Free-border results are left as they are.
+  bool rescale_to_unit_circle = true;
+  /// Weight of the shape term of ARAP (CGAL's lambda; 0 is pure ARAP).
+  double arap_lambda = 1000.;
+  /// Iterations of ARAP.
+  unsigned int arap_iterations = 50;
+};
+
+/// The outcome of `unfold()`. Codes from `not_a_disk` on are found before SMP is called;
+/// the SMP-specific ones map CGAL's `Error_code` (whose `get_error_message()` is off by one
+/// from code 4 on, so the messages here are the package's own).
+enum class Unfolding_status
+{
+  ok,
+  empty_mesh,
+  not_triangle_mesh,
+  invalid_connectivity,
+  non_manifold_vertex,
+  several_components,
+  not_a_disk,
+  border_too_short,
+  non_convex_border,
+  cannot_solve_linear_system,
+  not_one_to_one,
+  wrong_parameter,
+  non_finite_result,
+  other_parameterization_error
+};
+
+/// The distortion of a parameterization (Sander, Snyder, Gortler, Hoppe 2001, "Texture mapping
+/// progressive meshes"), with the UV area scaled to equal the 3D area, so that an isometry up to
+/// scale gives `l2_stretch == linf_stretch == 1`. This is not CGAL's `compute_L2_stretch` (a
+/// per-vertex area ratio).
+struct Distortion
+{
+  /// sqrt( sum_T A(T) (Γ_T² + γ_T²) / 2 / sum_T A(T) ), A(T) the 3D area, Γ_T >= γ_T the singular
+  /// values of the map UV -> 3D on T; >= 1, and 1 exactly for a similarity.
+  double l2_stretch = std::numeric_limits<double>::quiet_NaN();
+  /// max_T Γ_T.
+  double linf_stretch = std::numeric_limits<double>::quiet_NaN();
+  /// Triangles whose signed UV area is <= 0 (their stretch is measured on the mirrored map, and a
+  /// zero-area one makes both stretches infinite).
+  std::size_t flipped_triangles = 0;
+  double surface_area = 0.;  ///< total 3D area
+  double uv_area = 0.;       ///< total unsigned UV area, before scaling
+};
+
+/// The combinatorics of the unfolded mesh (the faces glued along every edge that is not a seam).
+struct Unfolded_topology
+{
+  std::size_t vertices = 0;   ///< vertices of the seam mesh (a seam vertex counts once per copy)
+  std::size_t edges = 0;
+  std::size_t faces = 0;
+  long euler_characteristic = 0;
+  std::size_t boundaries = 0;
+  std::size_t components = 0;
+  bool is_disk() const { return components == 1 && boundaries == 1 && euler_characteristic == 1; }
+};
+
+/// What `unfold()` returns.
+struct Unfolding_result
+{
+  Unfolding_status status = Unfolding_status::ok;
+  std::string message;                   ///< what went wrong, or "success"
+  int parameterization_error_code = 0;   ///< CGAL's `Error_code` when SMP was called
+  Parameterization_method method = Parameterization_method::mean_value;
+  Unfolded_topology topology;
+  Distortion distortion;
+  bool ok() const { return status == Unfolding_status::ok; }
+};
+
+/// Computes the Sander et al. stretch and the flipped triangles of a parameterization given per
+/// corner: `get(uv, h)` is the UV of the corner `target(h)` in the face `face(h)` (halfedges
+/// without a face are not read). Faces must be triangles. Cost: O(F).
+///
+/// \tparam CornerUVMap readable property map, key `halfedge_descriptor`, value a 2D point with
+///         `x()` and `y()`.
+/// \param np optional `vertex_point_map`.
+template <class TriangleMesh, class CornerUVMap, class NamedParameters = parameters::Default_named_parameters>
+Distortion compute_distortion(const TriangleMesh& tm, CornerUVMap uv,
+                              const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vpm;
+  Vpm vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                             get_const_property_map(vertex_point, tm));
+
+  Distortion result;
+  double weighted_sum = 0.;
+  double max_stretch = 0.;
+  bool degenerate = false;
+  for(auto f : faces(tm))
+  {
+    const auto h0 = halfedge(f, tm);
+    const auto h1 = next(h0, tm);
+    const auto h2 = next(h1, tm);
+    const auto& q1 = get(vpm, target(h0, tm));
+    const auto& q2 = get(vpm, target(h1, tm));
+    const auto& q3 = get(vpm, target(h2, tm));
+    const auto p1 = get(uv, h0), p2 = get(uv, h1), p3 = get(uv, h2);
+    const double s1 = CGAL::to_double(p1.x()), t1 = CGAL::to_double(p1.y());
+    const double s2 = CGAL::to_double(p2.x()), t2 = CGAL::to_double(p2.y());
+    const double s3 = CGAL::to_double(p3.x()), t3 = CGAL::to_double(p3.y());
+    const double signed_uv_area = 0.5 * ((s2 - s1) * (t3 - t1) - (s3 - s1) * (t2 - t1));
+
+    const double a[3] = {CGAL::to_double(q2.x()) - CGAL::to_double(q1.x()),
+                         CGAL::to_double(q2.y()) - CGAL::to_double(q1.y()),
+                         CGAL::to_double(q2.z()) - CGAL::to_double(q1.z())};
+    const double b[3] = {CGAL::to_double(q3.x()) - CGAL::to_double(q1.x()),
+                         CGAL::to_double(q3.y()) - CGAL::to_double(q1.y()),
+                         CGAL::to_double(q3.z()) - CGAL::to_double(q1.z())};
+    const double cross[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    const double area = 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+    result.surface_area += area;
+    result.uv_area += std::abs(signed_uv_area);
+    if(signed_uv_area <= 0.) ++result.flipped_triangles;
+    if(signed_uv_area == 0.) { degenerate = true; continue; }
+
+    // Partial derivatives of the affine map UV -> 3D (Sander et al., section 3).
+    const double inv = 1. / (2. * signed_uv_area);
+    double Ss[3], St[3];
+    const double Q1[3] = {CGAL::to_double(q1.x()), CGAL::to_double(q1.y()), CGAL::to_double(q1.z())};
+    const double Q2[3] = {CGAL::to_double(q2.x()), CGAL::to_double(q2.y()), CGAL::to_double(q2.z())};
+    const double Q3[3] = {CGAL::to_double(q3.x()), CGAL::to_double(q3.y()), CGAL::to_double(q3.z())};
+    for(int k = 0; k < 3; ++k)
+    {
+      Ss[k] = (Q1[k] * (t2 - t3) + Q2[k] * (t3 - t1) + Q3[k] * (t1 - t2)) * inv;
+      St[k] = (Q1[k] * (s3 - s2) + Q2[k] * (s1 - s3) + Q3[k] * (s2 - s1)) * inv;
+    }
+    const double ea = Ss[0] * Ss[0] + Ss[1] * Ss[1] + Ss[2] * Ss[2];
+    const double eb = Ss[0] * St[0] + Ss[1] * St[1] + Ss[2] * St[2];
+    const double ec = St[0] * St[0] + St[1] * St[1] + St[2] * St[2];
+    const double root = std::sqrt((ea - ec) * (ea - ec) + 4. * eb * eb);
+    const double largest = std::sqrt(0.5 * (ea + ec + root));
+    weighted_sum += area * 0.5 * (ea + ec);
+    max_stretch = (std::max)(max_stretch, largest);
+  }
+  if(result.surface_area <= 0. || result.uv_area <= 0.)
+    return result;
+  // Scaling UV by s divides the stretch by s; s = sqrt(A_3D / A_UV) equalises the areas.
+  const double scale = std::sqrt(result.uv_area / result.surface_area);
+  if(degenerate)
+  {
+    result.l2_stretch = result.linf_stretch = std::numeric_limits<double>::infinity();
+    return result;
+  }
+  result.l2_stretch = std::sqrt(weighted_sum / result.surface_area) * scale;
+  result.linf_stretch = max_stretch * scale;
+  return result;
+}
+
+namespace internal {
+
+// UV map of a Seam_mesh: a seam-mesh vertex is represented by a halfedge of the underlying mesh,
+// so the UVs live in a halfedge-keyed map of that mesh (the layout CGAL's examples use).
+template <class SeamMesh, class HalfedgeUVMap>
+struct Seam_vertex_uv_map
+{
+  typedef typename boost::graph_traits<SeamMesh>::vertex_descriptor key_type;
+  typedef typename boost::property_traits<HalfedgeUVMap>::value_type value_type;
+  typedef value_type reference;
+  typedef boost::read_write_property_map_tag category;
+  HalfedgeUVMap map;
+  friend value_type get(const Seam_vertex_uv_map& m, const key_type& v) { return get(m.map, v.hd.tmhd); }
+  friend void put(const Seam_vertex_uv_map& m, const key_type& v, const value_type& p) { put(m.map, v.hd.tmhd, p); }
+};
+
+inline std::string smp_error_message(int code)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  switch(code)
+  {
+  case SMP::OK: return "success";
+  case SMP::ERROR_EMPTY_MESH: return "the parameterizer found the mesh empty";
+  case SMP::ERROR_NON_TRIANGULAR_MESH: return "the parameterizer found a face that is not a triangle";
+  case SMP::ERROR_NO_TOPOLOGICAL_DISC: return "the parameterizer found that the cut mesh is not a topological disk";
+  case SMP::ERROR_NO_TOPOLOGICAL_BALL: return "the parameterizer found that the mesh is not a topological ball";
+  case SMP::ERROR_BORDER_TOO_SHORT: return "the border is too short for this border parameterization";
+  case SMP::ERROR_NON_CONVEX_BORDER: return "this parameterization method requires a convex border";
+  case SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return "the parameterizer could not solve its linear system";
+  case SMP::ERROR_NO_1_TO_1_MAPPING: return "the parameterization is not one-to-one";
+  case SMP::ERROR_WRONG_PARAMETER: return "the parameterizer received an unexpected parameter";
+  }
+  return "unknown parameterization error " + std::to_string(code);
+}
+
+inline Unfolding_status smp_status(int code)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  switch(code)
+  {
+  case SMP::OK: return Unfolding_status::ok;
+  case SMP::ERROR_EMPTY_MESH: return Unfolding_status::empty_mesh;
+  case SMP::ERROR_NON_TRIANGULAR_MESH: return Unfolding_status::not_triangle_mesh;
+  case SMP::ERROR_NO_TOPOLOGICAL_DISC: return Unfolding_status::not_a_disk;
+  case SMP::ERROR_BORDER_TOO_SHORT: return Unfolding_status::border_too_short;
+  case SMP::ERROR_NON_CONVEX_BORDER: return Unfolding_status::non_convex_border;
+  case SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return Unfolding_status::cannot_solve_linear_system;
+  case SMP::ERROR_NO_1_TO_1_MAPPING: return Unfolding_status::not_one_to_one;
+  case SMP::ERROR_WRONG_PARAMETER: return Unfolding_status::wrong_parameter;
+  }
+  return Unfolding_status::other_parameterization_error;
+}
+
+// A sparse direct LU: the fixed-border systems are not symmetric (mean-value, authalic), and
+// SMP's default BiCGSTAB + ILUT is several times slower on meshes of ~10^4 vertices.
+typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType,
+                                                  Eigen::COLAMDOrdering<int> > > Direct_sparse_solver;
+
+template <class SeamMesh, class UVMap, class BorderParameterizer>
+int run_fixed_border(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::halfedge_descriptor bhd,
+                     UVMap uv, Parameterization_method method, BorderParameterizer border)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef Direct_sparse_solver Solver;
+  switch(method)
+  {
+  case Parameterization_method::mean_value:
+    return SMP::parameterize(mesh, SMP::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+  case Parameterization_method::tutte_barycentric:
+    return SMP::parameterize(mesh, SMP::Barycentric_mapping_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+  case Parameterization_method::discrete_conformal:
+    return SMP::parameterize(mesh, SMP::Discrete_conformal_map_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+  case Parameterization_method::discrete_authalic:
+    return SMP::parameterize(mesh, SMP::Discrete_authalic_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+  default:
+    return SMP::ERROR_WRONG_PARAMETER;
+  }
+}
+
+} // namespace internal
+
+/// Unfolds the mesh `tm` cut along the seam edges (`get(seam, e) == true`) into the plane with
+/// CGAL's Surface_mesh_parameterization on a `CGAL::Seam_mesh`, and measures the result.
+/// The seam is the cut-graph γ as edges of the (refined) mesh: it may branch, end inside the
+/// surface, and join boundaries; seam marks on border edges are ignored. The faces glued along
+/// every other edge must form one disk (Euler characteristic 1, one boundary), which is checked
+/// before the parameterizer is called, as are triangle faces, valid connectivity, manifold
+/// vertices and a single connected component (SMP asserts or fails obscurely otherwise).
+///
+/// On success `uv` holds, for every halfedge `h` with a face, the UV of corner `target(h)` of
+/// `face(h)`: a vertex on the seam has one UV per side of the seam. On failure `uv` is left
+/// untouched and the status says why.
+///
+/// The parameterizers read the mesh's internal vertex point map (`get(CGAL::vertex_point, tm)`:
+/// SMP's mean-value weights cannot take another one), and so does the distortion measure here.
+///
+/// Cost: the sparse solve of the chosen method (one for the fixed-border methods and LSCM,
+/// `arap_iterations` for ARAP) plus O(n) for the checks and the measures.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map.
+/// \tparam SeamEdgeMap readable property map, key `edge_descriptor`, value `bool`.
+/// \tparam CornerUVMap writable property map, key `halfedge_descriptor`, value a `Point_2` of the
+///         mesh's kernel.
+template <class TriangleMesh, class SeamEdgeMap, class CornerUVMap>
+Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv,
+                        const Unfolding_options& options = Unfolding_options())
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Vpm;
+  typedef typename boost::property_traits<Vpm>::value_type Point_3;
+  typedef typename CGAL::Kernel_traits<Point_3>::Kernel Kernel;
+  typedef typename Kernel::Point_2 Point_2;
+
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<bool> >::const_type Seam_edge_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<bool> >::const_type Seam_vertex_map;
+  typedef CGAL::Seam_mesh<TriangleMesh, Seam_edge_map, Seam_vertex_map> Seam_mesh;
+  typedef boost::graph_traits<Seam_mesh> SGT;
+  typedef typename SGT::halfedge_descriptor seam_halfedge_descriptor;
+  typedef typename SGT::vertex_descriptor seam_vertex_descriptor;
+
+  Unfolding_result result;
+  result.method = options.method;
+  auto fail = [&](Unfolding_status status, const std::string& message) {
+    result.status = status;
+    result.message = message;
+    return result;
+  };
+
+  // Input checks.
+  if(faces(tm).empty())
+    return fail(Unfolding_status::empty_mesh, "the mesh has no faces");
+  if(!CGAL::is_valid_polygon_mesh(tm))
+    return fail(Unfolding_status::invalid_connectivity, "the halfedge connectivity of the mesh is not valid");
+  auto vertex_index = CGAL::get_initialized_vertex_index_map(tm);
+  auto face_index = CGAL::get_initialized_face_index_map(tm);
+  for(face_descriptor f : faces(tm))
+    if(!CGAL::is_triangle(halfedge(f, tm), tm))
+      return fail(Unfolding_status::not_triangle_mesh, "face " + std::to_string(get(face_index, f)) +
+                  " is not a triangle");
+  // A pinched vertex has more incoming halfedges than its umbrella (PMP::is_non_manifold_vertex
+  // costs O(n) per vertex, so count instead: O(n) in all).
+  {
+    std::vector<std::size_t> incoming(num_vertices(tm), 0);
+    for(halfedge_descriptor h : halfedges(tm))
+      ++incoming[get(vertex_index, target(h, tm))];
+    for(vertex_descriptor v : vertices(tm))
+    {
+      if(halfedge(v, tm) == GT::null_halfedge()) continue;
+      const std::size_t umbrella = static_cast<std::size_t>(CGAL::halfedges_around_target(v, tm).size());
+      if(umbrella != incoming[get(vertex_index, v)])
+        return fail(Unfolding_status::non_manifold_vertex, "vertex " + std::to_string(get(vertex_index, v)) +
+                    " is non-manifold (pinched)");
+    }
+  }
+
+  // Seam maps of the Seam_mesh: border edges are not seams; seam vertices are exactly the
+  // endpoints of seam edges (Seam_mesh's precondition).
+  Seam_edge_map seam_edges = get(CGAL::dynamic_edge_property_t<bool>(), tm);
+  Seam_vertex_map seam_vertices = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
+  for(vertex_descriptor v : vertices(tm)) put(seam_vertices, v, false);
+  std::size_t number_of_seam_edges = 0;
+  for(edge_descriptor e : edges(tm))
+  {
+    const bool is_seam = get(seam, e) && !is_border(e, tm);
+    put(seam_edges, e, is_seam);
+    if(is_seam)
+    {
+      ++number_of_seam_edges;
+      put(seam_vertices, source(e, tm), true);
+      put(seam_vertices, target(e, tm), true);
+    }
+  }
+
+  // Components and boundaries of the faces glued along non-seam edges.
+  {
+    std::vector<std::size_t> parent(num_faces(tm));
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    auto find = [&](std::size_t i) {
+      while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
+      return i;
+    };
+    std::size_t components = num_faces(tm);
+    for(edge_descriptor e : edges(tm))
+    {
+      if(is_border(e, tm) || get(seam_edges, e)) continue;
+      const halfedge_descriptor h = halfedge(e, tm);
+      const std::size_t a = find(get(face_index, face(h, tm)));
+      const std::size_t b = find(get(face_index, face(opposite(h, tm), tm)));
+      if(a != b) { parent[b] = a; --components; }
+    }
+    result.topology.components = components;
+  }
+  Seam_mesh seam_mesh(tm, seam_edges, seam_vertices);
+  seam_mesh.set_seam_edges_number(static_cast<typename Seam_mesh::edges_size_type>(number_of_seam_edges));
+  result.topology.vertices = static_cast<std::size_t>(num_vertices(seam_mesh));
+  result.topology.edges = static_cast<std::size_t>(num_edges(seam_mesh));
+  result.topology.faces = static_cast<std::size_t>(num_faces(seam_mesh));
+  result.topology.euler_characteristic = static_cast<long>(result.topology.vertices) -
+    static_cast<long>(result.topology.edges) + static_cast<long>(result.topology.faces);
+  seam_halfedge_descriptor border_halfedge;
+  bool has_border = false;
+  {
+    std::set<seam_halfedge_descriptor> visited;
+    for(seam_halfedge_descriptor h : halfedges(seam_mesh))
+    {
+      if(face(h, seam_mesh) != SGT::null_face() || visited.count(h)) continue;
+      if(!has_border) { border_halfedge = h; has_border = true; }
+      ++result.topology.boundaries;
+      seam_halfedge_descriptor c = h;
+      std::size_t guard = 0;
+      do
+      {
+        visited.insert(c);
+        c = next(c, seam_mesh);
+      } while(c != h && ++guard <= 2 * num_halfedges(tm));
+    }
+  }
+  if(result.topology.components != 1)
+    return fail(Unfolding_status::several_components, "the cut mesh has " +
+                std::to_string(result.topology.components) + " connected components; one disk is needed");
+  if(!result.topology.is_disk())
+    return fail(Unfolding_status::not_a_disk, "the mesh cut along the seam is not a disk: Euler characteristic " +
+                std::to_string(result.topology.euler_characteristic) + ", " +
+                std::to_string(result.topology.boundaries) + " boundaries (a disk has 1 and 1)");
+
+  // Parameterize.
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<Point_2> >::const_type
+    Halfedge_uv_map;
+  Halfedge_uv_map halfedge_uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), tm);
+  internal::Seam_vertex_uv_map<Seam_mesh, Halfedge_uv_map> seam_uv{halfedge_uv};
+  int code = SMP::OK;
+  bool fixed_border = false;
+  switch(options.method)
+  {
+  case Parameterization_method::mean_value:
+  case Parameterization_method::tutte_barycentric:
+  case Parameterization_method::discrete_conformal:
+  case Parameterization_method::discrete_authalic:
+    fixed_border = true;
+    if(options.border == Border_shape::circle)
+      code = internal::run_fixed_border(seam_mesh, border_halfedge, seam_uv, options.method,
+                                        SMP::Circular_border_arc_length_parameterizer_3<Seam_mesh>());
+    else
+      code = internal::run_fixed_border(seam_mesh, border_halfedge, seam_uv, options.method,
+                                        SMP::Square_border_arc_length_parameterizer_3<Seam_mesh>());
+    break;
+  case Parameterization_method::lscm:
+    code = SMP::parameterize(seam_mesh, SMP::LSCM_parameterizer_3<Seam_mesh>(), border_halfedge, seam_uv);
+    break;
+  case Parameterization_method::arap:
+  {
+    typedef SMP::ARAP_parameterizer_3<Seam_mesh> Arap;
+    code = SMP::parameterize(seam_mesh, Arap(typename Arap::Border_parameterizer(),
+                                             typename Arap::Solver_traits(), options.arap_lambda,
+                                             options.arap_iterations),
+                             border_halfedge, seam_uv);
+    break;
+  }
+  }
+  result.parameterization_error_code = code;
+  if(code != SMP::OK)
+    return fail(internal::smp_status(code), internal::smp_error_message(code));
+
+  // Copy the UVs to every corner, checking they are finite.
+  const bool rescale = fixed_border && options.rescale_to_unit_circle;
+  for(face_descriptor f : faces(tm))
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const seam_vertex_descriptor corner = target(seam_halfedge_descriptor(h), seam_mesh);
+      Point_2 p = get(halfedge_uv, corner.hd.tmhd);
+      if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())))
+        return fail(Unfolding_status::non_finite_result, "the parameterizer produced a non-finite UV at vertex " +
+                    std::to_string(get(vertex_index, target(h, tm))));
+    }
+  for(face_descriptor f : faces(tm))
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const seam_vertex_descriptor corner = target(seam_halfedge_descriptor(h), seam_mesh);
+      Point_2 p = get(halfedge_uv, corner.hd.tmhd);
+      if(rescale)
+        p = Point_2(2 * p.x() - 1, 2 * p.y() - 1);
+      put(uv, h, p);
+    }
+  result.distortion = compute_distortion(tm, uv);
+  result.status = Unfolding_status::ok;
+  result.message = "success";
+  return result;
+}
+
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_UNFOLD_H

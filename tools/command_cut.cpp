@@ -1,0 +1,294 @@
+// cut_graph MESH [options]: the main job. Computes a cut-graph of MESH from a scalar field and
+// unfolds the disk it opens; writes the unfolded mesh, the cut, a picture and a JSON report.
+
+#include "Arguments.h"
+#include "Command_registry.h"
+#include "Json.h"
+#include "Mesh_input.h"
+
+#include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
+#include <CGAL/Surface_mesh_cut_graph/IO/write_unfolded_obj.h>
+#include <CGAL/Surface_mesh_cut_graph/IO/write_unfolding_svg.h>
+#include <CGAL/Surface_mesh_cut_graph/IO/internal/Atomic_file.h>
+#include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
+
+#include <chrono>
+#include <iostream>
+
+namespace cut_graph_tool {
+namespace {
+
+namespace SMCG = CGAL::Surface_mesh_cut_graph;
+
+const char* cut_help =
+  "Usage: cut_graph MESH [options] -o OUT.obj\n"
+  "Cuts MESH open into a topological disk along a cut-graph built from the iso-contours of a scalar\n"
+  "field (Patane, Spagnuolo, Falcidieno 2007) and unfolds the disk onto the plane.\n"
+  "  --function KIND[:ARGS]   scalar field f (default height): height[:X,Y,Z], geodesic[:V,...],\n"
+  "                           integral-geodesic[:N], curvature-geodesic, harmonic[:MAX,MIN],\n"
+  "                           eigen[:K], file:PATH (one value per vertex)\n"
+  "  --levels N               number of levels of the Reeb graph (default 16; refined where needed)\n"
+  "  --meridian shortest|middle   which iso-contour of a handle becomes its meridian (default shortest)\n"
+  "  --join bifurcations|no-bifurcations|source:VERTEX   how the boundaries are linked (default\n"
+  "                           bifurcations); source:V makes every link path start at vertex V\n"
+  "  --weights mean-value|floater|uniform|cotangent   weights of the planar embedding (default mean-value)\n"
+  "  --schedule paper|single  re-embed after each link (paper) or embed once (single, default)\n"
+  "  --unfold METHOD          parameterization of the disk: mean-value (default), tutte-barycentric,\n"
+  "                           discrete-conformal, discrete-authalic, lscm, arap\n"
+  "  -o, --output OUT.obj     the refined surface as v, the unfolding as vt, faces as f v/vt (required)\n"
+  "  --cut CUT.obj            the cut-graph as OBJ polylines (l)\n"
+  "  --report REPORT.json     JSON report of every stage\n"
+  "  --svg PICTURE.svg        picture of the unfolding, seam in red, input boundaries in blue\n"
+  "  --quiet                  no summary on standard output\n"
+  "Exit codes: 0 success, 1 bad input or a stage that cannot be done (the message says why),\n"
+  "2 usage error. Outputs are written only when every stage succeeded.\n";
+
+SMCG::Link_variant parse_join(const std::string& text, std::size_t& source)
+{
+  if(text == "bifurcations") return SMCG::Link_variant::bifurcations;
+  if(text == "no-bifurcations") return SMCG::Link_variant::no_bifurcations;
+  if(text.rfind("source:", 0) == 0)
+  {
+    const std::string number = text.substr(7);
+    std::size_t used = 0;
+    try { source = std::stoul(number, &used); } catch(...) { used = 0; }
+    if(used == 0 || used != number.size())
+      throw Usage_error("--join source:VERTEX needs a vertex index, not '" + number + "'");
+    return SMCG::Link_variant::source_point;
+  }
+  throw Usage_error("--join must be bifurcations, no-bifurcations or source:VERTEX, not '" + text + "'");
+}
+
+SMCG::Embedding_weights parse_weights(const std::string& text)
+{
+  if(text == "mean-value") return SMCG::Embedding_weights::mean_value;
+  if(text == "floater") return SMCG::Embedding_weights::floater_shape_preserving;
+  if(text == "uniform") return SMCG::Embedding_weights::uniform;
+  if(text == "cotangent") return SMCG::Embedding_weights::cotangent;
+  throw Usage_error("--weights must be mean-value, floater, uniform or cotangent, not '" + text + "'");
+}
+
+const char* weights_name(SMCG::Embedding_weights weights)
+{
+  switch(weights)
+  {
+  case SMCG::Embedding_weights::mean_value: return "mean-value";
+  case SMCG::Embedding_weights::floater_shape_preserving: return "floater";
+  case SMCG::Embedding_weights::uniform: return "uniform";
+  case SMCG::Embedding_weights::cotangent: return "cotangent";
+  }
+  return "unknown";
+}
+
+Json topology_json(const SMCG::Mesh_topology& t)
+{
+  Json j = Json::object();
+  j["vertices"] = t.vertices;
+  j["faces"] = t.faces;
+  j["boundaries"] = t.boundaries;
+  j["components"] = t.components;
+  j["genus"] = t.genus;
+  j["euler_characteristic"] = t.euler_characteristic;
+  return j;
+}
+
+int run_cut(const std::vector<std::string>& raw)
+{
+  Arguments arguments(raw,
+                      {"--function", "--levels", "--meridian", "--join", "--weights", "--schedule", "--unfold",
+                       "--output", "--cut", "--report", "--svg"},
+                      {"--quiet"}, {{"-o", "--output"}});
+  if(arguments.positional().size() != 1)
+    throw Usage_error("expected one mesh file");
+  if(!arguments.has("--output"))
+    throw Usage_error("the output file -o OUT.obj is required");
+  const std::string path = arguments.positional()[0];
+  const std::string function = arguments.value("--function", "height");
+  const long levels = arguments.integer("--levels", 16);
+  if(levels < 1)
+    throw Usage_error("--levels needs a positive number");
+
+  SMCG::Cut_graph_options options;
+  const std::string meridian = arguments.value("--meridian", "shortest");
+  if(meridian == "shortest") options.meridian = SMCG::Meridian_choice::shortest;
+  else if(meridian == "middle") options.meridian = SMCG::Meridian_choice::middle;
+  else throw Usage_error("--meridian must be shortest or middle, not '" + meridian + "'");
+  options.join = parse_join(arguments.value("--join", "bifurcations"), options.source_vertex);
+  options.weights = parse_weights(arguments.value("--weights", "mean-value"));
+  const std::string schedule = arguments.value("--schedule", "single");
+  if(schedule == "paper") options.schedule = SMCG::Embedding_schedule::paper;
+  else if(schedule == "single") options.schedule = SMCG::Embedding_schedule::single;
+  else throw Usage_error("--schedule must be paper or single, not '" + schedule + "'");
+  try { options.unfolding.method = SMCG::parameterization_method_from_name(arguments.value("--unfold", "mean-value")); }
+  catch(const std::invalid_argument& e) { throw Usage_error(e.what()); }
+
+  const auto start = std::chrono::steady_clock::now();
+  Surface_mesh mesh;
+  std::string error;
+  if(!read_pipeline_mesh(path, mesh, error))
+  {
+    std::cerr << "cut_graph: " << error << "\n";
+    return bad_input;
+  }
+
+  // 1. The scalar field.
+  auto field_start = std::chrono::steady_clock::now();
+  auto f = mesh.add_property_map<Surface_mesh::Vertex_index, double>("v:cut_graph_function", 0.).first;
+  try { SMCG::compute_scalar_function(mesh, function, f); }
+  catch(const std::exception& e)
+  {
+    std::cerr << "cut_graph: " << path << ": the function " << function << " cannot be computed: " << e.what() << "\n";
+    return bad_input;
+  }
+  const double field_ms = SMCG::internal::milliseconds_since(field_start);
+
+  // 2-5. Reeb graph, handle cuts, link paths, schema, unfolding.
+  SMCG::Reeb_graph_options reeb_options;
+  reeb_options.number_of_levels = static_cast<std::size_t>(levels);
+  typedef decltype(f) Function_map;
+  std::unique_ptr<SMCG::Cut_graph_family<Surface_mesh, Function_map> > family;
+  SMCG::Cut_graph_result<Surface_mesh> result;
+  try
+  {
+    family.reset(new SMCG::Cut_graph_family<Surface_mesh, Function_map>(mesh, f, reeb_options));
+    family->compute(options, result);
+  }
+  catch(const SMCG::No_handle_cut_error& e)
+  {
+    std::cerr << "cut_graph: " << path << ": " << e.what() << "\n";
+    return bad_input;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "cut_graph: " << path << ": " << e.what() << "\n";
+    return bad_input;
+  }
+  if(result.unfolding.status != SMCG::Unfolding_status::ok)
+  {
+    std::cerr << "cut_graph: " << path << ": the unfolding failed: " << result.unfolding.message << "\n";
+    return bad_input;
+  }
+  const auto& reeb = family->reeb_graph();
+  const auto& refined = result.cut_graph.refined_mesh;
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), refined);
+  for(auto h : refined.halfedges())
+    if(!refined.is_border(h))
+      put(uv, h, result.corner_uv(h));
+
+  // The report.
+  Json report = Json::object();
+  report["file"] = path;
+  report["input"] = topology_json(result.input_topology);
+  Json& settings = report["options"] = Json::object();
+  settings["function"] = function;
+  settings["levels"] = levels;
+  settings["meridian"] = meridian;
+  settings["join"] = SMCG::link_variant_name(options.join);
+  if(options.join == SMCG::Link_variant::source_point)
+    settings["source_vertex"] = options.source_vertex;
+  settings["weights"] = weights_name(options.weights);
+  settings["schedule"] = SMCG::embedding_schedule_name(options.schedule);
+  settings["defaults_used"] = arguments.has("--function") && arguments.has("--join") ? "none" :
+    "unset options take the defaults: height along the principal axis, 16 levels, shortest meridians, "
+    "bifurcations, mean-value weights, single embedding, mean-value unfolding on the unit circle";
+  Json& reeb_json = report["reeb_graph"] = Json::object();
+  reeb_json["nodes"] = reeb.number_of_nodes();
+  reeb_json["arcs"] = reeb.number_of_arcs();
+  reeb_json["loops"] = reeb.number_of_loops();
+  reeb_json["levels"] = reeb.levels().size();
+  reeb_json["refinements"] = reeb.number_of_refinements();
+  Json& cuts = report["handle_cuts"] = Json::array();
+  for(const SMCG::Handle_cut& cut : result.handle_cuts)
+  {
+    Json c = Json::object();
+    c["length"] = cut.length;
+    c["closed"] = cut.is_closed;
+    c["level"] = cut.level;
+    c["kind"] = cut.kind == SMCG::Handle_cut::merging ? "merging" : "genus-lowering";
+    cuts.push_back(c);
+  }
+  report["genus0"] = topology_json(result.genus0_topology);
+  const auto& statistics = result.cut_graph.statistics;
+  Json& cut_graph = report["cut_graph"] = Json::object();
+  cut_graph["length"] = statistics.cut_length;
+  cut_graph["link_path_length"] = statistics.link_path_length;
+  cut_graph["link_paths"] = statistics.link_paths;
+  cut_graph["bifurcations"] = statistics.bifurcations;
+  cut_graph["embeddings"] = statistics.number_of_embeddings;
+  cut_graph["seam_edges"] = result.cut_graph.seam_edges.size();
+  cut_graph["embedding_flipped_triangles"] = statistics.flipped_triangles;
+  cut_graph["cotangent_fallbacks"] = statistics.cotangent_fallbacks;
+  Json& schema = report["polygonal_schema"] = Json::object();
+  schema["word"] = result.schema.to_string();
+  schema["sides"] = result.schema.number_of_sides();
+  schema["redundant_edges"] = result.schema.number_of_redundant_edges();
+  schema["glued_genus"] = result.glued_schema.genus;
+  schema["glued_boundaries"] = result.glued_schema.boundaries;
+  schema["glued_orientable"] = result.glued_schema.is_orientable;
+  Json& disk = report["disk"] = Json::object();
+  disk["euler_characteristic"] = result.disk_topology.euler_characteristic;
+  disk["boundaries"] = result.disk_topology.boundaries;
+  disk["components"] = result.disk_topology.components;
+  disk["vertices"] = result.disk_topology.vertices;
+  disk["faces"] = result.disk_topology.faces;
+  Json& parameterization = report["parameterization"] = Json::object();
+  parameterization["method"] = SMCG::parameterization_method_name(result.unfolding.method);
+  parameterization["l2_stretch"] = result.unfolding.distortion.l2_stretch;
+  parameterization["linf_stretch"] = result.unfolding.distortion.linf_stretch;
+  parameterization["flipped_triangles"] = result.unfolding.distortion.flipped_triangles;
+  parameterization["unfolded_is_disk"] = result.unfolding.topology.is_disk();
+  Json& timings = report["timings_ms"] = Json::object();
+  timings["function"] = field_ms;
+  timings["reeb_graph"] = result.timings.reeb_graph;
+  timings["handle_cuts"] = result.timings.handle_cuts;
+  timings["cut_graph"] = result.timings.cut_graph;
+  timings["schema"] = result.timings.schema;
+  timings["unfolding"] = result.timings.unfolding;
+  timings["total"] = SMCG::internal::milliseconds_since(start);
+
+  // Outputs, each written atomically, only now that every stage succeeded.
+  try
+  {
+    SMCG::IO::write_unfolded_obj(arguments.value("--output"), refined, uv);
+    if(arguments.has("--cut"))
+      SMCG::IO::write_polylines_obj(arguments.value("--cut"), result.cut_graph.polylines);
+    if(arguments.has("--svg"))
+      SMCG::IO::write_unfolding_svg(arguments.value("--svg"), refined, uv);
+    if(arguments.has("--report"))
+      SMCG::internal::write_file_atomically(arguments.value("--report"),
+                                            [&](std::ostream& out) { out << report.dump() << "\n"; });
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "cut_graph: cannot write the outputs: " << e.what() << "\n";
+    return bad_input;
+  }
+
+  if(!arguments.has("--quiet"))
+  {
+    const auto& in = result.input_topology;
+    std::cout << path << ": " << in.vertices << " vertices, genus " << in.genus << ", " << in.boundaries
+              << " boundaries\n"
+              << "  f = " << function << "; Reeb graph: " << reeb.number_of_nodes() << " nodes, "
+              << reeb.number_of_arcs() << " arcs, " << reeb.number_of_loops() << " loops\n"
+              << "  " << result.handle_cuts.size() << " handle cuts -> M*: genus " << result.genus0_topology.genus
+              << ", " << result.genus0_topology.boundaries << " boundaries\n"
+              << "  " << statistics.link_paths << " link paths (" << SMCG::link_variant_name(options.join)
+              << ", " << statistics.bifurcations << " bifurcations), cut length " << statistics.cut_length << "\n"
+              << "  polygonal schema (" << result.schema.number_of_sides() << " sides): " << result.schema.to_string()
+              << "\n"
+              << "  disk: Euler characteristic " << result.disk_topology.euler_characteristic << ", "
+              << result.disk_topology.boundaries << " boundary\n"
+              << "  unfolding (" << SMCG::parameterization_method_name(result.unfolding.method) << "): L2 stretch "
+              << result.unfolding.distortion.l2_stretch << ", Linf stretch " << result.unfolding.distortion.linf_stretch
+              << ", " << result.unfolding.distortion.flipped_triangles << " flipped triangles\n"
+              << "  total " << SMCG::internal::milliseconds_since(start) << " ms\n";
+  }
+  return success;
+}
+
+Command_registration registration("cut", {"cut MESH open along a cut-graph and unfold it (the main job; "
+                                          "'cut_graph MESH ...' runs it)", cut_help, run_cut});
+
+} // namespace
+} // namespace cut_graph_tool
