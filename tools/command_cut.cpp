@@ -171,9 +171,7 @@ int run_cut(const std::vector<std::string>& raw)
   const auto& reeb = family->reeb_graph();
   const auto& refined = result.cut_graph.refined_mesh;
   auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), refined);
-  for(auto h : refined.halfedges())
-    if(!refined.is_border(h))
-      put(uv, h, result.corner_uv(h));
+  result.copy_uv(uv);
 
   // The report.
   Json report = Json::object();

@@ -13,7 +13,8 @@ foreach(source ${SMCG_TEST_SOURCES})
     SMCG_DEFAULT_MESH="${SMCG_DEFAULT_MESH}"
     SMCG_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
     $<$<TARGET_EXISTS:cut_graph>:SMCG_CUT_GRAPH_EXECUTABLE="$<TARGET_FILE:cut_graph>">)
-  if(TARGET cut_graph)
+  # Only the tests of the command-line program wait for it to be built.
+  if(TARGET cut_graph AND name MATCHES "^test_cut_graph")
     add_dependencies(${name} cut_graph)
   endif()
   add_test(NAME ${name} COMMAND ${name})

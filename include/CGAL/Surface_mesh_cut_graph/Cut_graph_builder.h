@@ -810,8 +810,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       // A face around v (or around one of its copies at the same uv, for the single schedule's
       // slits) whose corner contains the direction towards Q: returns the halfedge h with
       // target(h) == v of that face, and how the segment leaves the corner.
-      enum Exit { none, through_opposite_edge, along_next, along_previous };
-      auto leave_vertex = [&](vertex_descriptor v, halfedge_descriptor& corner) -> Exit {
+      enum Way_out { none, through_opposite_edge, along_next, along_previous };
+      auto leave_vertex = [&](vertex_descriptor v, halfedge_descriptor& corner) -> Way_out {
         const Uv V = get(state.uv, v);
         for(halfedge_descriptor h : halfedges_around_target(v, disk))
         {
@@ -854,20 +854,20 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       // Start: vp or a copy at the same uv.
       vertex_descriptor v = vp;
       halfedge_descriptor corner = GT::null_halfedge();
-      Exit exit = leave_vertex(v, corner);
-      if(exit == none)
+      Way_out way_out = leave_vertex(v, corner);
+      if(way_out == none)
       {
         const std::size_t id = get(state.uncut, vp);
         // Copies of vp are border vertices with the same uncut id and the same uv.
-        for(std::size_t r = 0; r < loops.size() && exit == none; ++r)
+        for(std::size_t r = 0; r < loops.size() && way_out == none; ++r)
           for(halfedge_descriptor b : halfedges_around_face(loops[r], disk))
           {
             const vertex_descriptor c = target(b, disk);
             if(c == vp || get(state.uncut, c) != id || get(state.uv, c) != P) continue;
-            exit = leave_vertex(c, corner);
-            if(exit != none) { v = c; break; }
+            way_out = leave_vertex(c, corner);
+            if(way_out != none) { v = c; break; }
           }
-        if(exit == none) return false;
+        if(way_out == none) return false;
       }
       push_vertex(corner); // target(corner) == v
       const std::size_t guard = 4 * num_faces(disk) + 16;
@@ -876,23 +876,21 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       {
         if(entry == GT::null_halfedge())
         {
-          // Vertex state at v, leaving through `exit` of the face of `corner`.
+          // Vertex state at v, leaving through `way_out` of the face of `corner`.
           const halfedge_descriptor h = corner;
-          if(exit == along_next || exit == along_previous)
+          if(way_out == along_next || way_out == along_previous)
           {
-            const halfedge_descriptor along = (exit == along_next) ? next(h, disk) : opposite(h, disk); // v -> w or v -> u
+            const halfedge_descriptor along = (way_out == along_next) ? next(h, disk) : opposite(h, disk); // v -> w or v -> u
             const vertex_descriptor w = target(along, disk);
             push_vertex(along);
             if(w == vq) return true;
             if(is_border(w, disk)) return false;
             v = w;
-            exit = leave_vertex(v, corner);
-            if(exit == none) return false;
+            way_out = leave_vertex(v, corner);
+            if(way_out == none) return false;
             continue;
           }
           const halfedge_descriptor crossed = next(next(h, disk), disk); // w -> u
-          const face_descriptor f = face(h, disk);
-          (void)f;
           if(target(next(h, disk), disk) == vq) { push_vertex(next(h, disk)); return true; }
           if(source(h, disk) == vq) { push_vertex(opposite(h, disk)); return true; }
           push_crossing(crossed);
@@ -910,8 +908,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
           if(is_border(z, disk)) return false;
           v = z;
           entry = GT::null_halfedge();
-          exit = leave_vertex(v, corner);
-          if(exit == none) return false;
+          way_out = leave_vertex(v, corner);
+          if(way_out == none) return false;
           continue;
         }
         const halfedge_descriptor crossed = (o == CGAL::LEFT_TURN) ? next(g, disk) : next(next(g, disk), disk);
@@ -961,30 +959,38 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         std::vector<std::size_t> t_loop_of_segment;
         for(std::size_t r = 0; r < loops.size(); ++r)
         {
-          const bool is_base = (r == base);
+          if(r == base) continue;
           for(halfedge_descriptor b : halfedges_around_face(loops[r], disk))
           {
+            t_segments.push_back(Segment_tree::Segment{get(state.uv, source(b, disk)), get(state.uv, target(b, disk)),
+                                                       t_segments.size()});
+            t_halfedges.push_back(b);
+            t_loop_of_segment.push_back(r);
+          }
+        }
+        // Without bifurcations, A is the part of the base loop that came from M*, minus the edges
+        // that touch a link end (so that no two link ends meet and p never has to move onto one);
+        // only if nothing is left are those edges allowed again.
+        for(int strict = 1; strict >= 0 && a_points.empty() && a_segments.empty(); --strict)
+        {
+          if(base == npos) break;
+          for(halfedge_descriptor b : halfedges_around_face(loops[base], disk))
+          {
             const vertex_descriptor x = source(b, disk), y = target(b, disk);
-            const Uv X = get(state.uv, x), Y = get(state.uv, y);
-            if(!is_base)
-            {
-              t_segments.push_back(Segment_tree::Segment{X, Y, t_segments.size()});
-              t_halfedges.push_back(b);
-              t_loop_of_segment.push_back(r);
-              continue;
-            }
             if(source_variant)
             {
               if(get(state.uncut, y) == s_uncut) a_points.emplace_back(get(state.uv, y), y);
               continue;
             }
-            const bool allowed = options.variant == Link_variant::bifurcations ||
-                                 get(state.labels, b).kind != Boundary_label::link_path;
-            if(!allowed) continue;
-            a_segments.push_back(Segment_tree::Segment{X, Y, a_segments.size()});
+            if(options.variant == Link_variant::no_bifurcations)
+            {
+              if(get(state.labels, b).kind == Boundary_label::link_path) continue;
+              if(strict && (is_link_junction(x) || is_link_junction(y))) continue;
+            }
+            a_segments.push_back(Segment_tree::Segment{get(state.uv, x), get(state.uv, y), a_segments.size()});
             a_halfedges.push_back(b);
             if(options.variant == Link_variant::bifurcations || !is_link_junction(y))
-              a_points.emplace_back(Y, y);
+              a_points.emplace_back(get(state.uv, y), y);
           }
         }
         if(source_variant && base == npos) a_points.emplace_back(get(state.uv, s), s);
@@ -995,8 +1001,10 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         t_tree.build(t_segments);
         a_tree.build(a_segments);
         // Exact closest pair of two sets of disjoint segments: it is attained at an end point of
-        // one of them, so query each end point against the other set.
+        // one of them, so query each end point against the other set. The ends are then put on
+        // the nearer vertex of their edge (the other one is kept as a second choice).
         double best = std::numeric_limits<double>::infinity();
+        vertex_descriptor vp_other = GT::null_vertex(), vq_other = GT::null_vertex();
         vp = vq = GT::null_vertex();
         for(const auto& ap : a_points)
         {
@@ -1005,8 +1013,10 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
           {
             best = nq.squared_distance;
             vp = ap.second;
+            vp_other = GT::null_vertex();
             const halfedge_descriptor e = t_halfedges[nq.id];
             vq = (nq.t < 0.5) ? source(e, disk) : target(e, disk);
+            vq_other = (nq.t < 0.5) ? target(e, disk) : source(e, disk);
             target_loop = t_loop_of_segment[nq.id];
           }
         }
@@ -1022,13 +1032,24 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
               vertex_descriptor second = (np.t < 0.5) ? target(e, disk) : source(e, disk);
               if(options.variant == Link_variant::no_bifurcations && is_link_junction(first)) std::swap(first, second);
               vp = first;
+              vp_other = second;
               vq = target(t_halfedges[k], disk);
+              vq_other = GT::null_vertex();
               target_loop = t_loop_of_segment[k];
             }
           }
         if(vp == GT::null_vertex() || vq == GT::null_vertex())
           throw std::runtime_error("Cut_graph_builder: no closest pair found");
         traced = trace(vp, vq, curve);
+        // Moving an end to a vertex can, rarely, make the segment graze a boundary: try the other
+        // vertices of the two edges.
+        if(!traced && vq_other != GT::null_vertex()) { traced = trace(vp, vq_other, curve); if(traced) vq = vq_other; }
+        if(!traced && vp_other != GT::null_vertex() &&
+           !(options.variant == Link_variant::no_bifurcations && is_link_junction(vp_other)))
+        {
+          traced = trace(vp_other, vq, curve);
+          if(traced) vp = vp_other;
+        }
         stats.linking_ms += ms_since(t0);
       }
       if(!traced)
@@ -1068,19 +1089,23 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
   }
   // The refined mesh: the disk's faces with the copies of each uncut point merged.
   {
-    std::unordered_map<std::size_t, vertex_descriptor> refined_of_uncut;
+    // Uncut ids are dense: the gluing classes of M* (below n_star) and one per new vertex.
+    std::vector<vertex_descriptor> refined_of_uncut(state.next_uncut_id, GT::null_vertex());
     auto rvpm = get(CGAL::vertex_point, out.refined_mesh);
+    reserve(out.refined_mesh, static_cast<typename GT::vertices_size_type>(num_vertices(disk)),
+            static_cast<typename GT::edges_size_type>(num_edges(disk)),
+            static_cast<typename GT::faces_size_type>(num_faces(disk)));
+    out.disk_to_refined_vertices.reserve(num_vertices(disk));
     for(vertex_descriptor v : vertices(disk))
     {
       const std::size_t id = get(state.uncut, v);
-      auto it = refined_of_uncut.find(id);
-      if(it == refined_of_uncut.end())
+      if(refined_of_uncut[id] == GT::null_vertex())
       {
         const vertex_descriptor r = add_vertex(out.refined_mesh);
         put(rvpm, r, get(vpm, v));
-        it = refined_of_uncut.emplace(id, r).first;
+        refined_of_uncut[id] = r;
       }
-      out.disk_to_refined_vertices.emplace_back(v, it->second);
+      out.disk_to_refined_vertices.emplace_back(v, refined_of_uncut[id]);
     }
     // Faces in breadth-first order over the disk, so that each new face meets the added ones along
     // an edge where possible (Euler::add_face copes with the remaining pinched intermediate fans).

@@ -434,7 +434,7 @@ public:
     std::vector<std::size_t> first_interval(curve_data.size());
     for(std::size_t c = 0; c < curve_data.size(); ++c)
     {
-      first_interval[c] = number_of_edges; // placeholder, shifted below
+      first_interval[c] = number_of_edges; // shifted past the free sides below
       number_of_edges += curve_data[c].positions.size() - 1;
     }
     std::size_t free_edges = 0;
@@ -498,7 +498,6 @@ public:
     // Boundary cycles: the free sides, joined at shared vertices.
     std::map<std::size_t, std::size_t> free_vertex;
     internal::Schema_union_find boundary_sets(0);
-    std::vector<std::size_t> free_edge_set;
     for(const Sub_edge& s : boundary_walk)
     {
       if(s.edge >= free_edges) continue;
@@ -568,7 +567,8 @@ public:
 /// \param side_halfedges if not null, receives the first border halfedge of each side, in word order.
 /// \param np optional `vertex_point_map`.
 /// \pre `disk` has exactly one boundary cycle.
-/// \throws std::invalid_argument if the mesh has no boundary or several boundary cycles.
+/// \throws std::invalid_argument if the mesh has no boundary or several boundary cycles, or if a
+/// border halfedge carries an unset label.
 template <class TriangleMesh, class BorderLabelMap,
           class NamedParameters = parameters::Default_named_parameters>
 Polygonal_schema compute_polygonal_schema(
@@ -604,6 +604,14 @@ Polygonal_schema compute_polygonal_schema(
 
   std::vector<halfedge_descriptor> cycle;
   for(halfedge_descriptor h : halfedges_around_face(start, disk)) cycle.push_back(h);
+  {
+    auto vertex_index = CGAL::get_initialized_vertex_index_map(disk);
+    for(halfedge_descriptor h : cycle)
+      if(!get(labels, h).is_set())
+        throw std::invalid_argument("compute_polygonal_schema: the border halfedge from vertex " +
+          std::to_string(get(vertex_index, source(h, disk))) + " to vertex " +
+          std::to_string(get(vertex_index, target(h, disk))) + " carries no Boundary_label");
+  }
   const std::size_t length = cycle.size();
   // Start the walk at a label change so that no side straddles the start.
   std::size_t offset = 0;

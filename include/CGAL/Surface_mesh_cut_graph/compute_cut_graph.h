@@ -88,15 +88,19 @@ struct Cut_graph_result
   /// The surface the schema's word glues back to (it must have the input's genus and boundaries).
   Glued_surface glued_schema;
   Unfolding_result unfolding;
-  /// UV of each corner of `cut_graph.refined_mesh`: `uv[i]` for the halfedge of index i (order of
-  /// `halfedges(refined_mesh)`), the corner at `target(h)` in `face(h)`.
+  /// UV of each corner of `cut_graph.refined_mesh`: `uv[k]` belongs to the k-th halfedge h of
+  /// `halfedges(refined_mesh)` (in that iteration order) and is the UV of corner `target(h)` of
+  /// `face(h)`; border halfedges get (0, 0). `uv` is empty when the unfolding failed.
   std::vector<Point_2> uv;
   Cut_graph_timings timings;
 
-  /// UV of the corner `target(h)` of `face(h)` of the refined mesh.
-  const Point_2& corner_uv(halfedge_descriptor h) const
+  /// Copies `uv` into a writable halfedge property map `uv_map` of `cut_graph.refined_mesh`. O(n).
+  template <class CornerUVMap>
+  void copy_uv(CornerUVMap uv_map) const
   {
-    return uv.at(static_cast<std::size_t>(get(CGAL::get_initialized_halfedge_index_map(cut_graph.refined_mesh), h)));
+    std::size_t k = 0;
+    for(halfedge_descriptor h : halfedges(cut_graph.refined_mesh))
+      put(uv_map, h, uv.at(k++));
   }
 };
 
@@ -212,11 +216,9 @@ public:
     result.unfolding = unfold(refined, seam, uv, options.unfolding);
     if(result.unfolding.status == Unfolding_status::ok)
     {
-      result.uv.resize(num_halfedges(refined));
-      auto halfedge_index = CGAL::get_initialized_halfedge_index_map(refined);
+      result.uv.reserve(num_halfedges(refined));
       for(halfedge_descriptor h : halfedges(refined))
-        if(!is_border(h, refined))
-          result.uv[static_cast<std::size_t>(get(halfedge_index, h))] = get(uv, h);
+        result.uv.push_back(is_border(h, refined) ? Point_2(0, 0) : get(uv, h));
     }
     result.timings.unfolding = internal::milliseconds_since(unfold_start);
     result.timings.total = internal::milliseconds_since(start) + result.timings.reeb_graph;

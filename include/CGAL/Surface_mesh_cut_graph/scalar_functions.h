@@ -269,6 +269,9 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<doub
 /// Cost: construction = two sparse factorizations; `compute` = two back-solves + O(n).
 /// Precondition: a triangle mesh; distances are meaningful within the connected components that hold
 /// a source only. The mesh must outlive this object and stay unchanged.
+/// Limitation: with CGAL 5.5's time step t = h^2 the heat kernel underflows to 0 roughly a thousand
+/// edge rings away from the sources, and CGAL's gradient normalisation then yields NaN everywhere;
+/// `compute` detects this and throws std::runtime_error (seen on a 1M-vertex mesh, not at 100k).
 template <class TriangleMesh,
           class Mode = CGAL::Heat_method_3::Intrinsic_Delaunay,
           class VertexPointMap = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>
@@ -295,6 +298,16 @@ public:
     for(vertex_descriptor v : sources) { m_heat.add_source(v); ++count; }
     if(count == 0) throw std::invalid_argument("geodesic distance: no source vertex given");
     m_heat.estimate_geodesic_distances(dmap);
+    // CGAL 5.5 normalises the heat gradient face by face and divides by zero where the heat has
+    // underflowed to exactly 0 (far from the sources on large or fine meshes, t = h^2); the NaNs
+    // then spread through the Poisson solve. Report it instead of returning garbage.
+    std::size_t non_finite = 0;
+    for(vertex_descriptor v : vertices(m_tm))
+      if(!std::isfinite(static_cast<double>(get(dmap, v)))) ++non_finite;
+    if(non_finite > 0)
+      throw std::runtime_error("geodesic distance: the heat method returned " + std::to_string(non_finite) + " of " +
+                               std::to_string(num_vertices(m_tm)) + " distances that are not finite (the heat kernel "
+                               "underflows far from the sources on this large or finely meshed surface)");
   }
 
   /// Distance from one source vertex.

@@ -35,6 +35,9 @@
 #include <CGAL/Eigen_solver_traits.h>
 
 #include <Eigen/SparseLU>
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+#include <Eigen/UmfPackSupport>
+#endif
 
 #include <boost/graph/graph_traits.hpp>
 
@@ -311,10 +314,16 @@ inline Unfolding_status smp_status(int code)
   return Unfolding_status::other_parameterization_error;
 }
 
-// A sparse direct LU: the fixed-border systems are not symmetric (mean-value, authalic), and
-// SMP's default BiCGSTAB + ILUT is several times slower on meshes of ~10^4 vertices.
+// A sparse direct LU for the fixed-border systems (not symmetric for mean-value and authalic
+// weights): UMFPACK when SuiteSparse is linked, Eigen's SparseLU otherwise. SMP's default
+// (BiCGSTAB + incomplete LU) is an iterative solver with a tolerance, and no faster here.
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+typedef CGAL::Eigen_solver_traits<Eigen::UmfPackLU<CGAL::Eigen_sparse_matrix<double>::EigenType> >
+  Direct_sparse_solver;
+#else
 typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType,
                                                   Eigen::COLAMDOrdering<int> > > Direct_sparse_solver;
+#endif
 
 template <class SeamMesh, class UVMap, class BorderParameterizer>
 int run_fixed_border(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::halfedge_descriptor bhd,
@@ -402,8 +411,8 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
     if(!CGAL::is_triangle(halfedge(f, tm), tm))
       return fail(Unfolding_status::not_triangle_mesh, "face " + std::to_string(get(face_index, f)) +
                   " is not a triangle");
-  // A pinched vertex has more incoming halfedges than its umbrella (PMP::is_non_manifold_vertex
-  // costs O(n) per vertex, so count instead: O(n) in all).
+  // A pinched vertex has more incoming halfedges than its umbrella, or two border halfedges in it
+  // (PMP::is_non_manifold_vertex costs O(n) per vertex, so count instead: O(n) in all).
   {
     std::vector<std::size_t> incoming(num_vertices(tm), 0);
     for(halfedge_descriptor h : halfedges(tm))
@@ -411,8 +420,14 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
     for(vertex_descriptor v : vertices(tm))
     {
       if(halfedge(v, tm) == GT::null_halfedge()) continue;
-      const std::size_t umbrella = static_cast<std::size_t>(CGAL::halfedges_around_target(v, tm).size());
-      if(umbrella != incoming[get(vertex_index, v)])
+      std::size_t umbrella = 0, border_halfedges = 0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
+      {
+        ++umbrella;
+        if(is_border(h, tm)) ++border_halfedges;
+      }
+      // Two holes at one vertex pinch it even when one cycle links its fans.
+      if(umbrella != incoming[get(vertex_index, v)] || border_halfedges > 1)
         return fail(Unfolding_status::non_manifold_vertex, "vertex " + std::to_string(get(vertex_index, v)) +
                     " is non-manifold (pinched)");
     }

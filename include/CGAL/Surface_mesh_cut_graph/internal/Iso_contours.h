@@ -210,7 +210,10 @@ struct Flat_triangle_mesh
       const face_descriptor g = face(h, tm);
       std::uint32_t c = 0;
       for(halfedge_descriptor k = halfedge(g, tm); k != h; k = next(k, tm))
-        ++c;
+        if(++c > 2)
+          throw std::invalid_argument("Reeb_graph_2_manifold: face " + std::to_string(face_number(g)) +
+                                      " is not a triangle (" +
+                                      std::to_string(CGAL::halfedges_around_face(h, tm).size()) + " sides)");
       return 3 * face_number(g) + c;
     };
 

@@ -1,0 +1,495 @@
+// Tests of Cut_graph_builder.h (section 2.2: link the boundaries of a genus-0 surface into one disk)
+// and of the planar embedding it rests on (internal/Planar_embedding.h).
+
+#include <Surface_mesh_cut_graph_test/meshes.h>
+
+#include <CGAL/Surface_mesh_cut_graph/Cut_graph_builder.h>
+#include <CGAL/Surface_mesh_cut_graph/Handle_cutter.h>
+#include <CGAL/Surface_mesh_cut_graph/Reeb_graph_2_manifold.h>
+#include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
+#include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
+#include <CGAL/Surface_mesh_cut_graph/Polygonal_schema.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace SMCG = CGAL::Surface_mesh_cut_graph;
+using namespace Surface_mesh_cut_graph_test;
+
+namespace {
+
+enum class Source_kind { none, on_boundary, interior };
+
+struct Case
+{
+  SMCG::Link_variant variant;
+  SMCG::Embedding_schedule schedule;
+  Source_kind source;
+};
+
+std::string case_name(const Case& c)
+{
+  std::string name = std::string(SMCG::link_variant_name(c.variant)) + "/" + SMCG::embedding_schedule_name(c.schedule);
+  if(c.source == Source_kind::on_boundary) name += "/s-on-boundary";
+  if(c.source == Source_kind::interior) name += "/s-interior";
+  return name;
+}
+
+std::vector<Case> all_cases()
+{
+  std::vector<Case> cases;
+  for(SMCG::Embedding_schedule schedule : {SMCG::Embedding_schedule::paper, SMCG::Embedding_schedule::single})
+  {
+    cases.push_back(Case{SMCG::Link_variant::bifurcations, schedule, Source_kind::none});
+    cases.push_back(Case{SMCG::Link_variant::no_bifurcations, schedule, Source_kind::none});
+    cases.push_back(Case{SMCG::Link_variant::source_point, schedule, Source_kind::on_boundary});
+    cases.push_back(Case{SMCG::Link_variant::source_point, schedule, Source_kind::interior});
+  }
+  return cases;
+}
+
+template <class TM>
+double area(const TM& tm)
+{
+  return CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm));
+}
+
+// A source vertex of the requested kind: on a boundary, or interior and far from the boundary
+// (the interior vertex farthest, in edge hops, from every border vertex).
+template <class TM>
+typename boost::graph_traits<TM>::vertex_descriptor pick_source(const TM& tm, Source_kind kind)
+{
+  typedef typename boost::graph_traits<TM>::vertex_descriptor vertex_descriptor;
+  if(kind == Source_kind::none) return boost::graph_traits<TM>::null_vertex();
+  std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
+  if(kind == Source_kind::on_boundary)
+  {
+    for(vertex_descriptor v : all)
+      if(is_border(v, tm)) return v;
+    return all.front(); // closed mesh: any vertex
+  }
+  for(std::size_t k = all.size() / 2; k < all.size(); ++k)
+    if(!is_border(all[k], tm)) return all[k];
+  for(vertex_descriptor v : all)
+    if(!is_border(v, tm)) return v;
+  return all.front();
+}
+
+template <class TM>
+std::size_t expected_link_paths(std::size_t boundaries, const Case& c)
+{
+  if(boundaries == 0) return 1;
+  if(c.variant == SMCG::Link_variant::source_point && c.source == Source_kind::interior) return boundaries;
+  return boundaries - 1;
+}
+
+// Every invariant of a builder output that can fail.
+template <class TM, class Point>
+void check_cut_graph(const TM& m_star, const SMCG::Cut_graph<TM, Point>& out, const Case& c, const std::string& what)
+{
+  SCOPED_TRACE(what + " " + case_name(c));
+  const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(m_star);
+  const SMCG::Mesh_topology disk = SMCG::compute_mesh_topology(out.disk);
+  EXPECT_EQ(disk.components, 1u);
+  EXPECT_EQ(disk.boundaries, 1u);
+  EXPECT_EQ(disk.euler_characteristic, 1);
+  EXPECT_TRUE(disk.is_disk());
+  const double a = area(m_star);
+  EXPECT_NEAR(area(out.disk), a, 1e-9 * a);
+
+  // The refined mesh is M* again (no meridian gluing given): same topology and area.
+  const SMCG::Mesh_topology refined = SMCG::compute_mesh_topology(out.refined_mesh);
+  EXPECT_EQ(refined.components, 1u);
+  EXPECT_EQ(refined.genus, 0);
+  EXPECT_EQ(refined.boundaries, input.boundaries);
+  EXPECT_EQ(refined.euler_characteristic, input.euler_characteristic);
+  EXPECT_NEAR(area(out.refined_mesh), a, 1e-9 * a);
+  EXPECT_EQ(num_faces(out.refined_mesh), num_faces(out.disk));
+
+  const SMCG::Cut_graph_statistics& s = out.statistics;
+  EXPECT_EQ(s.input_boundaries, input.boundaries);
+  EXPECT_EQ(s.link_paths, expected_link_paths<TM>(input.boundaries, c));
+  if(c.variant != SMCG::Link_variant::bifurcations) { EXPECT_EQ(s.bifurcations, 0u); }
+  EXPECT_EQ(s.flipped_triangles, 0u);
+  EXPECT_EQ(s.flipped_fan_triangles, 0u);
+  if(s.link_paths > 0) { EXPECT_GT(s.link_path_length, 0.); }
+  // Without meridian gluing, γ is exactly the link paths.
+  EXPECT_NEAR(s.cut_length, s.link_path_length, 1e-9 * (1. + s.link_path_length));
+  if(c.schedule == SMCG::Embedding_schedule::paper && input.boundaries > 0)
+  {
+    EXPECT_GE(s.number_of_embeddings + 1, s.link_paths); // one solve per link (the first may be cached)
+  }
+
+  // Labels: every border halfedge is on the disk boundary; the link path sides pair up.
+  EXPECT_EQ(out.disk_boundary.size(), std::size_t(std::count_if(halfedges(out.disk).begin(), halfedges(out.disk).end(),
+                                                                 [&](auto h) { return is_border(h, out.disk); })));
+  std::map<std::pair<std::size_t, bool>, std::size_t> link_sides;
+  std::set<std::size_t> input_indices;
+  std::size_t link_halfedges = 0;
+  for(auto h : out.disk_boundary)
+  {
+    const SMCG::Boundary_label label = get(out.labels, h);
+    if(label.kind == SMCG::Boundary_label::link_path)
+    {
+      ++link_sides[std::make_pair(label.index, label.is_reversed)];
+      ++link_halfedges;
+    }
+    else
+      input_indices.insert(label.index);
+  }
+  for(std::size_t k = 0; k < s.link_paths; ++k)
+  {
+    EXPECT_GT(link_sides[std::make_pair(k, false)], 0u) << "link path " << k;
+    EXPECT_EQ(link_sides[std::make_pair(k, false)], link_sides[std::make_pair(k, true)]) << "link path " << k;
+  }
+  EXPECT_EQ(link_sides.size(), 2 * s.link_paths);
+  EXPECT_EQ(input_indices.size(), input.boundaries);
+  EXPECT_EQ(out.seam_edges.size() * 2, link_halfedges);
+  EXPECT_EQ(out.polylines.empty(), s.link_paths == 0);
+
+  // The polygonal schema read on the disk (section 2.2): its side count, and its gluing gives back
+  // a genus-0 surface with the input boundaries.
+  const SMCG::Polygonal_schema schema = SMCG::compute_polygonal_schema(out.disk, out.labels);
+  const std::size_t b = input.boundaries;
+  if(b == 0)
+  {
+    EXPECT_EQ(schema.number_of_sides(), 2u) << schema.to_string(); // γ₁γ₁⁻¹
+  }
+  else if(c.variant == SMCG::Link_variant::source_point && c.source == Source_kind::interior)
+  {
+    EXPECT_EQ(schema.number_of_sides(), 3 * b) << schema.to_string();
+  }
+  else if(b == 1)
+  {
+    EXPECT_EQ(schema.number_of_sides(), 1u) << schema.to_string();
+  }
+  else if(c.variant == SMCG::Link_variant::source_point)
+  {
+    EXPECT_EQ(schema.number_of_sides(), 3 * b - 2) << schema.to_string();
+  }
+  else if(c.variant == SMCG::Link_variant::no_bifurcations)
+  {
+    EXPECT_EQ(schema.number_of_sides(), 4 * b - 4) << schema.to_string();
+  }
+  const SMCG::Glued_surface glued = schema.glue();
+  EXPECT_TRUE(glued.is_manifold) << schema.to_string();
+  EXPECT_TRUE(glued.is_orientable) << schema.to_string();
+  EXPECT_EQ(glued.genus, 0) << schema.to_string();
+  EXPECT_EQ(glued.boundaries, b) << schema.to_string();
+
+  // The seam map marks exactly the seam edges.
+  auto seam = get(CGAL::dynamic_edge_property_t<bool>(), out.refined_mesh);
+  out.mark_seam_edges(seam);
+  std::size_t marked = 0;
+  for(auto e : edges(out.refined_mesh))
+    if(get(seam, e)) ++marked;
+  EXPECT_EQ(marked, out.seam_edges.size());
+}
+
+template <class TM>
+void run_all_cases(const TM& m_star, const std::string& what)
+{
+  SMCG::Cut_graph_builder<TM> builder(m_star);
+  for(const Case& c : all_cases())
+  {
+    SMCG::Cut_graph_builder_options<TM> options;
+    options.variant = c.variant;
+    options.schedule = c.schedule;
+    options.source_point = pick_source(m_star, c.source);
+    SMCG::Cut_graph<TM> out;
+    ASSERT_NO_THROW(builder.build(options, out)) << what << " " << case_name(c);
+    check_cut_graph(m_star, out, c, what);
+  }
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Planar embedding
+
+template <class TM>
+class Planar_embedding_test : public ::testing::Test {};
+template <class TM>
+class Cut_graph_builder_test : public ::testing::Test {};
+typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
+TYPED_TEST_SUITE(Planar_embedding_test, Mesh_types);
+TYPED_TEST_SUITE(Cut_graph_builder_test, Mesh_types);
+
+TYPED_TEST(Planar_embedding_test, BijectiveWithSeveralHolesForEveryWeight)
+{
+  typedef TypeParam TM;
+  typedef SMCG::internal::Embedding_weights W;
+  for(int boundaries : {1, 2, 4, 6})
+  {
+    const TM tm = convert<TM>(generate_surface(0, boundaries, 6));
+    SMCG::internal::Indexed_triangle_mesh<TM> indexed;
+    SMCG::internal::build_indexed_triangle_mesh(tm, get(CGAL::vertex_point, tm), indexed);
+    ASSERT_EQ(indexed.border_loops.size(), std::size_t(boundaries));
+    const std::size_t outer = SMCG::internal::longest_border_loop(indexed);
+    for(W w : {W::mean_value, W::floater_shape_preserving, W::uniform, W::cotangent, W::symmetric_mean_value})
+    {
+      SCOPED_TRACE(std::string(SMCG::internal::embedding_weights_name(w)) + " b=" + std::to_string(boundaries));
+      SMCG::internal::Planar_embedding_options options;
+      options.weights = w;
+      const SMCG::internal::Flat_planar_embedding e = SMCG::internal::compute_flat_planar_embedding(indexed, outer, options);
+      EXPECT_EQ(e.report.flipped_triangles, 0u);
+      EXPECT_EQ(e.report.degenerate_triangles, 0u);
+      EXPECT_EQ(e.report.flipped_fan_triangles, 0u);
+      EXPECT_EQ(e.report.number_of_boundaries, std::size_t(boundaries));
+      if(w != W::cotangent) { EXPECT_FALSE(e.report.fell_back_to_mean_value); }
+      if(w != W::floater_shape_preserving) { EXPECT_EQ(e.report.floater_rows_with_uniform_weights, 0u); }
+      // The outer loop on the unit circle, everything else strictly inside.
+      std::vector<char> on_outer(indexed.vertices.size(), 0);
+      for(std::size_t i : indexed.border_loops[outer]) on_outer[i] = 1;
+      double total_area = 0.;
+      for(std::size_t i = 0; i < e.uv.size(); ++i)
+      {
+        const double r = std::hypot(e.uv[i][0], e.uv[i][1]);
+        if(on_outer[i]) { EXPECT_NEAR(r, 1., 1e-12); }
+        else { EXPECT_LT(r, 1.); }
+      }
+      for(const auto& t : indexed.triangles)
+      {
+        const auto &a = e.uv[t[0]], &b = e.uv[t[1]], &c = e.uv[t[2]];
+        total_area += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+      }
+      // The disk minus the (star-shaped) holes: positive and below the disk's area.
+      EXPECT_GT(total_area, 0.);
+      EXPECT_LT(total_area, CGAL_PI);
+    }
+  }
+}
+
+TYPED_TEST(Planar_embedding_test, GenericEntryWritesAUvMap)
+{
+  typedef TypeParam TM;
+  typedef Kernel::Point_2 Point_2;
+  const TM tm = convert<TM>(generate_surface(0, 3, 5));
+  auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), tm);
+  const SMCG::internal::Planar_embedding_report report = SMCG::internal::compute_planar_embedding(
+      tm, get(CGAL::vertex_point, tm), uv, boost::graph_traits<TM>::null_halfedge());
+  EXPECT_EQ(report.flipped_triangles, 0u);
+  EXPECT_EQ(report.number_of_boundaries, 3u);
+  for(auto f : faces(tm))
+  {
+    auto h = halfedge(f, tm);
+    EXPECT_EQ(CGAL::orientation(get(uv, source(h, tm)), get(uv, target(h, tm)), get(uv, target(next(h, tm), tm))),
+              CGAL::LEFT_TURN);
+  }
+  // The caller's boundary on the circle.
+  typename boost::graph_traits<TM>::halfedge_descriptor chosen = boost::graph_traits<TM>::null_halfedge();
+  for(auto h : halfedges(tm))
+    if(is_border(h, tm)) { chosen = h; break; }
+  SMCG::internal::compute_planar_embedding(tm, get(CGAL::vertex_point, tm), uv, chosen);
+  EXPECT_NEAR(std::hypot(get(uv, source(chosen, tm)).x(), get(uv, source(chosen, tm)).y()), 1., 1e-12);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Builder on generated genus-0 surfaces with 0..6 boundaries
+
+TYPED_TEST(Cut_graph_builder_test, GeneratedGenusZeroEveryVariantAndSchedule)
+{
+  typedef TypeParam TM;
+  for(int boundaries = 0; boundaries <= 6; ++boundaries)
+  {
+    const TM m_star = convert<TM>(generate_surface(0, boundaries, boundaries == 0 ? 3 : 6));
+    ASSERT_EQ(SMCG::compute_mesh_topology(m_star).boundaries, std::size_t(boundaries));
+    run_all_cases(m_star, "generate_surface(0, " + std::to_string(boundaries) + ")");
+  }
+}
+
+TYPED_TEST(Cut_graph_builder_test, OneBoundaryNeedsNoLink)
+{
+  typedef TypeParam TM;
+  const TM m_star = convert<TM>(generate_surface(0, 1, 5));
+  SMCG::Cut_graph_builder<TM> builder(m_star);
+  SMCG::Cut_graph<TM> out;
+  builder.build(SMCG::Cut_graph_builder_options<TM>(), out);
+  EXPECT_EQ(out.statistics.link_paths, 0u);
+  EXPECT_TRUE(SMCG::compute_mesh_topology(out.disk).is_disk());
+  EXPECT_EQ(num_vertices(out.disk), num_vertices(m_star));
+  EXPECT_TRUE(out.seam_edges.empty());
+  EXPECT_EQ(out.statistics.number_of_embeddings, 0u); // nothing to link: no solve
+}
+
+TYPED_TEST(Cut_graph_builder_test, EmbeddingWeightsAndCachedEmbedding)
+{
+  typedef TypeParam TM;
+  const TM m_star = convert<TM>(generate_surface(0, 4, 6));
+  SMCG::Cut_graph_builder<TM> builder(m_star);
+  for(SMCG::Embedding_weights w : {SMCG::Embedding_weights::mean_value, SMCG::Embedding_weights::floater_shape_preserving,
+                                   SMCG::Embedding_weights::uniform, SMCG::Embedding_weights::cotangent,
+                                   SMCG::Embedding_weights::symmetric_mean_value})
+  {
+    SMCG::Cut_graph_builder_options<TM> options;
+    options.weights = w;
+    options.schedule = SMCG::Embedding_schedule::single;
+    SMCG::Cut_graph<TM> out;
+    builder.build(options, out);
+    check_cut_graph(m_star, out, Case{options.variant, options.schedule, Source_kind::none},
+                    std::string("weights ") + SMCG::internal::embedding_weights_name(w));
+    EXPECT_LE(out.statistics.number_of_embeddings, 1u);
+    // Same weights again: the embedding of M* is cached, no solve at all.
+    SMCG::Cut_graph<TM> again;
+    builder.build(options, again);
+    EXPECT_EQ(again.statistics.number_of_embeddings, 0u);
+    EXPECT_EQ(again.statistics.link_paths, out.statistics.link_paths);
+    EXPECT_DOUBLE_EQ(again.statistics.link_path_length, out.statistics.link_path_length);
+  }
+}
+
+TYPED_TEST(Cut_graph_builder_test, InvalidOptionsThrow)
+{
+  typedef TypeParam TM;
+  const TM m_star = convert<TM>(generate_surface(0, 3, 5));
+  SMCG::Cut_graph_builder<TM> builder(m_star);
+  SMCG::Cut_graph_builder_options<TM> options;
+  options.variant = SMCG::Link_variant::source_point; // no source given
+  SMCG::Cut_graph<TM> out;
+  EXPECT_THROW(builder.build(options, out), std::invalid_argument);
+  options.variant = SMCG::Link_variant::bifurcations;
+  for(auto h : halfedges(m_star))
+    if(!is_border(h, m_star) && !is_border(opposite(h, m_star), m_star)) { options.outer_boundary = h; break; }
+  EXPECT_THROW(builder.build(options, out), std::invalid_argument);
+}
+
+// The caller's outer boundary is the one on the circle; link paths start there.
+TYPED_TEST(Cut_graph_builder_test, CallerChoosesTheOuterBoundary)
+{
+  typedef TypeParam TM;
+  const TM m_star = convert<TM>(generate_surface(0, 5, 6));
+  SMCG::Cut_graph_builder<TM> builder(m_star);
+  std::vector<typename boost::graph_traits<TM>::halfedge_descriptor> one_per_loop;
+  {
+    SMCG::internal::Indexed_triangle_mesh<TM> indexed;
+    SMCG::internal::build_indexed_triangle_mesh(m_star, get(CGAL::vertex_point, m_star), indexed);
+    one_per_loop = indexed.border_loop_halfedges;
+  }
+  ASSERT_EQ(one_per_loop.size(), 5u);
+  for(auto h : one_per_loop)
+  {
+    SMCG::Cut_graph_builder_options<TM> options;
+    options.outer_boundary = h;
+    options.variant = SMCG::Link_variant::no_bifurcations;
+    SMCG::Cut_graph<TM> out;
+    builder.build(options, out);
+    check_cut_graph(m_star, out, Case{options.variant, options.schedule, Source_kind::none}, "caller's outer boundary");
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Real genus-0 meshes with several boundaries from CGAL's data set
+
+TEST(Cut_graph_builder_real, CgalDataSetGenusZeroWithHoles)
+{
+  const std::vector<std::pair<std::string, std::size_t> > meshes = {
+      {"mech-holes-shark.off", 4}, {"lion.off", 5}, {"holes.off", 7}, {"pig.off", 7}, {"head.off", 3}};
+  for(const auto& entry : meshes)
+  {
+    Surface_mesh m_star;
+    ASSERT_TRUE(read_mesh(cgal_data_path(entry.first), m_star)) << entry.first;
+    const SMCG::Mesh_topology t = SMCG::compute_mesh_topology(m_star);
+    ASSERT_EQ(t.genus, 0) << entry.first;
+    ASSERT_EQ(t.components, 1u) << entry.first;
+    ASSERT_EQ(t.boundaries, entry.second) << entry.first;
+    run_all_cases(m_star, entry.first);
+  }
+}
+
+TEST(Cut_graph_builder_real, PolyhedronOnARealMesh)
+{
+  Polyhedron m_star;
+  ASSERT_TRUE(read_mesh(cgal_data_path("mech-holes-shark.off"), m_star));
+  run_all_cases(m_star, "mech-holes-shark.off (Polyhedron_3)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chained with the handle cutter: genus g -> M* (genus 0, b̄ boundaries) -> disk, with the
+// meridian gluing, so that the refined mesh is the input surface again.
+
+template <class TM>
+void check_chain(const TM& input, int genus, int boundaries, const std::string& what)
+{
+  typedef boost::graph_traits<TM> GT;
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
+  SMCG::height_function(input, f);
+  typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
+  Reeb_graph reeb_graph(input, f);
+  SMCG::Handle_cutter<TM, decltype(f)> cutter(reeb_graph);
+  const TM& m_star = cutter.mesh();
+  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
+  ASSERT_EQ(star.genus, 0) << what;
+  ASSERT_EQ(star.boundaries, cutter.expected_number_of_boundaries()) << what;
+
+  auto labels = get(CGAL::dynamic_halfedge_property_t<SMCG::Boundary_label>(), m_star);
+  for(auto h : halfedges(m_star))
+    put(labels, h, is_border(h, m_star) ? cutter.label(h) : SMCG::Boundary_label());
+  // The two copies of a meridian vertex are one point of the input: glue them through partners.
+  auto vim = CGAL::get_initialized_vertex_index_map(m_star);
+  std::vector<std::size_t> parent(num_vertices(m_star));
+  for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::size_t i) { while(parent[i] != i) i = parent[i] = parent[parent[i]]; return i; };
+  for(auto h : halfedges(m_star))
+  {
+    if(!is_border(h, m_star)) continue;
+    const auto p = cutter.partner(h);
+    if(p == GT::null_halfedge()) continue;
+    parent[find(get(vim, target(h, m_star)))] = find(get(vim, source(p, m_star)));
+    parent[find(get(vim, source(h, m_star)))] = find(get(vim, target(p, m_star)));
+  }
+  auto gluing = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m_star);
+  for(auto v : vertices(m_star)) put(gluing, v, find(get(vim, v)));
+
+  SMCG::Cut_graph_builder<TM> builder(m_star, labels);
+  builder.set_vertex_gluing(gluing);
+  for(const Case& c : all_cases())
+  {
+    SCOPED_TRACE(what + " " + case_name(c));
+    SMCG::Cut_graph_builder_options<TM> options;
+    options.variant = c.variant;
+    options.schedule = c.schedule;
+    options.source_point = pick_source(m_star, c.source);
+    SMCG::Cut_graph<TM> out;
+    ASSERT_NO_THROW(builder.build(options, out));
+    EXPECT_TRUE(SMCG::compute_mesh_topology(out.disk).is_disk());
+    EXPECT_EQ(out.statistics.link_paths, expected_link_paths<TM>(star.boundaries, c));
+    if(c.variant != SMCG::Link_variant::bifurcations) { EXPECT_EQ(out.statistics.bifurcations, 0u); }
+    EXPECT_EQ(out.statistics.flipped_triangles, 0u);
+    // The refined mesh is the input surface: same genus, boundaries and area; γ includes the meridians.
+    const SMCG::Mesh_topology refined = SMCG::compute_mesh_topology(out.refined_mesh);
+    EXPECT_EQ(refined.components, 1u);
+    EXPECT_EQ(refined.genus, genus);
+    EXPECT_EQ(refined.boundaries, std::size_t(boundaries));
+    const double a = area(input);
+    EXPECT_NEAR(area(out.refined_mesh), a, 1e-9 * a);
+    EXPECT_NEAR(area(out.disk), a, 1e-9 * a);
+    EXPECT_GT(out.statistics.cut_length, out.statistics.link_path_length);
+    const SMCG::Polygonal_schema schema = SMCG::compute_polygonal_schema(out.disk, out.labels);
+    const SMCG::Glued_surface glued = schema.glue();
+    EXPECT_TRUE(glued.is_manifold) << schema.to_string();
+    EXPECT_EQ(glued.genus, genus) << schema.to_string();
+    EXPECT_EQ(glued.boundaries, std::size_t(boundaries)) << schema.to_string();
+    if(c.variant == SMCG::Link_variant::no_bifurcations && star.boundaries >= 2 &&
+       std::size_t(2 * genus + boundaries) == star.boundaries) // every meridian closed: one side per boundary of M*
+      EXPECT_EQ(schema.number_of_sides(), 4 * star.boundaries - 4) << schema.to_string();
+  }
+}
+
+TYPED_TEST(Cut_graph_builder_test, ChainedWithTheHandleCutter)
+{
+  typedef TypeParam TM;
+  for(int genus = 1; genus <= 3; ++genus)
+    for(int boundaries : {0, 2})
+    {
+      const TM input = convert<TM>(generate_surface(genus, boundaries, 4));
+      check_chain(input, genus, boundaries,
+                  "generate_surface(" + std::to_string(genus) + ", " + std::to_string(boundaries) + ")");
+    }
+}
