@@ -313,7 +313,8 @@ private:
 /// \brief Computes a cut-graph γ of `tm` from the scalar field `f` and unfolds the disk it
 /// opens: the one-call facade of the pipeline (see `Cut_graph_family` for several members).
 ///
-/// `refined` receives the input surface refined along γ (the iso-contours and link paths cut
+/// `refined` (empty on entry: its property maps, such as `seam_map`, are kept) receives the input
+/// surface refined along γ (the iso-contours and link paths cut
 /// through faces), and `seam_map` (a writable edge property map of `refined`, value `bool`) is set
 /// to true exactly on the edges of γ, ready for `CGAL::Seam_mesh`. The returned result also holds
 /// the disk, the polygonal schema, the unfolding and every figure.
@@ -334,7 +335,8 @@ compute_cut_graph(const TriangleMesh& tm, VertexScalarMap f, TriangleMesh& refin
   // Copy the refined mesh out, with the seam edges through the edge correspondence.
   typedef boost::graph_traits<TriangleMesh> GT;
   std::vector<std::pair<typename GT::halfedge_descriptor, typename GT::halfedge_descriptor> > h2h;
-  clear(refined);
+  if(!faces(refined).empty() || !vertices(refined).empty())
+    throw std::invalid_argument("compute_cut_graph: the output mesh `refined` must be empty");
   CGAL::copy_face_graph(result.cut_graph.refined_mesh, refined,
                         parameters::halfedge_to_halfedge_output_iterator(std::back_inserter(h2h)));
   std::map<typename GT::edge_descriptor, typename GT::edge_descriptor> edge_map;

@@ -38,7 +38,7 @@ inline bool is_hole_cell(int genus, int row, int column) { return genus > 0 && r
 /// split into triangles, then Taubin-smoothed so that it is not piecewise flat. `boundaries` holes
 /// are punched in the top and bottom faces of cells, spread along the plate (each hole removes
 /// the central half of a cell face, so `resolution >= 4` is needed when `boundaries > 0`).
-/// Vertices: about (20 g + 12) resolution^2 (g >= 1); 66 resolution^2 for g = 0.
+/// Vertices: about (18 g + 14) resolution^2 (g >= 1); 30 resolution^2 for g = 0.
 inline Surface_mesh generate_surface(int genus, int boundaries, int resolution)
 {
   if(genus < 0 || boundaries < 0 || resolution < 1)
@@ -161,7 +161,7 @@ inline Surface_mesh generate_surface(int genus, int boundaries, int resolution)
 /// The resolution that gives about `target_vertices` vertices for `generate_surface(genus, ...)`.
 inline int resolution_for_vertices(int genus, double target_vertices)
 {
-  const double per_square = genus > 0 ? 20. * genus + 12. : 66.;
+  const double per_square = genus > 0 ? 18. * genus + 14. : 30.; // unit squares of the surface
   return std::max(4, static_cast<int>(std::lround(std::sqrt(target_vertices / per_square))));
 }
 

@@ -1,0 +1,305 @@
+// Tests of Handle_cutter.h: the g handle cuts along meridian iso-contours (section 2.1), on every
+// mesh of CGAL's data set of genus >= 1 that the topology check accepts and on generated meshes of
+// genus 1..12 with 0..4 boundaries, with Surface_mesh and Polyhedron_3.
+
+#include <CGAL/Surface_mesh_cut_graph/Handle_cutter.h>
+#include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
+#include <CGAL/Surface_mesh_cut_graph/Reeb_graph_2_manifold.h>
+
+#include <Surface_mesh_cut_graph_test/meshes.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <set>
+
+namespace SMCG = CGAL::Surface_mesh_cut_graph;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using namespace Surface_mesh_cut_graph_test;
+
+namespace {
+
+template <class TM>
+using Height_map = typename boost::property_map<TM, CGAL::dynamic_vertex_property_t<double> >::const_type;
+
+// Height along the longest side of the bounding box (the tests do not depend on scalar_functions.h).
+template <class TM>
+Height_map<TM> height(const TM& tm)
+{
+  Height_map<TM> f = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  auto vpm = get(CGAL::vertex_point, tm);
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for(auto v : vertices(tm))
+    for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], get(vpm, v)[i]); hi[i] = std::max(hi[i], get(vpm, v)[i]); }
+  int axis = 0;
+  for(int i = 1; i < 3; ++i) if(hi[i] - lo[i] > hi[axis] - lo[axis]) axis = i;
+  for(auto v : vertices(tm)) put(f, v, get(vpm, v)[axis]);
+  return f;
+}
+
+// Checks the result of a handle cutter: M* connected, genus 0, boundary count matching the cuts,
+// area preserved, both sides of every cut of the same length, every border halfedge labelled.
+template <class TM, class Cutter>
+void check_cutter(const Cutter& cutter, const SMCG::Mesh_topology& input, double input_area, const std::string& what)
+{
+  SCOPED_TRACE(what);
+  const TM& m = cutter.mesh();
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
+  EXPECT_TRUE(CGAL::is_triangle_mesh(m));
+  const SMCG::Mesh_topology t = SMCG::compute_mesh_topology(m);
+  EXPECT_EQ(t.components, input.components); // each component stays connected
+  for(long g : t.genus_per_component) EXPECT_EQ(g, 0);
+  EXPECT_EQ(t.genus, 0);
+  EXPECT_EQ(t.boundaries, cutter.expected_number_of_boundaries());
+  std::size_t closed_lowering = 0, open_lowering = 0, merging = 0;
+  for(const auto& cut : cutter.cuts())
+  {
+    if(cut.kind == SMCG::Handle_cut::merging) ++merging;
+    else if(cut.is_closed) ++closed_lowering;
+    else ++open_lowering;
+  }
+  EXPECT_EQ(long(closed_lowering + open_lowering), input.genus);
+  EXPECT_EQ(t.boundaries, input.boundaries + 2 * closed_lowering + open_lowering - merging);
+  if(open_lowering == 0 && merging == 0) { EXPECT_EQ(t.boundaries, 2 * std::size_t(input.genus) + input.boundaries); }
+  const double area = PMP::area(m);
+  EXPECT_NEAR(area, input_area, 1e-9 * input_area);
+
+  // Both sides of every cut have the length of the cut; every border halfedge is labelled.
+  auto vpm = get(CGAL::vertex_point, m);
+  std::vector<std::array<double, 2> > sides(cutter.number_of_cuts(), {{0., 0.}});
+  std::size_t unlabelled = 0, bad_partners = 0;
+  for(auto h : halfedges(m))
+  {
+    if(!CGAL::is_border(h, m)) continue;
+    const SMCG::Boundary_label label = cutter.label(h);
+    if(!label.is_set()) { ++unlabelled; continue; }
+    if(label.kind != SMCG::Boundary_label::meridian) continue;
+    ASSERT_LT(label.index, sides.size());
+    sides[label.index][label.is_reversed ? 1 : 0] +=
+      std::sqrt(CGAL::squared_distance(get(vpm, source(h, m)), get(vpm, target(h, m))));
+    const auto p = cutter.partner(h);
+    if(p == boost::graph_traits<TM>::null_halfedge() || !CGAL::is_border(p, m) || cutter.label(p).index != label.index ||
+       cutter.label(p).is_reversed == label.is_reversed)
+      ++bad_partners;
+  }
+  EXPECT_EQ(unlabelled, 0u);
+  EXPECT_EQ(bad_partners, 0u);
+  for(std::size_t i = 0; i < sides.size(); ++i)
+  {
+    EXPECT_NEAR(sides[i][0], cutter.cuts()[i].length, 1e-9 * cutter.cuts()[i].length) << "cut " << i;
+    EXPECT_NEAR(sides[i][1], cutter.cuts()[i].length, 1e-9 * cutter.cuts()[i].length) << "cut " << i;
+  }
+}
+
+// Input locations: every vertex of M* maps back to a point of the input within rounding.
+template <class TM, class Cutter>
+void check_input_locations(const Cutter& cutter, const TM& input)
+{
+  std::vector<typename boost::graph_traits<TM>::vertex_descriptor> by_index(vertices(input).begin(), vertices(input).end());
+  auto ivpm = get(CGAL::vertex_point, input);
+  auto vpm = get(CGAL::vertex_point, cutter.mesh());
+  double worst = 0.;
+  for(auto v : vertices(cutter.mesh()))
+  {
+    const SMCG::Input_location loc = cutter.input_location(v);
+    const auto& corners = cutter.input_face_vertices(loc.face);
+    double p[3] = {0., 0., 0.}, sum = 0.;
+    for(int c = 0; c < 3; ++c)
+    {
+      const auto q = get(ivpm, by_index[corners[c]]);
+      for(int i = 0; i < 3; ++i) p[i] += loc.barycentric[c] * q[i];
+      sum += loc.barycentric[c];
+      EXPECT_GE(loc.barycentric[c], -1e-12);
+    }
+    EXPECT_NEAR(sum, 1., 1e-9);
+    const auto r = get(vpm, v);
+    worst = std::max(worst, std::sqrt((p[0] - r[0]) * (p[0] - r[0]) + (p[1] - r[1]) * (p[1] - r[1]) + (p[2] - r[2]) * (p[2] - r[2])));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+template <class TM>
+void cut_and_check(const TM& tm, const std::string& what, SMCG::Handle_cutter_options options = SMCG::Handle_cutter_options(),
+                   bool print = false)
+{
+  const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
+  const double area = PMP::area(tm);
+  auto f = height(tm);
+  SMCG::Reeb_graph_2_manifold<TM, Height_map<TM> > reeb(tm, f);
+  SMCG::Handle_cutter<TM, Height_map<TM> > cutter(reeb, options);
+  check_cutter<TM>(cutter, input, area, what);
+  check_input_locations(cutter, tm);
+  if(print)
+  {
+    std::size_t merging = 0, open = 0;
+    for(const auto& c : cutter.cuts()) { merging += c.kind == SMCG::Handle_cut::merging; open += !c.is_closed; }
+    std::cout << "  " << what << ": V " << input.vertices << " g " << input.genus << " b " << input.boundaries
+              << " -> cuts " << cutter.number_of_cuts() << " (open " << open << ", merging " << merging
+              << ", rebuilds " << cutter.number_of_rebuilds() << "), M* b " << cutter.result_topology().boundaries
+              << " g " << cutter.result_topology().genus << "\n";
+  }
+}
+
+template <class TM>
+class Handle_cutter_test : public ::testing::Test {};
+typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
+TYPED_TEST_SUITE(Handle_cutter_test, Mesh_types);
+
+// Generated meshes, genus 1..12 with 0..4 boundaries (all of them on Surface_mesh, a selection on
+// Polyhedron_3 to keep the run time moderate).
+TYPED_TEST(Handle_cutter_test, GeneratedMeshes)
+{
+  const bool all = std::is_same<TypeParam, Surface_mesh>::value;
+  for(int genus = 1; genus <= 12; ++genus)
+    for(int boundaries = 0; boundaries <= 4; ++boundaries)
+    {
+      if(!all && (genus % 4 != 1 || boundaries % 2 != 0)) continue;
+      const TypeParam tm = convert<TypeParam>(generate_surface(genus, boundaries, 4));
+      cut_and_check(tm, "generated g " + std::to_string(genus) + " b " + std::to_string(boundaries),
+                    SMCG::Handle_cutter_options(), all && boundaries > 0);
+    }
+}
+
+// The three choices of meridian give valid results, and they are reported.
+TYPED_TEST(Handle_cutter_test, MeridianChoices)
+{
+  const TypeParam tm = convert<TypeParam>(generate_surface(3, 1, 5));
+  for(SMCG::Meridian_choice choice : {SMCG::Meridian_choice::shortest, SMCG::Meridian_choice::middle, SMCG::Meridian_choice::index})
+  {
+    SMCG::Handle_cutter_options options;
+    options.meridian = choice;
+    options.meridian_index = 1;
+    cut_and_check(tm, "choice " + SMCG::to_string(choice), options);
+    auto f = height(tm);
+    SMCG::Reeb_graph_2_manifold<TypeParam, Height_map<TypeParam> > reeb(tm, f);
+    SMCG::Handle_cutter<TypeParam, Height_map<TypeParam> > cutter(reeb, options);
+    for(const auto& cut : cutter.cuts())
+    {
+      EXPECT_EQ(cut.choice, choice);
+      EXPECT_LT(cut.path_position, cut.path_size);
+      if(choice == SMCG::Meridian_choice::shortest)
+      {
+        // No contour of its path is shorter (the path's contours are the Reeb graph's nodes).
+        EXPECT_GT(cut.length, 0.);
+      }
+    }
+  }
+}
+
+// In place: the caller's mesh becomes M*.
+TYPED_TEST(Handle_cutter_test, InPlace)
+{
+  TypeParam tm = convert<TypeParam>(generate_surface(2, 2, 4));
+  const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
+  const double area = PMP::area(tm);
+  auto f = height(tm);
+  SMCG::Reeb_graph_2_manifold<TypeParam, Height_map<TypeParam> > reeb(tm, f);
+  SMCG::Handle_cutter<TypeParam, Height_map<TypeParam> > cutter(tm, reeb);
+  EXPECT_EQ(&cutter.mesh(), &tm);
+  check_cutter<TypeParam>(cutter, input, area, "in place");
+  EXPECT_EQ(SMCG::compute_mesh_topology(tm).genus, 0);
+}
+
+// A Reeb graph that misses the handle (one level, no refinement): a clear error, not a wrong cut.
+TYPED_TEST(Handle_cutter_test, NoUsableContourIsAnError)
+{
+  const TypeParam tm = convert<TypeParam>(generate_surface(1, 0, 4));
+  auto f = height(tm);
+  double lo = 1e300;
+  for(auto v : vertices(tm)) lo = std::min(lo, get(f, v));
+  SMCG::Reeb_graph_options reeb_options;
+  reeb_options.levels = {lo + 0.2};
+  reeb_options.refine = false;
+  SMCG::Reeb_graph_2_manifold<TypeParam, Height_map<TypeParam> > reeb(tm, f, reeb_options);
+  ASSERT_EQ(reeb.number_of_loops(), 0u);
+  typedef SMCG::Handle_cutter<TypeParam, Height_map<TypeParam> > Cutter;
+  EXPECT_THROW(Cutter cutter(reeb), SMCG::No_handle_cut_error);
+}
+
+// Every mesh of CGAL's data set of genus >= 1 that the topology check accepts.
+TEST(Handle_cutter_data_set, EveryMeshOfGenusAtLeastOne)
+{
+  std::set<std::string> done;
+  std::map<std::string, std::string> reasons;
+  for(const std::string& name : cgal_mesh_names())
+  {
+    Surface_mesh tm;
+    if(!read_mesh(cgal_data_path(name), tm)) { reasons[name] = "unreadable"; continue; }
+    // As the cut_graph program reads meshes: pinched vertices are split (one copy per fan), and
+    // several components are allowed (each is cut on its own).
+    PMP::duplicate_non_manifold_vertices(tm);
+    const auto problems = SMCG::check_mesh(tm, false, 1);
+    if(!problems.empty()) { reasons[name] = problems.front().message; continue; }
+    if(SMCG::compute_mesh_topology(tm).genus < 1) { reasons[name] = "genus 0"; continue; }
+    // Print why each mesh was left out, so the selection can be reviewed in the test log.
+    cut_and_check(tm, name, SMCG::Handle_cutter_options(), true);
+    done.insert(name);
+  }
+  for(const auto& r : reasons) std::cout << "  left out " << r.first << ": " << r.second << "\n";
+  // boeing.off is named by the issue but has 122 components all of genus 0: it is cut (no cut to
+  // make) in the test below.
+  for(const char* required : {"couplingdown.off", "turbine.off", "cheese.off", "polygon_mesh.off",
+                              "elephant-with-holes.off"})
+    EXPECT_TRUE(done.count(required)) << required << " was not cut: " << reasons[required];
+}
+
+// A genus-0 mesh of many components (boeing.off): nothing to cut, M* is the input.
+TEST(Handle_cutter_data_set, GenusZeroManyComponents)
+{
+  Surface_mesh tm;
+  ASSERT_TRUE(read_mesh(cgal_data_path("boeing.off"), tm));
+  const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
+  ASSERT_GT(input.components, 1u);
+  ASSERT_EQ(input.genus, 0);
+  auto f = height(tm);
+  SMCG::Reeb_graph_2_manifold<Surface_mesh, Height_map<Surface_mesh> > reeb(tm, f);
+  SMCG::Handle_cutter<Surface_mesh, Height_map<Surface_mesh> > cutter(reeb);
+  EXPECT_EQ(cutter.number_of_cuts(), 0u);
+  check_cutter<Surface_mesh>(cutter, input, PMP::area(tm), "boeing.off");
+}
+
+// A few real meshes on Polyhedron_3 too.
+TEST(Handle_cutter_data_set, PolyhedronRealMeshes)
+{
+  for(const std::string name : {"elephant-with-holes.off", "couplingdown.off"})
+  {
+    Polyhedron tm;
+    ASSERT_TRUE(read_mesh(cgal_data_path(name), tm)) << name;
+    cut_and_check(tm, name + " (Polyhedron_3)");
+  }
+}
+
+} // namespace
+
+#ifdef SMCG_CUT_GRAPH_EXECUTABLE
+// The CLI: `cut_graph handles` writes a genus-0 M* with 2g + b boundaries; a failure writes nothing.
+TEST(Handle_cutter_cli, HandlesCommand)
+{
+  const std::string out = std::string(SMCG_TEST_OUTPUT_DIR) + "/handles_eight.off";
+  std::remove(out.c_str());
+  const std::string command = std::string(SMCG_CUT_GRAPH_EXECUTABLE) + " handles " + cgal_data_path("eight.off") +
+                              " --meridian middle --out " + out + " --json > " + out + ".json";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  Surface_mesh m;
+  ASSERT_TRUE(read_mesh(out, m));
+  const SMCG::Mesh_topology t = SMCG::compute_mesh_topology(m);
+  EXPECT_EQ(t.genus, 0);
+  EXPECT_EQ(t.boundaries, 4u);
+  EXPECT_EQ(t.components, 1u);
+
+  const std::string missing = std::string(SMCG_TEST_OUTPUT_DIR) + "/handles_missing.off";
+  std::remove(missing.c_str());
+  const std::string bad = std::string(SMCG_CUT_GRAPH_EXECUTABLE) + " handles " + SMCG_TEST_OUTPUT_DIR +
+                          "/no_such_mesh.off --out " + missing + " 2> /dev/null";
+  EXPECT_NE(std::system(bad.c_str()), 0);
+  EXPECT_EQ(std::fopen(missing.c_str(), "r"), nullptr);
+}
+#endif

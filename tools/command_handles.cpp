@@ -1,0 +1,271 @@
+// cut_graph handles MESH [--function KIND[:ARGS]] [--levels N] [--meridian shortest|middle|index:K]
+//                        [--snap T] --out MSTAR.off [--json]
+// Cuts the handles of MESH along meridian iso-contours (Handle_cutter, section 2.1), writes the
+// genus-0 surface M* and reports the cuts.
+
+#include "Arguments.h"
+#include "Command_registry.h"
+#include "Json.h"
+#include "Mesh_input.h"
+#include "Scalar_field_option.h"
+
+#include <CGAL/Surface_mesh_cut_graph/Handle_cutter.h>
+#include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
+#include <CGAL/Surface_mesh_cut_graph/Reeb_graph_2_manifold.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace cut_graph_tool {
+namespace {
+
+namespace SMCG = CGAL::Surface_mesh_cut_graph;
+
+std::string handles_help()
+{
+  return "Usage: cut_graph handles MESH [--function KIND[:ARGS]] [--levels N]\n"
+         "                              [--meridian shortest|middle|index:K] [--snap T]\n"
+         "                              --out MSTAR.off [--json]\n"
+         "Cuts the g handles of the triangle mesh MESH along meridian iso-contours of a scalar field\n"
+         "(section 2.1 of the paper): the Reeb graph of the field is walked from its branching nodes,\n"
+         "and on each handle path one contour whose cut keeps the surface connected and lowers the\n"
+         "genus is inserted into the mesh and cut open. On bordered meshes, when no such contour is\n"
+         "left, an open contour between two different boundaries is cut (it merges them) and the Reeb\n"
+         "graph is rebuilt on the cut surface. Writes the genus-0 surface M* (2g + b boundaries when\n"
+         "every meridian is closed) and prints the cuts: kind, closed or open, level, length.\n"
+         "  --function KIND[:ARGS]  the scalar field (default: height), one of:\n" +
+         scalar_field_option_help("      ") +
+         "  --levels N              levels of the Reeb graph before refinement (default 16)\n"
+         "  --meridian CHOICE       contour of each handle path: shortest (default), middle, or\n"
+         "                          index:K (the K-th contour along the path, from 0, clamped)\n"
+         "  --snap T                crossings closer than T (relative, along an edge) to a vertex\n"
+         "                          snap to it (default 0.05)\n"
+         "  --out MSTAR.off         the cut surface (.off, .obj or .ply), written atomically\n"
+         "  --json                  print a JSON report instead of text\n"
+         "Exit codes: 0 success, 1 bad input (unreadable mesh, or no contour of the field can cut\n"
+         "the handles: the message suggests another field), 2 usage error.\n";
+}
+
+// Writes the mesh to a temporary file next to `path`, then renames it: a failure never leaves a
+// half-written output.
+bool write_mesh_atomically(const std::string& path, const Surface_mesh& mesh, std::string& error)
+{
+  const std::string extension = file_extension(path);
+  if(extension != "off" && extension != "obj" && extension != "ply")
+  {
+    error = path + ": unsupported output format '" + extension + "' (expected .off, .obj or .ply)";
+    return false;
+  }
+  const std::string temporary = path + ".tmp" + std::to_string(::getpid()) + "." + extension;
+  bool written = false;
+  try
+  {
+    written = CGAL::IO::write_polygon_mesh(temporary, mesh, CGAL::parameters::stream_precision(17));
+  }
+  catch(const std::exception& e)
+  {
+    error = path + ": cannot write (" + e.what() + ")";
+  }
+  if(!written)
+  {
+    std::remove(temporary.c_str());
+    if(error.empty()) error = path + ": cannot write the file";
+    return false;
+  }
+  if(std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    error = path + ": cannot move the written file into place";
+    return false;
+  }
+  return true;
+}
+
+int run_handles(const std::vector<std::string>& raw)
+{
+  Arguments arguments(raw, {"--function", "--levels", "--meridian", "--snap", "--out"}, {"--json"}, {{"-o", "--out"}});
+  if(arguments.positional().size() != 1)
+    throw Usage_error("expected one mesh file");
+  if(!arguments.has("--out"))
+    throw Usage_error("--out MSTAR.off is required");
+  const std::string path = arguments.positional()[0];
+  const std::string output = arguments.value("--out");
+  const std::string function = arguments.value("--function", "height");
+  const long levels = arguments.integer("--levels", 16);
+  if(levels < 1)
+    throw Usage_error("--levels needs a positive number of levels");
+
+  SMCG::Handle_cutter_options options;
+  const std::string meridian = arguments.value("--meridian", "shortest");
+  if(meridian == "shortest")
+    options.meridian = SMCG::Meridian_choice::shortest;
+  else if(meridian == "middle")
+    options.meridian = SMCG::Meridian_choice::middle;
+  else if(meridian.compare(0, 6, "index:") == 0)
+  {
+    options.meridian = SMCG::Meridian_choice::index;
+    std::size_t used = 0;
+    long k = -1;
+    try { k = std::stol(meridian.substr(6), &used); } catch(...) { used = 0; }
+    if(used == 0 || used != meridian.size() - 6 || k < 0)
+      throw Usage_error("--meridian index:K needs a non-negative integer K, not '" + meridian.substr(6) + "'");
+    options.meridian_index = std::size_t(k);
+  }
+  else
+    throw Usage_error("--meridian must be shortest, middle or index:K, not '" + meridian + "'");
+  if(arguments.has("--snap"))
+  {
+    const std::string s = arguments.value("--snap");
+    std::size_t used = 0;
+    double t = -1.;
+    try { t = std::stod(s, &used); } catch(...) { used = 0; }
+    if(used == 0 || used != s.size() || !(t >= 0. && t < 0.5))
+      throw Usage_error("--snap needs a number in [0, 0.5), not '" + s + "'");
+    options.snap_tolerance = t;
+  }
+  options.reeb_graph_options.number_of_levels = std::size_t(levels);
+
+  Surface_mesh mesh;
+  std::string error;
+  if(!read_input_mesh(path, mesh, error))
+  {
+    std::cerr << "cut_graph handles: " << error << "\n";
+    return bad_input;
+  }
+  // Several components are fine (each is cut on its own); everything else the pipeline refuses.
+  const auto problems = SMCG::check_mesh(mesh, false, 3);
+  if(!problems.empty())
+  {
+    std::cerr << "cut_graph handles: " << path << ": " << problems.front().message << "\n";
+    return bad_input;
+  }
+
+  typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, double> Scalar_map;
+  Scalar_map f;
+  if(!compute_scalar_field_option(mesh, function, "v:handles_function", f, error))
+  {
+    std::cerr << "cut_graph handles: " << error << "\n";
+    return bad_input;
+  }
+
+  try
+  {
+    SMCG::Reeb_graph_2_manifold<Surface_mesh, Scalar_map> reeb(mesh, f, options.reeb_graph_options);
+    SMCG::Handle_cutter<Surface_mesh, Scalar_map> cutter(reeb, options);
+    Surface_mesh result = cutter.mesh();
+    if(!write_mesh_atomically(output, result, error))
+    {
+      std::cerr << "cut_graph handles: " << error << "\n";
+      return bad_input;
+    }
+
+    const SMCG::Mesh_topology& in = cutter.input_topology();
+    const SMCG::Mesh_topology& out = cutter.result_topology();
+    // The sides along each boundary cycle of M*, as runs of labels.
+    std::vector<std::vector<std::string> > cycles;
+    {
+      std::set<Surface_mesh::Halfedge_index> seen;
+      for(auto h : halfedges(result))
+      {
+        if(!is_border(h, result) || seen.count(h)) continue;
+        std::vector<std::string> names;
+        for(auto b : CGAL::halfedges_around_face(h, result))
+        {
+          seen.insert(b);
+          const std::string name = cutter.label(b).name();
+          if(names.empty() || names.back() != name) names.push_back(name);
+        }
+        if(names.size() > 1 && names.front() == names.back()) names.pop_back();
+        cycles.push_back(names);
+      }
+    }
+
+    if(arguments.has("--json"))
+    {
+      Json report = Json::object();
+      report["file"] = path;
+      report["function"] = function;
+      report["meridian"] = meridian;
+      Json& input = report["input"] = Json::object();
+      input["vertices"] = in.vertices;
+      input["faces"] = in.faces;
+      input["boundaries"] = in.boundaries;
+      input["components"] = in.components;
+      input["genus"] = in.genus;
+      Json& rg = report["reeb_graph"] = Json::object();
+      rg["nodes"] = reeb.number_of_nodes();
+      rg["arcs"] = reeb.number_of_arcs();
+      rg["loops"] = reeb.number_of_loops();
+      rg["levels"] = reeb.levels().size();
+      rg["rebuilds"] = cutter.number_of_rebuilds();
+      Json& cuts = report["handle_cuts"] = Json::array();
+      for(const auto& cut : cutter.cuts())
+      {
+        Json c = Json::object();
+        c["meridian"] = cut.meridian + 1;
+        c["kind"] = cut.kind == SMCG::Handle_cut::merging ? "merging" : "genus-lowering";
+        c["closed"] = cut.is_closed;
+        c["level"] = cut.level;
+        c["length"] = cut.length;
+        c["edges"] = cut.number_of_edges;
+        c["round"] = cut.round;
+        c["path_position"] = cut.path_position;
+        c["path_size"] = cut.path_size;
+        c["choice"] = SMCG::to_string(cut.choice);
+        cuts.push_back(c);
+      }
+      Json& genus0 = report["genus0"] = Json::object();
+      genus0["vertices"] = out.vertices;
+      genus0["faces"] = out.faces;
+      genus0["boundaries"] = out.boundaries;
+      genus0["expected_boundaries"] = cutter.expected_number_of_boundaries();
+      genus0["components"] = out.components;
+      genus0["genus"] = out.genus;
+      genus0["euler_characteristic"] = out.euler_characteristic;
+      Json& boundary_list = genus0["boundary_sides"] = Json::array();
+      for(const auto& names : cycles)
+      {
+        Json sides = Json::array();
+        for(const auto& n : names) sides.push_back(n);
+        boundary_list.push_back(sides);
+      }
+      report["output"] = output;
+      std::cout << report.dump() << "\n";
+    }
+    else
+    {
+      std::cout << path << ": " << in.vertices << " vertices, genus " << in.genus << ", " << in.boundaries
+                << " boundaries; function " << function << "; Reeb graph " << reeb.number_of_nodes() << " nodes, "
+                << reeb.number_of_loops() << " loops\n";
+      for(const auto& cut : cutter.cuts())
+        std::cout << "  cut " << cut.meridian + 1 << ": "
+                  << (cut.kind == SMCG::Handle_cut::merging ? "merging" : "genus-lowering") << ", "
+                  << (cut.is_closed ? "closed" : "open") << ", level " << cut.level << ", length " << cut.length
+                  << ", " << cut.number_of_edges << " edges (contour " << cut.path_position + 1 << " of "
+                  << cut.path_size << " on its path, " << SMCG::to_string(cut.choice) << ")\n";
+      std::cout << "M*: " << out.vertices << " vertices, genus " << out.genus << ", " << out.boundaries
+                << " boundaries, " << out.components << " component(s); written to " << output << "\n";
+    }
+    return success;
+  }
+  catch(const SMCG::No_handle_cut_error& e)
+  {
+    std::cerr << "cut_graph handles: " << path << ": " << e.what() << "\n";
+    return bad_input;
+  }
+  catch(const std::invalid_argument& e)
+  {
+    std::cerr << "cut_graph handles: " << path << ": " << e.what() << "\n";
+    return bad_input;
+  }
+}
+
+Command_registration registration("handles", {"cut the handles along meridian iso-contours (genus-0 surface M*)",
+                                              handles_help(), run_handles});
+
+} // namespace
+} // namespace cut_graph_tool
