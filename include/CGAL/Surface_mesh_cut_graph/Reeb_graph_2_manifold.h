@@ -81,9 +81,14 @@ struct Reeb_graph_options
 ///   `number_of_loops()` is the sum over components. Isolated vertices are ignored.
 ///
 /// Cost: O(n log L + m) per pass (n the size of the mesh, L the number of levels, m the number of
-/// contour points): a binary search per vertex, a union-find over the (face, interval) pieces, and a
-/// few linear passes over flat arrays; refinement repeats the pass (rarely more than a few times).
-/// This is within the paper's O(n log n + m).
+/// contour points and of (face, interval) pieces): a binary search per vertex, a union-find over the
+/// pieces, and a few linear passes over flat arrays (no sort of the vertices, no associative
+/// container); refinement repeats the pass (0 to 3 times on CGAL's data set with 16 levels), and sorts
+/// only the values of the vertices of the strips it splits. This is within the paper's
+/// O(n log n + m). Measured (bench_Reeb_graph, height, 16 levels, genus 4, 930k vertices): about
+/// 180 ms of CPU time, half of it to copy the mesh into flat arrays.
+///
+/// Vertices are numbered 0..n-1 in the order of `vertices(tm)` (`value(i)` is f at vertex i).
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
 /// \tparam VertexScalarMap a readable property map from vertices to a number type convertible to double.
