@@ -7,12 +7,20 @@
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
+// After the mesh types: CGAL::Seam_mesh (in unfold.h) sees only the graph functions declared before.
+#include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
+#include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
+
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace SMCG = CGAL::Surface_mesh_cut_graph;
@@ -190,6 +198,61 @@ TEST(Polygonal_schema, split_copies_and_bifurcations)
   EXPECT_FALSE(swapped.is_manifold && swapped.genus == 1 && swapped.boundaries == 1);
   // A meridian copy reached by three link paths, split into three pieces.
   expect_surface(glue("g1+ G1+ a1 G1- g1+ G2+ a2 G2- g1+ G3+ g1- G3-"), 1, 2, "three pieces");
+}
+
+// Shifts the cyclic ranks of every split copy of a closed meridian by the bits of `mask` (bit c
+// shifts the c-th such copy by one): a closed curve's ranks only fix a cyclic order, so the glued
+// surface must not change.
+Polygonal_schema shift_closed_ranks(Polygonal_schema schema, unsigned mask)
+{
+  std::map<std::tuple<std::size_t, bool>, std::size_t> pieces;
+  for(const SMCG::Polygonal_schema_side& side : schema.sides)
+    if(side.label.kind == Boundary_label::meridian && side.is_on_closed_curve)
+      ++pieces[std::make_tuple(side.label.index, side.label.is_reversed)];
+  unsigned bit = 0;
+  for(const auto& copy : pieces)
+  {
+    if(copy.second < 2) continue;
+    if((mask >> bit++) & 1u)
+      for(SMCG::Polygonal_schema_side& side : schema.sides)
+        if(side.label.kind == Boundary_label::meridian &&
+           std::make_tuple(side.label.index, side.label.is_reversed) == copy.first)
+          side.piece = (side.piece + 1) % copy.second;
+  }
+  return schema;
+}
+
+TEST(Polygonal_schema, closed_link_paths_do_not_pinch_the_meridians)
+{
+  // Read from the disk of the generated genus-6 plate (height field, bifurcation and
+  // no-bifurcation joins): G1 (g2- to g2+) and G3 (g1- to g1+) close into longitudes. Their ends
+  // are copies of one point of a meridian; identifying them on top of the meridian gluing pinched
+  // two points of g1 and g2 (genus 7, not a manifold) unless the ranks happened to align.
+  const std::string genus_6 =
+    "g1+#0 G4+ g6-#0 G5+ g6+#0 G6+ g5-#0 G7+ g5+#0 G8+ g4-#0 G9+ g4+#0 G10+ g3-#0 G11+ g3+ G11- "
+    "g3-#1 G10- g4+#1 G9- g4-#1 G8- g5+#1 G7- g5-#1 G6- g6+#1 G5- g6-#1 G4- g1+#1 G3-* g1-#0 G2- "
+    "g2+#0 G1-* g2- G1+* g2+#1 G2+ g1-#1 G3+*";
+  const Polygonal_schema schema = Polygonal_schema::from_string(genus_6);
+  EXPECT_EQ(schema.to_string(), genus_6);
+  expect_surface(schema.glue(), 6, 0, genus_6);
+  // The same word with its handles 3..6 (the subtree hanging from g1+) removed.
+  const std::string genus_2 = "g1+ G3-* g1-#0 G2- g2+#0 G1-* g2- G1+* g2+#1 G2+ g1-#1 G3+*";
+  expect_surface(glue(genus_2), 2, 0, genus_2);
+  // The '*' of a link path changes nothing on a valid cut.
+  std::string unmarked = genus_6;
+  unmarked.erase(std::remove(unmarked.begin(), unmarked.end(), '*'), unmarked.end());
+  expect_surface(glue(unmarked), 6, 0, unmarked);
+  // Every cyclic re-ranking of the closed meridians' copies glues to the same surface.
+  for(unsigned mask = 0; mask < (1u << 10); ++mask)
+  {
+    const Polygonal_schema shifted = shift_closed_ranks(schema, mask);
+    expect_surface(shifted.glue(), 6, 0, shifted.to_string());
+  }
+  for(unsigned mask = 0; mask < (1u << 3); ++mask)
+  {
+    const Polygonal_schema shifted = shift_closed_ranks(Polygonal_schema::from_string(genus_2), mask);
+    expect_surface(shifted.glue(), 2, 0, shifted.to_string());
+  }
 }
 
 TEST(Polygonal_schema, malformed_words)
@@ -389,4 +452,86 @@ TYPED_TEST(Polygonal_schema_of_mesh, rejects_meshes_that_are_not_disks)
   auto labels = get(CGAL::dynamic_halfedge_property_t<Boundary_label>(), cylinder);
   for(auto h : halfedges(cylinder)) put(labels, h, label(Boundary_label::input_boundary, 0, false));
   EXPECT_THROW(SMCG::compute_polygonal_schema(cylinder, labels), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The word read from the disk of the whole pipeline glues to the surface the mesh itself gives
+// when the disk's border is glued through the disk-to-refined vertex correspondence.
+
+namespace {
+
+template <class TriangleMesh>
+void expect_word_glues_like_the_mesh(const TriangleMesh& tm, const std::string& name)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  SMCG::compute_scalar_function(tm, "height", f);
+  SMCG::Cut_graph_family<TriangleMesh, decltype(f)> family(tm, f);
+  const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
+  for(SMCG::Link_variant variant : {SMCG::Link_variant::bifurcations, SMCG::Link_variant::no_bifurcations})
+  {
+    SMCG::Cut_graph_options options;
+    options.join = variant;
+    SMCG::Cut_graph_result<TriangleMesh> result;
+    family.compute(options, result);
+    const std::string what = name + " " + SMCG::link_variant_name(variant) + ": " + result.schema.to_string();
+    const TriangleMesh& disk = result.cut_graph.disk;
+    ASSERT_TRUE(SMCG::compute_mesh_topology(disk).is_disk()) << what;
+    std::map<vertex_descriptor, vertex_descriptor> refined_of(result.cut_graph.disk_to_refined_vertices.begin(),
+                                                               result.cut_graph.disk_to_refined_vertices.end());
+    // The disk's border glued by the correspondence: one face, the distinct refined vertices and
+    // edges of the border, the input-boundary edges (seen once) as the free edges.
+    std::set<vertex_descriptor> glued_vertices;
+    std::map<std::pair<vertex_descriptor, vertex_descriptor>, std::size_t> glued_edges;
+    for(halfedge_descriptor h : halfedges(disk))
+    {
+      if(!is_border(h, disk)) continue;
+      const vertex_descriptor a = refined_of.at(source(h, disk)), b = refined_of.at(target(h, disk));
+      glued_vertices.insert(a);
+      glued_vertices.insert(b);
+      ++glued_edges[std::minmax(a, b)];
+    }
+    std::size_t free_edges = 0;
+    for(const auto& e : glued_edges)
+    {
+      EXPECT_LE(e.second, 2u) << what;
+      free_edges += e.second == 1 ? 1 : 0;
+    }
+    const long mesh_chi = static_cast<long>(glued_vertices.size()) - static_cast<long>(glued_edges.size()) + 1;
+    EXPECT_EQ(mesh_chi, input.euler_characteristic) << what;
+    EXPECT_EQ(free_edges > 0, input.boundaries > 0) << what; // the input boundaries stay free
+    // A side's '*' says whether its ends are one point of the mesh.
+    std::vector<halfedge_descriptor> first_halfedges;
+    const Polygonal_schema schema = SMCG::compute_polygonal_schema(disk, result.cut_graph.labels, &first_halfedges);
+    EXPECT_EQ(schema.to_string(), result.schema.to_string());
+    for(std::size_t i = 0; i < schema.sides.size(); ++i)
+    {
+      if(schema.sides[i].label.kind != Boundary_label::link_path) continue;
+      halfedge_descriptor last = first_halfedges[i];
+      for(std::size_t e = 1; e < schema.sides[i].number_of_edges; ++e) last = next(last, disk);
+      const bool closed_in_mesh = refined_of.at(source(first_halfedges[i], disk)) == refined_of.at(target(last, disk));
+      EXPECT_EQ(schema.sides[i].is_on_closed_curve, closed_in_mesh) << what << " side " << i;
+    }
+    // The combinatorial gluing agrees with the mesh.
+    const Glued_surface glued = schema.glue();
+    EXPECT_TRUE(glued.is_manifold) << what;
+    EXPECT_TRUE(glued.is_orientable) << what;
+    EXPECT_EQ(glued.euler_characteristic, mesh_chi) << what;
+    EXPECT_EQ(glued.genus, input.genus) << what;
+    EXPECT_EQ(glued.boundaries, input.boundaries) << what;
+  }
+}
+
+} // namespace
+
+TEST(Polygonal_schema_of_pipeline, generated_plates_glue_like_the_mesh)
+{
+  // Genus 6 closed was the failing case (closed link paths G1 and G3 pinched the meridians).
+  for(int genus : {1, 3, 6, 9})
+    for(int boundaries : {0, 2})
+      expect_word_glues_like_the_mesh(generate_surface(genus, boundaries, 4),
+                                      "generated g" + std::to_string(genus) + " b" + std::to_string(boundaries));
+  expect_word_glues_like_the_mesh(convert<Polyhedron>(generate_surface(6, 0, 4)), "generated g6 b0 (Polyhedron)");
 }

@@ -63,6 +63,8 @@ struct Polygonal_schema_side
   /// 0-based. A closed curve's ranks are cyclic: only their cyclic order matters.
   std::size_t piece = 0;
   /// Whether the underlying meridian or link path is a closed curve (ignored for input boundaries).
+  /// `Polygonal_schema::glue()` closes up a closed meridian; for a link path it only checks that
+  /// both copies agree (see there).
   bool is_on_closed_curve = false;
   /// Number of mesh edges of the side (0 for a word read from text).
   std::size_t number_of_edges = 0;
@@ -327,6 +329,11 @@ public:
   ///
   /// Where the split points of the two copies of a curve lie relative to each other does not
   /// matter: moving them is an isotopy of the gluing map, so any placement gives the same surface.
+  /// Hence the `*` of a link path identifies nothing: on a valid cut, the two ends of a closed link
+  /// path are copies of one point of the meridian it joins (γ_i^+ to γ_i^-), so that they coincide
+  /// is a matter of how the meridian's copies are placed, which only matters up to isotopy.
+  /// Identifying the ends as well would pinch two points of the meridian (χ one too low). The ends
+  /// of a closed meridian are identified.
   ///
   /// \throws std::invalid_argument if a meridian or link path has a single side (an unpaired
   /// side), if two copies cannot be told apart (more than two sides of one curve, all with the
@@ -349,6 +356,8 @@ public:
 
     struct Curve
     {
+      // Whether the curve's position 1 is its position 0: closed meridians only (see the
+      // comment where it is set).
       bool is_closed = false;
       std::vector<Position> positions;   // sorted split points of both copies, in [0, 1]
     };
@@ -377,11 +386,18 @@ public:
         result.is_orientable = false;
       }
       Curve data;
-      data.is_closed = sides[members[0]].is_on_closed_curve;
+      const bool closed = sides[members[0]].is_on_closed_curve;
       for(std::size_t i : members)
-        if(sides[i].is_on_closed_curve != data.is_closed)
+        if(sides[i].is_on_closed_curve != closed)
           throw std::invalid_argument("polygonal schema: the sides of '" + name +
                                       "' disagree on whether the curve is closed");
+      // A closed link path (γ_i^+ to γ_i^-, closing into a longitude) ends at two copies of one
+      // point of meridian i; the pieces of each meridian copy are placed below at r/k
+      // independently, so those copies are in general different points here, and identifying the
+      // link path's ends would pinch the meridian (genus one too high, a non-manifold vertex).
+      // Glued as an arc, it gives the same surface up to homeomorphism. A closed meridian's pieces
+      // close up on themselves, which no other side implies.
+      data.is_closed = closed && sides[members[0]].label.kind != Boundary_label::link_path;
       for(std::size_t c = 0; c < 2; ++c)
       {
         const std::size_t k = copies[c].size();
