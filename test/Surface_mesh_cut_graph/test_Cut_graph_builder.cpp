@@ -493,3 +493,117 @@ TYPED_TEST(Cut_graph_builder_test, ChainedWithTheHandleCutter)
                   "generate_surface(" + std::to_string(genus) + ", " + std::to_string(boundaries) + ")");
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Regressions.
+
+// knot.off / knot1.off (genus 1, closed): M* is a long tube whose two boundaries (the meridian's
+// sides) lie at its two ends. Its Tutte embedding shrinks exponentially along the tube, so the
+// inner hole and its neighbourhood collapse numerically to one point (hundreds of flipped and
+// degenerate triangles): the closest-pair segment cannot be traced. The builder used to throw
+// "leaves the surface even on a fresh embedding"; it now lays that link path along a shortest
+// interior edge path, counted in `edge_path_fallbacks`.
+template <class TM>
+void check_chain_with_collapsed_embedding(const TM& input, int genus, const std::vector<Case>& cases,
+                                          const std::string& what)
+{
+  typedef boost::graph_traits<TM> GT;
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
+  SMCG::height_function(input, f);
+  typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
+  Reeb_graph reeb_graph(input, f);
+  SMCG::Handle_cutter<TM, decltype(f)> cutter(reeb_graph);
+  const TM& m_star = cutter.mesh();
+  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
+  ASSERT_EQ(star.genus, 0) << what;
+  auto labels = get(CGAL::dynamic_halfedge_property_t<SMCG::Boundary_label>(), m_star);
+  for(auto h : halfedges(m_star))
+    put(labels, h, is_border(h, m_star) ? cutter.label(h) : SMCG::Boundary_label());
+  auto vim = CGAL::get_initialized_vertex_index_map(m_star);
+  std::vector<std::size_t> parent(num_vertices(m_star));
+  for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::size_t i) { while(parent[i] != i) i = parent[i] = parent[parent[i]]; return i; };
+  for(auto h : halfedges(m_star))
+  {
+    if(!is_border(h, m_star)) continue;
+    const auto p = cutter.partner(h);
+    if(p == GT::null_halfedge()) continue;
+    parent[find(get(vim, target(h, m_star)))] = find(get(vim, source(p, m_star)));
+    parent[find(get(vim, source(h, m_star)))] = find(get(vim, target(p, m_star)));
+  }
+  auto gluing = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m_star);
+  for(auto v : vertices(m_star)) put(gluing, v, find(get(vim, v)));
+  SMCG::Cut_graph_builder<TM> builder(m_star, labels);
+  builder.set_vertex_gluing(gluing);
+  for(const Case& c : cases)
+  {
+    SCOPED_TRACE(what + " " + case_name(c));
+    SMCG::Cut_graph_builder_options<TM> options;
+    options.variant = c.variant;
+    options.schedule = c.schedule;
+    options.source_point = pick_source(m_star, c.source);
+    SMCG::Cut_graph<TM> out;
+    ASSERT_NO_THROW(builder.build(options, out));
+    EXPECT_TRUE(SMCG::compute_mesh_topology(out.disk).is_disk());
+    EXPECT_EQ(out.statistics.link_paths, expected_link_paths<TM>(star.boundaries, c));
+    EXPECT_LE(out.statistics.edge_path_fallbacks, out.statistics.link_paths);
+    const SMCG::Mesh_topology refined = SMCG::compute_mesh_topology(out.refined_mesh);
+    EXPECT_EQ(refined.genus, genus);
+    EXPECT_EQ(refined.boundaries, 0u);
+    const double a = area(input);
+    EXPECT_NEAR(area(out.disk), a, 1e-9 * a);
+    const SMCG::Glued_surface glued = SMCG::compute_polygonal_schema(out.disk, out.labels).glue();
+    EXPECT_TRUE(glued.is_manifold);
+    EXPECT_EQ(glued.genus, genus);
+    EXPECT_EQ(glued.boundaries, 0u);
+  }
+}
+
+TEST(Cut_graph_builder_regression, KnotTubesCollapseInTheEmbedding)
+{
+  const std::vector<Case> cases = {
+      Case{SMCG::Link_variant::bifurcations, SMCG::Embedding_schedule::single, Source_kind::none},
+      Case{SMCG::Link_variant::no_bifurcations, SMCG::Embedding_schedule::paper, Source_kind::none},
+      Case{SMCG::Link_variant::source_point, SMCG::Embedding_schedule::single, Source_kind::interior}};
+  for(const std::string name : {"knot.off", "knot1.off"})
+  {
+    Surface_mesh input;
+    ASSERT_TRUE(read_mesh(cgal_data_path(name), input)) << name;
+    ASSERT_EQ(SMCG::compute_mesh_topology(input).genus, 1) << name;
+    check_chain_with_collapsed_embedding(input, 1, cases, name);
+  }
+}
+
+TEST(Cut_graph_builder_regression, GenusNinePlateWithAnInteriorSource)
+{
+  const std::vector<Case> cases = {
+      Case{SMCG::Link_variant::source_point, SMCG::Embedding_schedule::single, Source_kind::interior}};
+  check_chain_with_collapsed_embedding(generate_surface(9, 0, 4), 9, cases, "generate_surface(9, 0, 4)");
+}
+
+// Closed genus-0 meshes with 4 vertices: the farthest vertex is a neighbour, so the slit used to
+// be one edge, and the disk a digon (two border edges), which the seam-mesh unfolding rejects.
+TYPED_TEST(Cut_graph_builder_test, TetrahedronSlitHasTwoEdges)
+{
+  typedef TypeParam TM;
+  for(const std::string name : {"tetrahedron.off", "reference_tetrahedron.off"})
+  {
+    TM m_star;
+    ASSERT_TRUE(read_mesh(cgal_data_path(name), m_star)) << name;
+    ASSERT_EQ(num_vertices(m_star), 4u) << name;
+    SMCG::Cut_graph_builder<TM> builder(m_star);
+    for(const Case& c : all_cases())
+    {
+      SMCG::Cut_graph_builder_options<TM> options;
+      options.variant = c.variant;
+      options.schedule = c.schedule;
+      options.source_point = pick_source(m_star, c.source);
+      SMCG::Cut_graph<TM> out;
+      ASSERT_NO_THROW(builder.build(options, out)) << name << " " << case_name(c);
+      EXPECT_EQ(out.seam_edges.size(), 2u) << name;
+      EXPECT_EQ(out.disk_boundary.size(), 4u) << name;
+      EXPECT_EQ(num_vertices(out.disk), 5u) << name;
+      check_cut_graph(m_star, out, c, name);
+    }
+  }
+}

@@ -121,6 +121,9 @@ struct Cut_graph_statistics
   std::size_t number_of_embeddings = 0;
   /// Steps of the single schedule that needed a fresh embedding because the segment met a slit.
   std::size_t reembeddings = 0;
+  /// Link paths that could not be traced as a straight segment of the embedding and were laid
+  /// along a shortest interior edge path between the same kinds of boundaries instead.
+  std::size_t edge_path_fallbacks = 0;
   /// Cotangent embeddings that folded and were redone with mean-value weights.
   std::size_t cotangent_fallbacks = 0;
   /// Largest number of flipped triangles over the embeddings used (0 for a bijective embedding).
@@ -338,10 +341,20 @@ private:
 /// end of their boundary edge), so that no boundary edge of M* is split: two sides of a meridian
 /// stay vertex-to-vertex compatible and the schema's corners are vertices of M*.
 ///
+/// Fallback: the Tutte embedding shrinks exponentially along long tubes of M* (e.g. the torus
+/// knot cut along one meridian is a long cylinder whose two boundaries are its two ends), so far
+/// from the outer boundary whole regions collapse to one point in double precision, with flipped
+/// and degenerate triangles; the straight segment then cannot be traced. Such a link path is laid
+/// along a shortest edge path (3D lengths, multi-source Dijkstra, O(n log n)) from the allowed
+/// starts to any other boundary through interior vertices and edges only, and counted in
+/// `Cut_graph_statistics::edge_path_fallbacks`.
+///
 /// A closed M* (b̄ = 0, a sphere) is cut along one slit, the paper's schema γ₁γ₁⁻¹: the shortest
 /// edge path (Dijkstra, 3D edge lengths) from a vertex a to the vertex b farthest from it, where
 /// a is the source point if one is given, otherwise the vertex farthest from the first vertex
-/// (a double sweep, so a and b are far apart). It counts as one link path.
+/// (a double sweep, so a and b are far apart); if that path is a single edge a b (tiny meshes such
+/// as a tetrahedron), the slit is a -> c -> b through an opposite vertex c of the edge, so that the
+/// disk has at least 4 border edges. It counts as one link path.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` (triangles only), e.g. `Surface_mesh` or
 ///         `Polyhedron_3`.
@@ -366,7 +379,7 @@ public:
   /// \pre `m_star` is a connected triangle mesh of genus 0 (any number of boundaries).
   template <class BoundaryLabelMap>
   Cut_graph_builder(const TriangleMesh& m_star, BoundaryLabelMap labels, VertexPointMap vpm)
-    : m_mesh(m_star), m_vpm(vpm)
+    : m_mesh(m_star), m_vpm(vpm), m_vim(CGAL::get_initialized_vertex_index_map(m_star))
   {
     initialize();
     read_labels(labels);
@@ -375,7 +388,7 @@ public:
   /// Same, with the internal vertex point map of `m_star`.
   template <class BoundaryLabelMap>
   Cut_graph_builder(const TriangleMesh& m_star, BoundaryLabelMap labels)
-    : m_mesh(m_star), m_vpm(get(CGAL::vertex_point, m_star))
+    : m_mesh(m_star), m_vpm(get(CGAL::vertex_point, m_star)), m_vim(CGAL::get_initialized_vertex_index_map(m_star))
   {
     initialize();
     read_labels(labels);
@@ -384,7 +397,7 @@ public:
   /// Same, for a genus-0 input whose boundaries are all input boundaries: boundary j (in the
   /// order of `halfedges(m_star)`) is labelled α_j.
   explicit Cut_graph_builder(const TriangleMesh& m_star)
-    : m_mesh(m_star), m_vpm(get(CGAL::vertex_point, m_star))
+    : m_mesh(m_star), m_vpm(get(CGAL::vertex_point, m_star)), m_vim(CGAL::get_initialized_vertex_index_map(m_star))
   {
     initialize();
     for(std::size_t k = 0; k < m_indexed.border_loops.size(); ++k)
@@ -421,7 +434,8 @@ public:
   /// schedule, usually 1 with the single one, none when the cached embedding of M* serves), plus
   /// O(n) per link for the bookkeeping and O(boundary size * log) for each closest pair.
   /// \throws std::invalid_argument for a missing or invalid source point or outer boundary, and
-  ///         std::runtime_error if a segment cannot be traced even on a fresh embedding.
+  ///         std::runtime_error if a segment cannot be traced even on a fresh embedding and no
+  ///         interior edge path joins the allowed starts to another boundary either.
   template <class Point>
   void build(const Options& options, Cut_graph<TriangleMesh, Point>& output) const;
 
@@ -449,10 +463,11 @@ private:
     for(std::size_t i = 0; i < m_gluing.size(); ++i) m_gluing[i] = i;
   }
 
+  // O(1): the index map is initialized once, in the constructor (initializing it checks or fills
+  // all n indices, which must not happen per query).
   std::size_t index_of_vertex(vertex_descriptor v) const
   {
-    auto vim = CGAL::get_initialized_vertex_index_map(m_mesh);
-    return static_cast<std::size_t>(get(vim, v));
+    return static_cast<std::size_t>(get(m_vim, v));
   }
 
   const internal::Flat_planar_embedding& cached_embedding(std::size_t outer, Embedding_weights weights,
@@ -472,6 +487,7 @@ private:
 
   const TriangleMesh& m_mesh;
   VertexPointMap m_vpm;
+  typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type m_vim;
   Indexed m_indexed;
   std::vector<std::vector<Boundary_label> > m_border_labels;
   std::vector<std::size_t> m_gluing;
@@ -607,7 +623,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
   std::vector<vertex_descriptor> disk_vertex(n_star);
   std::vector<halfedge_descriptor> disk_loop_start(loops_star);
   {
-    auto vim = CGAL::get_initialized_vertex_index_map(m_mesh);
+    const auto& vim = m_vim;
     std::unordered_map<std::size_t, std::size_t> loop_start_of_source; // M* vertex index -> loop
     for(std::size_t k = 0; k < loops_star; ++k)
       loop_start_of_source[m_indexed.border_loops[k][0]] = k;
@@ -741,6 +757,19 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     dijkstra(a, &path);
     if(path.empty())
       throw std::runtime_error("Cut_graph_builder: closed M* with a single vertex cannot be cut");
+    if(path.size() == 1)
+    {
+      // A one-edge slit cuts the sphere into a disk whose boundary has two edges (a digon), which
+      // the seam-mesh unfolding rejects: go a -> c -> b instead, through the shorter of the two
+      // opposite vertices of the edge (a simple path, since c differs from a and b).
+      const halfedge_descriptor ab = path.front();
+      const vertex_descriptor va = source(ab, disk), vb = target(ab, disk);
+      const vertex_descriptor c1 = target(next(ab, disk), disk);
+      const vertex_descriptor c2 = target(next(opposite(ab, disk), disk), disk);
+      const vertex_descriptor c = (distance3(va, c1) + distance3(c1, vb) <= distance3(va, c2) + distance3(c2, vb)) ? c1 : c2;
+      const halfedge_descriptor ac = halfedge(va, c, disk).first, cb = halfedge(c, vb, disk).first;
+      path.assign({ac, cb});
+    }
     stats.linking_ms += ms_since(t0);
     const Clock::time_point t1 = Clock::now();
     cut_and_label(path);
@@ -920,6 +949,62 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       return false;
     };
 
+    // Multi-source Dijkstra (3D edge lengths) from `starts` to the nearest vertex of a loop other
+    // than `base`, through interior vertices and interior edges only, so that the path is a simple
+    // chord of the surface like a traced segment. Fills `curve` (vertex points), its ends and the
+    // loop reached. O(n log n).
+    auto shortest_interior_edge_path = [&](const std::vector<vertex_descriptor>& starts, Surface_curve<TriangleMesh>& curve,
+                                           vertex_descriptor& vp, vertex_descriptor& vq, std::size_t& reached_loop) {
+      auto loop_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), disk);
+      auto dist = get(CGAL::dynamic_vertex_property_t<double>(), disk);
+      auto pred = get(CGAL::dynamic_vertex_property_t<halfedge_descriptor>(), disk);
+      for(vertex_descriptor v : vertices(disk))
+      {
+        put(loop_of, v, npos);
+        put(dist, v, std::numeric_limits<double>::infinity());
+        put(pred, v, GT::null_halfedge());
+      }
+      for(std::size_t r = 0; r < loops.size(); ++r)
+        for(halfedge_descriptor b : halfedges_around_face(loops[r], disk)) put(loop_of, target(b, disk), r);
+      typedef std::pair<double, vertex_descriptor> Item;
+      auto greater = [](const Item& x, const Item& y) { return x.first > y.first; };
+      std::priority_queue<Item, std::vector<Item>, decltype(greater)> queue(greater);
+      for(vertex_descriptor v : starts) { put(dist, v, 0.); queue.push(Item(0., v)); }
+      vertex_descriptor reached = GT::null_vertex();
+      while(!queue.empty())
+      {
+        const Item it = queue.top();
+        queue.pop();
+        if(it.first > get(dist, it.second)) continue;
+        const std::size_t r = get(loop_of, it.second);
+        if(get(pred, it.second) != GT::null_halfedge() && r != npos && r != base) { reached = it.second; break; }
+        if(get(pred, it.second) != GT::null_halfedge() && r != npos) continue; // back on the base loop
+        for(halfedge_descriptor h : halfedges_around_source(it.second, disk))
+        {
+          if(is_border(h, disk) || is_border(opposite(h, disk), disk)) continue; // a boundary edge
+          const vertex_descriptor w = target(h, disk);
+          const double d = it.first + distance3(it.second, w);
+          if(d < get(dist, w)) { put(dist, w, d); put(pred, w, h); queue.push(Item(d, w)); }
+        }
+      }
+      if(reached == GT::null_vertex()) return false;
+      std::vector<halfedge_descriptor> chain;
+      for(vertex_descriptor v = reached; get(pred, v) != GT::null_halfedge(); v = source(get(pred, v), disk))
+        chain.push_back(get(pred, v));
+      std::reverse(chain.begin(), chain.end());
+      curve.points.clear();
+      curve.is_closed = false;
+      Edge_point<TriangleMesh> ep;
+      ep.t = 1.;
+      ep.halfedge = opposite(chain.front(), disk); // target: the start vertex
+      curve.points.push_back(ep);
+      for(halfedge_descriptor h : chain) { ep.halfedge = h; curve.points.push_back(ep); }
+      vp = source(chain.front(), disk);
+      vq = reached;
+      reached_loop = get(loop_of, reached);
+      return true;
+    };
+
     while(true)
     {
       // Current loops: mark each border vertex with its loop.
@@ -939,6 +1024,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       Surface_curve<TriangleMesh> curve;
       std::size_t target_loop = npos;
       vertex_descriptor vp = GT::null_vertex(), vq = GT::null_vertex();
+      std::vector<vertex_descriptor> allowed_starts; // the allowed link starts of the last attempt
       for(int attempt = 0; attempt < 2 && !traced; ++attempt)
       {
         const bool need_embedding = !state.uv_valid || attempt == 1 ||
@@ -994,6 +1080,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
           }
         }
         if(source_variant && base == npos) a_points.emplace_back(get(state.uv, s), s);
+        allowed_starts.clear();
+        for(const auto& ap : a_points) allowed_starts.push_back(ap.second);
         if(t_segments.empty()) throw std::runtime_error("Cut_graph_builder: internal error, no target boundary");
         if(a_points.empty() && a_segments.empty())
           throw std::runtime_error("Cut_graph_builder: no allowed part of the outer boundary is left");
@@ -1053,8 +1141,17 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         stats.linking_ms += ms_since(t0);
       }
       if(!traced)
-        throw std::runtime_error("Cut_graph_builder: the segment of link path " + std::to_string(step) +
-                                 " leaves the surface even on a fresh embedding (invalid embedding?)");
+      {
+        // The straight segment could not be traced (see `Cut_graph_statistics::edge_path_fallbacks`):
+        // link instead along a shortest edge path (3D lengths) through interior vertices and edges,
+        // from an allowed start to a vertex of another boundary.
+        traced = shortest_interior_edge_path(allowed_starts, curve, vp, vq, target_loop);
+        if(!traced)
+          throw std::runtime_error("Cut_graph_builder: link path " + std::to_string(step) +
+                                   ": no segment can be traced and no interior edge path joins the allowed "
+                                   "part of the outer boundary to another boundary");
+        ++stats.edge_path_fallbacks;
+      }
       if(options.variant == Link_variant::bifurcations && is_link_junction(vp)) ++stats.bifurcations;
 
       const Clock::time_point t1 = Clock::now();
