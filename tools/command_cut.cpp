@@ -213,6 +213,8 @@ int run_cut(const std::vector<std::string>& raw)
   cut_graph["link_paths"] = statistics.link_paths;
   cut_graph["bifurcations"] = statistics.bifurcations;
   cut_graph["embeddings"] = statistics.number_of_embeddings;
+  cut_graph["reembeddings"] = statistics.reembeddings;
+  cut_graph["edge_path_fallbacks"] = statistics.edge_path_fallbacks;
   cut_graph["seam_edges"] = result.cut_graph.seam_edges.size();
   cut_graph["embedding_flipped_triangles"] = statistics.flipped_triangles;
   cut_graph["cotangent_fallbacks"] = statistics.cotangent_fallbacks;

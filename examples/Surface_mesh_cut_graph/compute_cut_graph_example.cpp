@@ -2,6 +2,7 @@
 // the height function, and prints the cut, its polygonal schema and the distortion of the unfolding.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>

@@ -2,6 +2,7 @@
 // model, here a family of two cut-graphs (shortest and middle meridians) sharing one Reeb graph.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 

@@ -2,6 +2,7 @@
 // pipeline can take it.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 

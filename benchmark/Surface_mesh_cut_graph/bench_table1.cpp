@@ -1,0 +1,113 @@
+// The Table 1 runner: Reeb graph + meridians + first cut-graph (and the unfolding) on meshes like
+// those of the paper's Table 1 (generated at the paper's sizes and genera) and on CGAL's data set,
+// for each join variant and both schedules. Prints a table; `--quick` runs the small meshes only.
+//
+//   bench_table1 [--quick] [mesh.off ...]
+
+#include <Surface_mesh_cut_graph_test/meshes.h>
+
+#include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
+#include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace Surface_mesh_cut_graph_test;
+namespace SMCG = CGAL::Surface_mesh_cut_graph;
+
+namespace {
+
+struct Entry
+{
+  std::string name;
+  Surface_mesh mesh;
+  double paper_seconds; // Table 1 of the paper (Pentium IV 2.8 GHz), or < 0
+};
+
+void run(const Entry& entry)
+{
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), entry.mesh);
+  const auto field_start = std::chrono::steady_clock::now();
+  SMCG::compute_scalar_function(entry.mesh, "height", f);
+  const double field_ms = SMCG::internal::milliseconds_since(field_start);
+  try
+  {
+    SMCG::Cut_graph_family<Surface_mesh, decltype(f)> family(entry.mesh, f);
+    const SMCG::Mesh_topology& t = family.input_topology();
+    struct Member { SMCG::Link_variant join; SMCG::Embedding_schedule schedule; };
+    for(const Member& member : {Member{SMCG::Link_variant::bifurcations, SMCG::Embedding_schedule::single},
+                                Member{SMCG::Link_variant::bifurcations, SMCG::Embedding_schedule::paper},
+                                Member{SMCG::Link_variant::no_bifurcations, SMCG::Embedding_schedule::paper},
+                                Member{SMCG::Link_variant::source_point, SMCG::Embedding_schedule::paper}})
+    {
+      SMCG::Cut_graph_options options;
+      options.join = member.join;
+      options.schedule = member.schedule;
+      options.source_vertex = 0;
+      SMCG::Cut_graph_result<Surface_mesh> result;
+      family.compute(options, result);
+      const double first_cut_graph = family.reeb_graph_milliseconds() + result.timings.handle_cuts +
+                                     result.timings.cut_graph;
+      std::printf("%-26s %8zu %4ld %4zu  %-16s %-6s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %8.2f %9.3g %5zu %s\n",
+                  entry.name.c_str(), t.vertices, t.genus, t.boundaries, SMCG::link_variant_name(member.join),
+                  SMCG::embedding_schedule_name(member.schedule), field_ms, family.reeb_graph_milliseconds(),
+                  result.timings.handle_cuts, result.timings.cut_graph, first_cut_graph, result.timings.unfolding,
+                  result.cut_graph.statistics.cut_length, result.unfolding.distortion.l2_stretch,
+                  result.unfolding.distortion.flipped_triangles,
+                  entry.paper_seconds > 0 ? (std::to_string(entry.paper_seconds) + " s").c_str() : "-");
+    }
+  }
+  catch(const std::exception& e)
+  {
+    std::printf("%-26s failed: %s\n", entry.name.c_str(), e.what());
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  bool quick = false;
+  std::vector<std::string> files;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string argument = argv[i];
+    if(argument == "--quick") quick = true;
+    else files.push_back(argument);
+  }
+  std::printf("%-26s %8s %4s %4s  %-16s %-6s %9s %9s %9s %9s %9s %9s %8s %9s %5s %s\n", "mesh", "V", "g", "b",
+              "join", "sched", "f ms", "Reeb ms", "cuts ms", "links ms", "R+M+C ms", "unfold ms", "|cut|", "L2",
+              "flip", "paper (R+M+C)");
+
+  std::vector<Entry> entries;
+  // The paper's Table 1 sizes and genera, generated (height field, as in the paper's figures).
+  struct Paper_row { int genus, boundaries; double vertices, seconds; };
+  for(const Paper_row& row : {Paper_row{2, 0, 12286, 1.14}, Paper_row{9, 0, 15320, 14.12}, Paper_row{3, 0, 33233, 37.01},
+                              Paper_row{5, 0, 41160, 47.33}, Paper_row{2, 2, 49864, 51.12}})
+  {
+    if(quick && row.vertices > 20000) continue;
+    Surface_mesh mesh = generate_surface(row.genus, row.boundaries, resolution_for_vertices(row.genus, row.vertices));
+    entries.push_back({"generated g" + std::to_string(row.genus) + " b" + std::to_string(row.boundaries), mesh,
+                       row.seconds});
+  }
+  std::vector<std::string> names = {"eight.off", "elephant.off", "couplingdown.off", "anchor_dense.off",
+                                    "femur.off", "turbine.off", "polygon_mesh.off", "elephant-with-holes.off",
+                                    "mech-holes-shark.off", "cheese.off"};
+  if(!quick) names.push_back("refined_elephant.off");
+  for(const std::string& name : names)
+  {
+    Surface_mesh mesh;
+    if(read_mesh(cgal_data_path(name), mesh)) entries.push_back({name, mesh, -1});
+  }
+  for(const std::string& file : files)
+  {
+    Surface_mesh mesh;
+    if(read_mesh(file, mesh)) entries.push_back({file, mesh, -1});
+    else std::printf("%s: cannot read\n", file.c_str());
+  }
+  for(const Entry& entry : entries)
+    run(entry);
+  return 0;
+}

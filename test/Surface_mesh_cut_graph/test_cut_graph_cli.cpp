@@ -1,0 +1,194 @@
+// The main job of the cut_graph program on real and generated meshes, for each join variant: the
+// OBJ it writes is read back; its faces over `vt` form one disk with no flipped triangle, its faces
+// over `v` form a surface with the input's genus, boundaries and area; the report holds every stage.
+// Bad input and usage errors give their exit codes and never leave an output file.
+
+#include <Surface_mesh_cut_graph_test/meshes.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+using namespace Surface_mesh_cut_graph_test;
+namespace SMCG = CGAL::Surface_mesh_cut_graph;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+const std::string output_directory = SMCG_TEST_OUTPUT_DIR;
+
+int run_cut_graph(const std::string& arguments, std::string* err = nullptr)
+{
+  const std::string err_file = output_directory + "/cli_stderr.txt";
+  const std::string command = std::string("\"") + SMCG_CUT_GRAPH_EXECUTABLE + "\" " + arguments + " > /dev/null 2> \"" +
+                              err_file + "\"";
+  const int status = std::system(command.c_str());
+  if(err)
+  {
+    std::ifstream in(err_file);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    *err = buffer.str();
+  }
+  return WEXITSTATUS(status);
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+struct Unfolded_obj
+{
+  std::vector<Point_3> v;
+  std::vector<std::array<double, 2>> vt;
+  std::vector<std::array<std::size_t, 3>> faces_v, faces_vt;
+};
+
+Unfolded_obj read_unfolded_obj(const std::string& path)
+{
+  Unfolded_obj obj;
+  std::ifstream in(path);
+  std::string line;
+  while(std::getline(in, line))
+  {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if(tag == "v") { double x, y, z; words >> x >> y >> z; obj.v.emplace_back(x, y, z); }
+    else if(tag == "vt") { double u, w; words >> u >> w; obj.vt.push_back({u, w}); }
+    else if(tag == "f")
+    {
+      std::array<std::size_t, 3> fv, ft;
+      for(int i = 0; i < 3; ++i)
+      {
+        std::string corner;
+        words >> corner;
+        const std::size_t slash = corner.find('/');
+        fv[i] = std::stoul(corner.substr(0, slash)) - 1;
+        ft[i] = std::stoul(corner.substr(slash + 1)) - 1;
+      }
+      obj.faces_v.push_back(fv);
+      obj.faces_vt.push_back(ft);
+    }
+  }
+  return obj;
+}
+
+template <class Point, class Faces>
+Surface_mesh mesh_from(const std::vector<Point>& points, const Faces& faces)
+{
+  std::vector<std::vector<std::size_t>> polygons;
+  for(const auto& f : faces) polygons.push_back({f[0], f[1], f[2]});
+  Surface_mesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  return mesh;
+}
+
+long json_integer(const std::string& json, const std::string& key)
+{
+  std::smatch match;
+  if(!std::regex_search(json, match, std::regex("\"" + key + "\": (-?[0-9]+)")))
+    throw std::runtime_error("no " + key + " in the report");
+  return std::stol(match[1]);
+}
+
+void check_main_job(const std::string& mesh_path, const std::string& join, const std::string& name)
+{
+  SCOPED_TRACE(name + " --join " + join);
+  Surface_mesh input;
+  ASSERT_TRUE(read_mesh(mesh_path, input));
+  const SMCG::Mesh_topology topology = SMCG::compute_mesh_topology(input);
+
+  const std::string out = output_directory + "/" + name + "_unfolded.obj";
+  const std::string cut = output_directory + "/" + name + "_cut.obj";
+  const std::string report = output_directory + "/" + name + "_report.json";
+  std::remove(out.c_str());
+  std::string err;
+  ASSERT_EQ(run_cut_graph("\"" + mesh_path + "\" --join " + join + " -o \"" + out + "\" --cut \"" + cut +
+                          "\" --report \"" + report + "\" --svg \"" + output_directory + "/" + name + ".svg\"", &err), 0)
+    << err;
+
+  const Unfolded_obj obj = read_unfolded_obj(out);
+  // Faces over v: the input surface, refined.
+  const Surface_mesh surface = mesh_from(obj.v, obj.faces_v);
+  const SMCG::Mesh_topology surface_topology = SMCG::compute_mesh_topology(surface);
+  EXPECT_EQ(surface_topology.genus, topology.genus);
+  EXPECT_EQ(surface_topology.boundaries, topology.boundaries);
+  EXPECT_EQ(surface_topology.components, 1u);
+  EXPECT_NEAR(PMP::area(surface), PMP::area(input), 1e-4 * PMP::area(input)); // OBJ written with 6 digits
+  // Faces over vt: one disk, every triangle counter-clockwise.
+  std::vector<CGAL::Epick::Point_3> uv_points;
+  for(const auto& t : obj.vt) uv_points.emplace_back(t[0], t[1], 0.);
+  const Surface_mesh disk = mesh_from(uv_points, obj.faces_vt);
+  EXPECT_TRUE(SMCG::compute_mesh_topology(disk).is_disk());
+  std::size_t flipped = 0;
+  for(const auto& f : obj.faces_vt)
+  {
+    const auto &a = obj.vt[f[0]], &b = obj.vt[f[1]], &c = obj.vt[f[2]];
+    if((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) <= 0) ++flipped;
+  }
+  EXPECT_EQ(flipped, 0u);
+
+  std::ifstream report_in(report);
+  std::stringstream buffer;
+  buffer << report_in.rdbuf();
+  const std::string json = buffer.str();
+  for(const char* key : {"\"input\"", "\"reeb_graph\"", "\"handle_cuts\"", "\"genus0\"", "\"cut_graph\"",
+                         "\"polygonal_schema\"", "\"disk\"", "\"parameterization\"", "\"timings_ms\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_EQ(json_integer(json, "glued_genus"), topology.genus);
+  EXPECT_EQ(json_integer(json, "flipped_triangles"), 0);
+  EXPECT_TRUE(exists(cut));
+}
+
+} // namespace
+
+TEST(cut_graph_main_job, bundled_and_real_meshes_for_each_join_variant)
+{
+  for(const std::string join : {"bifurcations", "no-bifurcations", "source:0"})
+  {
+    check_main_job(SMCG_DEFAULT_MESH, join, "genus2");
+    check_main_job(cgal_data_path("elephant-with-holes.off"), join, "elephant_with_holes");
+    check_main_job(cgal_data_path("mech-holes-shark.off"), join, "mech_holes_shark");
+    check_main_job(cgal_data_path("sphere.off"), join, "sphere");
+    check_main_job(cgal_data_path("couplingdown.off"), join, "couplingdown");
+  }
+}
+
+TEST(cut_graph_main_job, other_options_work)
+{
+  const std::string out = output_directory + "/options.obj";
+  std::string err;
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function eigen --levels 24 --meridian middle "
+                          "--weights floater --schedule paper --unfold discrete-authalic -o \"" + out + "\"", &err), 0) << err;
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function harmonic --weights uniform -o \"" + out + "\"", &err), 0) << err;
+}
+
+TEST(cut_graph_main_job, bad_input_and_usage_errors_write_nothing)
+{
+  const std::string out = output_directory + "/must_not_exist.obj";
+  std::remove(out.c_str());
+  std::string err;
+  // Usage errors: exit code 2.
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\""), 2); // no -o
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --join sideways -o \"" + out + "\""), 2);
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --levels many -o \"" + out + "\""), 2);
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --weights heavy -o \"" + out + "\""), 2);
+  // Bad input: exit code 1, a message naming the file, no output.
+  EXPECT_EQ(run_cut_graph("/nonexistent.off -o \"" + out + "\"", &err), 1);
+  EXPECT_NE(err.find("/nonexistent.off"), std::string::npos);
+  EXPECT_EQ(run_cut_graph("\"" + cgal_data_path("cube_quad.off") + "\" -o \"" + out + "\"", &err), 1);
+  EXPECT_NE(err.find("not a triangle"), std::string::npos) << err;
+  EXPECT_EQ(run_cut_graph("\"" + cgal_data_path("blobby_3cc.off") + "\" -o \"" + out + "\"", &err), 1);
+  EXPECT_NE(err.find("components"), std::string::npos) << err;
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function file:/nonexistent.txt -o \"" + out + "\"", &err), 1);
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --join source:99999999 -o \"" + out + "\"", &err), 1);
+  EXPECT_NE(err.find("99999999"), std::string::npos) << err;
+  EXPECT_FALSE(exists(out));
+}
