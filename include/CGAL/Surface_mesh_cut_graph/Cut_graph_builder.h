@@ -196,11 +196,9 @@ namespace cut_graph_builder_detail {
 
 typedef std::array<double, 2> Uv;
 
-inline CGAL::Orientation orient(const Uv& a, const Uv& b, const Uv& c)
-{
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_2 P;
-  return CGAL::orientation(P(a[0], a[1]), P(b[0], b[1]), P(c[0], c[1]));
-}
+// The exact orientation of three uv points, shared with the planar embedding's flip count.
+using internal::planar_embedding_detail::uv_orientation;
+inline CGAL::Orientation orient(const Uv& a, const Uv& b, const Uv& c) { return uv_orientation(a, b, c); }
 inline double signed_area(const Uv& a, const Uv& b, const Uv& c)
 {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
