@@ -1,6 +1,10 @@
 // Benchmark of the scalar fields of scalar_functions.h (issue 3) on generated closed meshes from 10k
 // to 1M vertices, beside the floor: one sparse Cholesky factorization + one solve of the same mesh's
 // cotangent Laplacian (regularised by a tiny multiple of the mass matrix, as in the eigen solver).
+// The geodesic distance is timed with each method (the package's heat method, the default, and
+// CGAL's Heat_method_3 in its intrinsic Delaunay and direct modes); the issue's aim is the package's
+// within 2x of the floor. BM_Cholesky_factorize_only is the floor without its symbolic analysis,
+// which the package's method does once for its two factorizations.
 //
 // The argument of every benchmark is the target number of vertices; pick sizes with
 // --benchmark_filter, e.g. `bench_scalar_functions --benchmark_filter='/100000$'`.
@@ -73,6 +77,25 @@ void BM_Cholesky_floor(benchmark::State& state)
   set_counters(state, tm);
 }
 
+// The floor's numerical factorization alone (analysis outside the timed loop) + one solve.
+void BM_Cholesky_factorize_only(benchmark::State& state)
+{
+  const Surface_mesh& tm = mesh_of_size(state.range(0));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  const SMCG::internal::Sparse_matrix L = SMCG::internal::cotangent_stiffness_matrix(tm, get(CGAL::vertex_point, tm), vim);
+  const Eigen::VectorXd area = SMCG::internal::lumped_vertex_areas(tm, get(CGAL::vertex_point, tm), vim);
+  const SMCG::internal::Sparse_matrix A = L + (1e-6 * L.diagonal().sum() / area.sum()) * SMCG::internal::diagonal_matrix(area);
+  SMCG::internal::Symmetric_sparse_solver solver;
+  solver.eigen_solver().analyzePattern(A);
+  for(auto _ : state)
+  {
+    solver.eigen_solver().factorize(A);
+    Eigen::VectorXd x = solver.eigen_solver().solve(area);
+    benchmark::DoNotOptimize(x.data());
+  }
+  set_counters(state, tm);
+}
+
 void BM_Laplacian_assembly(benchmark::State& state)
 {
   const Surface_mesh& tm = mesh_of_size(state.range(0));
@@ -103,13 +126,13 @@ void BM_Height_given_direction(benchmark::State& state)
   set_counters(state, tm);
 }
 
-template <bool intrinsic_delaunay>
+template <SMCG::Geodesic_distance_method method>
 void BM_Geodesic(benchmark::State& state)
 {
   const Surface_mesh& tm = mesh_of_size(state.range(0));
   Field f = field_of(tm);
   SMCG::Geodesic_distance_options options;
-  options.use_intrinsic_delaunay = intrinsic_delaunay;
+  options.method = method;
   const std::vector<Surface_mesh::Vertex_index> sources(1, *vertices(tm).begin());
   for(auto _ : state) SMCG_BENCH_TRY(SMCG::geodesic_distance_function(tm, sources, f, options));
   set_counters(state, tm);
@@ -171,11 +194,13 @@ void sizes(benchmark::internal::Benchmark* b)
 } // namespace
 
 BENCHMARK(BM_Cholesky_floor)->Apply(sizes);
+BENCHMARK(BM_Cholesky_factorize_only)->Apply(sizes);
 BENCHMARK(BM_Laplacian_assembly)->Apply(sizes);
 BENCHMARK(BM_Height)->Apply(sizes);
 BENCHMARK(BM_Height_given_direction)->Apply(sizes);
-BENCHMARK_TEMPLATE(BM_Geodesic, true)->Name("BM_Geodesic_intrinsic_Delaunay")->Apply(sizes);
-BENCHMARK_TEMPLATE(BM_Geodesic, false)->Name("BM_Geodesic_direct")->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_Geodesic, SMCG::Geodesic_distance_method::heat_method)->Name("BM_Geodesic_heat_method")->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_Geodesic, SMCG::Geodesic_distance_method::cgal_intrinsic_delaunay)->Name("BM_Geodesic_cgal_intrinsic_Delaunay")->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_Geodesic, SMCG::Geodesic_distance_method::cgal_direct)->Name("BM_Geodesic_cgal_direct")->Apply(sizes);
 BENCHMARK(BM_Geodesic_one_more_source)->Apply(sizes);
 BENCHMARK(BM_Integral_geodesic_16)->Apply(sizes);
 BENCHMARK(BM_Curvature_geodesic)->Apply(sizes);

@@ -122,6 +122,12 @@ std::vector<std::pair<std::size_t, std::size_t> > edge_list(const TriangleMesh& 
   return result;
 }
 
+std::vector<SMCG::Geodesic_distance_method> all_geodesic_methods()
+{
+  return {SMCG::Geodesic_distance_method::automatic, SMCG::Geodesic_distance_method::heat_method,
+          SMCG::Geodesic_distance_method::cgal_intrinsic_delaunay, SMCG::Geodesic_distance_method::cgal_direct};
+}
+
 template <class TriangleMesh>
 class Scalar_functions_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
@@ -291,10 +297,10 @@ TYPED_TEST(Scalar_functions_typed, GeodesicDistanceOnUnitSphereMatchesGreatCircl
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
   std::vector<typename boost::graph_traits<TypeParam>::vertex_descriptor> sources;
   for(auto v : vertices(tm)) if(std::size_t(get(vim, v)) == north) sources.push_back(v);
-  for(bool idt : {true, false})
+  for(SMCG::Geodesic_distance_method method : all_geodesic_methods())
   {
     SMCG::Geodesic_distance_options options;
-    options.use_intrinsic_delaunay = idt;
+    options.method = method;
     SMCG::geodesic_distance_function(tm, sources, f.map, options);
     const auto d = f.values();
     double max_relative = 0, max_absolute = 0;
@@ -304,9 +310,155 @@ TYPED_TEST(Scalar_functions_typed, GeodesicDistanceOnUnitSphereMatchesGreatCircl
       max_absolute = std::max(max_absolute, std::abs(d[i] - exact));
       if(exact > 0.2) max_relative = std::max(max_relative, std::abs(d[i] - exact) / exact);
     }
-    EXPECT_LT(max_relative, 0.03) << "intrinsic Delaunay " << idt;
-    EXPECT_LT(max_absolute, 0.03 * CGAL_PI) << "intrinsic Delaunay " << idt;
+    EXPECT_LT(max_relative, 0.03) << SMCG::to_string(method);
+    EXPECT_LT(max_absolute, 0.03 * CGAL_PI) << SMCG::to_string(method);
   }
+}
+
+TYPED_TEST(Scalar_functions_typed, PackageHeatMethodAgreesWithCgalDirectMode)
+{
+  // the same discretisation (cotangent Laplacian, t = h^2 on these sizes), so a few percent at most;
+  // elephant.off has 0.2% negative cotangent weights, the generated plate 15-18%
+  Surface_mesh elephant;
+  ASSERT_TRUE(Surface_mesh_cut_graph_test::read_mesh(Surface_mesh_cut_graph_test::cgal_data_path("elephant.off"), elephant));
+  for(const Surface_mesh& mesh : {elephant, Surface_mesh_cut_graph_test::generate_surface(1, 2, 8)})
+  {
+    TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(mesh);
+    const auto by_index = SMCG::internal::vertices_by_index(tm, CGAL::get_initialized_vertex_index_map(tm));
+    // one source: for several, CGAL takes min_s |phi - phi(s)| where the package shifts phi once
+    const std::vector<typename boost::graph_traits<TypeParam>::vertex_descriptor> sources = {by_index[by_index.size() / 2]};
+    std::vector<std::vector<double> > results;
+    for(SMCG::Geodesic_distance_method method : {SMCG::Geodesic_distance_method::automatic, SMCG::Geodesic_distance_method::cgal_direct})
+    {
+      SMCG::Geodesic_distance_options options;
+      options.method = method;
+      SMCG::Geodesic_distance_field<TypeParam> field(tm, options);
+      Vertex_field<TypeParam> f(tm);
+      field.compute(sources, f.map);
+      if(method == SMCG::Geodesic_distance_method::automatic)
+        EXPECT_EQ(field.method(), SMCG::Geodesic_distance_method::heat_method) << "the heat stays positive here";
+      results.push_back(f.values());
+    }
+    const double largest = *std::max_element(results[1].begin(), results[1].end());
+    for(std::size_t i = 0; i < results[0].size(); ++i)
+    {
+      ASSERT_TRUE(std::isfinite(results[0][i]));
+      ASSERT_GE(results[0][i], 0.0);
+      ASSERT_NEAR(results[0][i], results[1][i], 0.01 * largest + 0.03 * results[1][i]) << "vertex " << i;
+    }
+    EXPECT_EQ(results[0][by_index.size() / 2], 0.0);
+  }
+}
+
+namespace {
+
+/// A flat strip [0, length] x [0, width] of unit squares, each cut along a diagonal.
+Surface_mesh make_strip(int length, int width)
+{
+  Surface_mesh mesh;
+  std::vector<Surface_mesh::Vertex_index> v;
+  for(int i = 0; i <= length; ++i)
+    for(int j = 0; j <= width; ++j) v.push_back(mesh.add_vertex(Point_3(i, j, 0)));
+  auto at = [&](int i, int j) { return v[std::size_t(i * (width + 1) + j)]; };
+  for(int i = 0; i < length; ++i)
+    for(int j = 0; j < width; ++j)
+    {
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return mesh;
+}
+
+} // namespace
+
+TYPED_TEST(Scalar_functions_typed, HeatMethodDoesNotUnderflowAlongALongStrip)
+{
+  // 3000 edge rings from end to end: with t = h^2 the heat would be about exp(-3000) at the far end,
+  // far below the double range; the distance from the whole left end is exactly x
+  const int length = 3000;
+  TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(make_strip(length, 4));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  const auto p = positions(tm);
+  const auto by_index = SMCG::internal::vertices_by_index(tm, vim);
+  std::vector<typename boost::graph_traits<TypeParam>::vertex_descriptor> left_end;
+  for(std::size_t i = 0; i < p.size(); ++i) if(p[i][0] == 0) left_end.push_back(by_index[i]);
+  ASSERT_EQ(left_end.size(), 5u);
+
+  const SMCG::internal::Heat_method heat(tm, get(CGAL::vertex_point, tm), vim);
+  const double h = heat.mean_edge_length();
+  EXPECT_GT(heat.diameter_estimate(), 3000.);
+  EXPECT_GT(heat.time_step(), 10 * h * h) << "the underflow guard should lengthen the time step";
+
+  SMCG::Geodesic_distance_field<TypeParam> field(tm);
+  Vertex_field<TypeParam> f(tm);
+  field.compute(left_end, f.map);
+  EXPECT_EQ(field.method(), SMCG::Geodesic_distance_method::heat_method);
+  const auto d = f.values();
+  std::vector<double> column_mean(std::size_t(length + 1), 0.);
+  for(std::size_t i = 0; i < p.size(); ++i)
+  {
+    ASSERT_TRUE(std::isfinite(d[i])) << "vertex " << i;
+    if(p[i][0] >= 10) ASSERT_NEAR(d[i], p[i][0], 0.03 * p[i][0]) << "vertex " << i << " at x = " << p[i][0];
+    column_mean[std::size_t(p[i][0])] += d[i] / 5;
+  }
+  for(int x = 0; x + 10 <= length; x += 10)
+    ASSERT_LT(column_mean[std::size_t(x)], column_mean[std::size_t(x + 10)]) << "not increasing at x = " << x;
+
+  // CGAL 5.5 (t = h^2) underflows here and reports it
+  SMCG::Geodesic_distance_options cgal;
+  cgal.method = SMCG::Geodesic_distance_method::cgal_direct;
+  SMCG::Geodesic_distance_field<TypeParam> cgal_field(tm, cgal);
+  EXPECT_THROW(cgal_field.compute(left_end, f.map), std::runtime_error);
+}
+
+TEST(Scalar_functions, HeatMethodGivesNoNanWhereTheGradientVanishes)
+{
+  // a sphere, a separate triangle (no source: its heat is exactly 0), an isolated vertex, and a
+  // degenerate face; then every vertex a source (zero gradient everywhere)
+  Surface_mesh tm = make_unit_sphere(2);
+  const auto a = tm.add_vertex(Point_3(3, 0, 0)), b = tm.add_vertex(Point_3(4, 0, 0)), c = tm.add_vertex(Point_3(3, 1, 0));
+  tm.add_face(a, b, c);
+  const auto d = tm.add_vertex(Point_3(5, 0, 0)), e = tm.add_vertex(Point_3(6, 0, 0)), m = tm.add_vertex(Point_3(5.5, 0, 0));
+  tm.add_face(d, e, m); // collinear: degenerate
+  tm.add_vertex(Point_3(9, 9, 9)); // no face
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  for(SMCG::Geodesic_distance_method method : {SMCG::Geodesic_distance_method::automatic, SMCG::Geodesic_distance_method::heat_method})
+  {
+    SMCG::Geodesic_distance_options options;
+    options.method = method;
+    SMCG::Geodesic_distance_field<Surface_mesh> field(tm, options);
+    field.compute(*tm.vertices().begin(), f);
+    for(auto v : tm.vertices()) ASSERT_TRUE(std::isfinite(get(f, v))) << "vertex " << v;
+    EXPECT_EQ(get(f, *tm.vertices().begin()), 0.0);
+    double largest = 0;
+    for(auto v : tm.vertices()) if(v.idx() < 162) largest = std::max(largest, get(f, v));
+    EXPECT_NEAR(largest, CGAL_PI, 0.05 * CGAL_PI);
+    const std::vector<Surface_mesh::Vertex_index> everything(tm.vertices().begin(), tm.vertices().end());
+    field.compute(everything, f);
+    for(auto v : tm.vertices()) ASSERT_EQ(get(f, v), 0.0) << "vertex " << v;
+  }
+}
+
+TEST(Scalar_functions, AutomaticMethodFallsBackWhereTheHeatIsNotPositive)
+{
+  // mech-holes-shark.off has obtuse triangles along its boundaries: from boundary vertex 0 the heat
+  // of the package's method goes negative, and CGAL's intrinsic Delaunay mode takes over
+  Surface_mesh tm;
+  ASSERT_TRUE(Surface_mesh_cut_graph_test::read_mesh(Surface_mesh_cut_graph_test::cgal_data_path("mech-holes-shark.off"), tm));
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  auto g = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  SMCG::Geodesic_distance_field<Surface_mesh> automatic(tm);
+  automatic.compute(*tm.vertices().begin(), f);
+  EXPECT_EQ(automatic.method(), SMCG::Geodesic_distance_method::cgal_intrinsic_delaunay);
+  SMCG::Geodesic_distance_options idt;
+  idt.method = SMCG::Geodesic_distance_method::cgal_intrinsic_delaunay;
+  SMCG::geodesic_distance_function(tm, std::vector<Surface_mesh::Vertex_index>(1, *tm.vertices().begin()), g, idt);
+  for(auto v : tm.vertices()) ASSERT_EQ(get(f, v), get(g, v)) << "vertex " << v;
+  SMCG::Geodesic_distance_options own;
+  own.method = SMCG::Geodesic_distance_method::heat_method;
+  SMCG::Geodesic_distance_field<Surface_mesh> forced(tm, own);
+  forced.compute(*tm.vertices().begin(), f);
+  EXPECT_EQ(forced.method(), SMCG::Geodesic_distance_method::heat_method);
 }
 
 TYPED_TEST(Scalar_functions_typed, GeodesicFieldSharesFactorizationAcrossSources)
@@ -544,6 +696,28 @@ TYPED_TEST(Scalar_functions_typed, DispatcherMatchesDirectCalls)
 
   for(const std::string& name : SMCG::scalar_function_kind_names())
     EXPECT_EQ(SMCG::to_string(SMCG::parse_scalar_function_kind(name)), name);
+
+  // geodesic kinds with a method: KIND:METHOD and KIND:ARGS:METHOD
+  const auto by_index = SMCG::internal::vertices_by_index(tm, CGAL::get_initialized_vertex_index_map(tm));
+  for(SMCG::Geodesic_distance_method method : all_geodesic_methods())
+  {
+    SMCG::Geodesic_distance_options options;
+    options.method = method;
+    SMCG::compute_scalar_function(tm, "geodesic:5:" + SMCG::to_string(method), f.map);
+    SMCG::geodesic_distance_function(tm, std::vector<typename boost::graph_traits<TypeParam>::vertex_descriptor>(1, by_index[5]), g.map, options);
+    EXPECT_EQ(f.values(), g.values()) << SMCG::to_string(method);
+    EXPECT_EQ(SMCG::parse_geodesic_distance_method(SMCG::to_string(method)), method);
+  }
+  SMCG::compute_scalar_function(tm, "integral-geodesic:3:cgal-idt", f.map);
+  SMCG::Integral_geodesic_distance_options integral;
+  integral.number_of_base_vertices = 3;
+  integral.geodesic.method = SMCG::Geodesic_distance_method::cgal_intrinsic_delaunay;
+  SMCG::integral_geodesic_distance_function(tm, g.map, integral);
+  EXPECT_EQ(f.values(), g.values());
+  SMCG::compute_scalar_function(tm, "integral-geodesic:cgal-direct", f.map); // default N with a method
+  SMCG::compute_scalar_function(tm, "geodesic:heat", f.map);                 // default source with a method
+  SMCG::compute_scalar_function(tm, "geodesic", g.map);
+  EXPECT_EQ(f.values(), g.values());
 }
 
 TYPED_TEST(Scalar_functions_typed, UserFieldFromFile)
@@ -584,7 +758,8 @@ TEST(Scalar_functions, DispatcherRejectsBadSpecifications)
   for(const char* spec : {"heigth", "", "height:1,2", "height:1,2,x", "height:0,0,0", "geodesic:", "geodesic:-1",
                           "geodesic:1000", "integral-geodesic:0", "integral-geodesic:a", "curvature-geodesic:max",
                           "curvature-geodesic:mean,2", "harmonic:1", "harmonic:1,1", "harmonic:1,2,3", "eigen:0",
-                          "eigen:two", "eigen:1000", "file:", "file"})
+                          "eigen:two", "eigen:1000", "file:", "file", "geodesic:1:bogus", "geodesic:1:",
+                          "integral-geodesic:4:heat:heat", "curvature-geodesic:mean:idt"})
   {
     try { SMCG::compute_scalar_function(tm, spec, f); ADD_FAILURE() << "no exception for '" << spec << "'"; }
     catch(const std::invalid_argument& e) { EXPECT_GT(std::string(e.what()).size(), 10u) << spec; }

@@ -18,6 +18,7 @@
 #define CGAL_SURFACE_MESH_CUT_GRAPH_SCALAR_FUNCTIONS_H
 
 #include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Heat_method.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -259,55 +260,143 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<doub
 #endif
 } // namespace internal
 
-/// Geodesic distances from sets of source vertices by CGAL's heat method (Crane et al. 2013), with a
-/// sparse Cholesky factorization (CHOLMOD where available) computed once in the constructor and
-/// reused for every later set of sources; this is how several fields share one precomputation
-/// (integral geodesic distance, curvature-extrema distance, a family of cut-graphs).
+/// Which implementation of the heat method (Crane, Weischedel and Wardetzky 2013) computes geodesic
+/// distances.
+enum class Geodesic_distance_method
+{
+  /// `heat_method`; for a set of sources where its heat step breaks the discrete maximum principle
+  /// (negative heat somewhere: slivers, obtuse triangles along a boundary), `cgal_intrinsic_delaunay`
+  /// instead (built on first need, then kept), unless that fails too (underflow), in which case the
+  /// package's result stands. Smooth meshes never pay for CGAL's precomputation.
+  automatic,
+  /// The package's own (internal/Heat_method.h) on the mesh as is: one symbolic analysis and two
+  /// factorizations, a time step that cannot underflow, cost O(n) + two back-solves per source set.
+  heat_method,
+  /// CGAL's `Heat_method_3` on the intrinsic Delaunay triangulation: robust to slivers (negative
+  /// cotangent weights), but two factorizations from scratch, underflow far from the sources on
+  /// large meshes (t = h^2; reported as std::runtime_error), O(n x number of sources) per source set.
+  cgal_intrinsic_delaunay,
+  /// CGAL's `Heat_method_3` on the mesh as is (no degenerate faces allowed); same limits as above.
+  cgal_direct
+};
+
+/// The names of the methods in enum order, as accepted by `parse_geodesic_distance_method`.
+inline const std::vector<std::string>& geodesic_distance_method_names()
+{
+  static const std::vector<std::string> names = {"auto", "heat", "cgal-idt", "cgal-direct"};
+  return names;
+}
+
+inline std::string to_string(Geodesic_distance_method method)
+{
+  return geodesic_distance_method_names()[std::size_t(method)];
+}
+
+/// The method named `name`, or nothing if it names none.
+inline std::optional<Geodesic_distance_method> parse_geodesic_distance_method(const std::string& name)
+{
+  const std::vector<std::string>& names = geodesic_distance_method_names();
+  for(std::size_t i = 0; i < names.size(); ++i)
+    if(names[i] == name) return Geodesic_distance_method(i);
+  return std::nullopt;
+}
+
+/// Options of the geodesic-distance functions.
 ///
-/// `Mode` is `CGAL::Heat_method_3::Intrinsic_Delaunay` (default: robust to sliver triangles) or
-/// `CGAL::Heat_method_3::Direct` (input mesh as is; no degenerate faces allowed).
-/// Cost: construction = two sparse factorizations; `compute` = two back-solves + O(n).
-/// Precondition: a triangle mesh; distances are meaningful within the connected components that hold
-/// a source only. The mesh must outlive this object and stay unchanged.
-/// Limitation: with CGAL 5.5's time step t = h^2 the heat kernel underflows to 0 roughly a thousand
-/// edge rings away from the sources, and CGAL's gradient normalisation then yields NaN everywhere;
-/// `compute` detects this and throws std::runtime_error (seen on a 1M-vertex mesh, not at 100k).
+/// `automatic` watches the maximum principle rather than the count of negative cotangent weights
+/// (which `internal::Cotangent_laplacian_statistics` has) because the count misleads: the generated
+/// plates of the tests and benchmarks have 15-18% negative weights, yet their heat stays positive
+/// and the package's distances agree with CGAL's direct mode to 1e-5; CGAL's mech-holes-shark.off
+/// (12%) and cheese.off (16%) get negative heat next to obtuse triangles and errors of 20-40%.
+struct Geodesic_distance_options
+{
+  Geodesic_distance_method method = Geodesic_distance_method::automatic;
+};
+
+/// Geodesic distances from sets of source vertices by the heat method, with its precomputation done
+/// once in the constructor and reused for every later set of sources; this is how several fields
+/// share it (integral geodesic distance, curvature-extrema distance, a family of cut-graphs).
+///
+/// The implementation is chosen by `Geodesic_distance_options::method` (see
+/// `Geodesic_distance_method`); the default runs the package's own heat method
+/// (`internal::Heat_method`, which documents its time step, boundary conditions and shift) and falls
+/// back to CGAL's intrinsic Delaunay mode for a set of sources whose heat is not positive.
+/// Cost, package method: construction = cotangent Laplacian + two Dijkstra sweeps + one symbolic
+/// analysis + two numerical sparse Cholesky factorizations of the Laplacian's pattern (1.5x, about
+/// 2x and 1.7-1.8x one Cholesky of L at 10k, 100k and 1M vertices, see
+/// benchmark/Surface_mesh_cut_graph/README.md); `compute` = two
+/// back-solves + O(n + number of sources). CGAL's modes: construction = two factorizations from
+/// scratch (and, intrinsic Delaunay, edge flips); `compute` = two back-solves + O(n x number of
+/// sources) (CGAL 5.5 takes the minimum over the sources vertex by vertex).
+/// Precondition: a triangle mesh (checked: std::invalid_argument); distances are meaningful within
+/// the connected components that hold a source only. The mesh must outlive this object and stay
+/// unchanged. CGAL's modes throw std::runtime_error when their heat underflows (non-finite
+/// distances, seen on 1M-vertex meshes); the package's method does not underflow.
 template <class TriangleMesh,
-          class Mode = CGAL::Heat_method_3::Intrinsic_Delaunay,
           class VertexPointMap = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>
 class Geodesic_distance_field
 {
 public:
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
 
-  explicit Geodesic_distance_field(const TriangleMesh& tm)
-    : Geodesic_distance_field(tm, get(CGAL::vertex_point, tm))
+  explicit Geodesic_distance_field(const TriangleMesh& tm,
+                                   const Geodesic_distance_options& options = Geodesic_distance_options())
+    : Geodesic_distance_field(tm, get(CGAL::vertex_point, tm), options)
   {}
 
-  Geodesic_distance_field(const TriangleMesh& tm, VertexPointMap vpm)
-    : m_tm(tm), m_heat((internal::check_scalar_function_input(tm, "Geodesic_distance_field"), tm), vpm)
-  {}
+  Geodesic_distance_field(const TriangleMesh& tm, VertexPointMap vpm,
+                          const Geodesic_distance_options& options = Geodesic_distance_options())
+    : m_tm(tm), m_vpm(vpm), m_vim(CGAL::get_initialized_vertex_index_map(tm)),
+      m_is_automatic(options.method == Geodesic_distance_method::automatic),
+      m_method(m_is_automatic ? Geodesic_distance_method::heat_method : options.method)
+  {
+    internal::check_scalar_function_input(tm, "Geodesic_distance_field");
+    switch(m_method)
+    {
+      case Geodesic_distance_method::automatic: // resolved above
+      case Geodesic_distance_method::heat_method:
+        m_by_index = internal::vertices_by_index(tm, m_vim);
+        m_own.reset(new internal::Heat_method(tm, vpm, m_vim));
+        m_own->factorize();
+        break;
+      case Geodesic_distance_method::cgal_intrinsic_delaunay:
+        m_intrinsic_delaunay.reset(new Cgal_intrinsic_delaunay(tm, vpm));
+        break;
+      case Geodesic_distance_method::cgal_direct:
+        m_direct.reset(new Cgal_direct(tm, vpm));
+        break;
+    }
+  }
 
   /// Writes into `dmap` the estimated geodesic distance from the nearest of `sources` (a range of
-  /// vertex descriptors). Throws std::invalid_argument if `sources` is empty.
+  /// vertex descriptors); the smallest value at a source is 0. Throws std::invalid_argument if
+  /// `sources` is empty.
   template <class VertexRange, class DistanceMap>
   void compute(const VertexRange& sources, DistanceMap dmap)
   {
-    m_heat.clear_sources();
-    std::size_t count = 0;
-    for(vertex_descriptor v : sources) { m_heat.add_source(v); ++count; }
-    if(count == 0) throw std::invalid_argument("geodesic distance: no source vertex given");
-    m_heat.estimate_geodesic_distances(dmap);
-    // CGAL 5.5 normalises the heat gradient face by face and divides by zero where the heat has
-    // underflowed to exactly 0 (far from the sources on large or fine meshes, t = h^2); the NaNs
-    // then spread through the Poisson solve. Report it instead of returning garbage.
-    std::size_t non_finite = 0;
-    for(vertex_descriptor v : vertices(m_tm))
-      if(!std::isfinite(static_cast<double>(get(dmap, v)))) ++non_finite;
-    if(non_finite > 0)
-      throw std::runtime_error("geodesic distance: the heat method returned " + std::to_string(non_finite) + " of " +
-                               std::to_string(num_vertices(m_tm)) + " distances that are not finite (the heat kernel "
-                               "underflows far from the sources on this large or finely meshed surface)");
+    if(m_own)
+    {
+      std::vector<std::size_t> indices;
+      for(vertex_descriptor v : sources) indices.push_back(static_cast<std::size_t>(get(m_vim, v)));
+      if(indices.empty()) throw std::invalid_argument("geodesic distance: no source vertex given");
+      std::size_t negative_heat = 0;
+      const Eigen::VectorXd distances = m_own->distances(indices, &negative_heat);
+      m_method = Geodesic_distance_method::heat_method;
+      if(m_is_automatic && negative_heat > 0)
+      {
+        try
+        {
+          if(!m_intrinsic_delaunay) m_intrinsic_delaunay.reset(new Cgal_intrinsic_delaunay(m_tm, m_vpm));
+          compute_with_cgal(*m_intrinsic_delaunay, sources, dmap);
+          m_method = Geodesic_distance_method::cgal_intrinsic_delaunay;
+          return;
+        }
+        catch(const std::exception&) {} // CGAL failed too (underflow, factorization): keep ours
+      }
+      internal::write_by_index(m_tm, m_by_index, distances, dmap);
+    }
+    else if(m_intrinsic_delaunay) compute_with_cgal(*m_intrinsic_delaunay, sources, dmap);
+    else compute_with_cgal(*m_direct, sources, dmap);
   }
 
   /// Distance from one source vertex.
@@ -317,20 +406,53 @@ public:
     compute(std::vector<vertex_descriptor>(1, source), dmap);
   }
 
+  /// The method that computed the last field (never `automatic`: for it, `heat_method` or
+  /// `cgal_intrinsic_delaunay`); before any `compute`, the one the constructor prepared.
+  Geodesic_distance_method method() const { return m_method; }
+
   const TriangleMesh& triangle_mesh() const { return m_tm; }
 
 private:
-  typedef CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<TriangleMesh, Mode, VertexPointMap,
-                                                                   internal::Heat_method_solver> Heat_method;
-  const TriangleMesh& m_tm;
-  Heat_method m_heat;
-};
+  typedef CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<
+    TriangleMesh, CGAL::Heat_method_3::Intrinsic_Delaunay, VertexPointMap, internal::Heat_method_solver> Cgal_intrinsic_delaunay;
+  typedef CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<
+    TriangleMesh, CGAL::Heat_method_3::Direct, VertexPointMap, internal::Heat_method_solver> Cgal_direct;
+  typedef typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type Vertex_index_map;
 
-/// Options of the geodesic-distance functions.
-struct Geodesic_distance_options
-{
-  /// Use the intrinsic Delaunay triangulation (robust to slivers) rather than the mesh as is.
-  bool use_intrinsic_delaunay = true;
+  template <class Heat, class VertexRange, class DistanceMap>
+  void compute_with_cgal(Heat& heat, const VertexRange& sources, DistanceMap dmap)
+  {
+    heat.clear_sources();
+    std::size_t count = 0;
+    for(vertex_descriptor v : sources) { heat.add_source(v); ++count; }
+    if(count == 0) throw std::invalid_argument("geodesic distance: no source vertex given");
+    heat.estimate_geodesic_distances(dmap);
+    // CGAL 5.5 normalises the heat gradient face by face and divides by zero where the heat has
+    // underflowed to exactly 0 (far from the sources on large or fine meshes, t = h^2); the NaNs
+    // then spread through the Poisson solve. Report it instead of returning garbage.
+    // (CGAL's minimum over the sources starts from DBL_MAX, which a NaN never replaces)
+    std::size_t non_finite = 0;
+    for(vertex_descriptor v : vertices(m_tm))
+    {
+      const double value = static_cast<double>(get(dmap, v));
+      if(!std::isfinite(value) || value >= (std::numeric_limits<double>::max)()) ++non_finite;
+    }
+    if(non_finite > 0)
+      throw std::runtime_error("geodesic distance: CGAL's heat method returned " + std::to_string(non_finite) + " of " +
+                               std::to_string(num_vertices(m_tm)) + " distances that are not finite (its heat kernel "
+                               "underflows far from the sources on this large or finely meshed surface; the "
+                               "package's method, Geodesic_distance_method::heat_method, does not)");
+  }
+
+  const TriangleMesh& m_tm;
+  VertexPointMap m_vpm;
+  Vertex_index_map m_vim;
+  bool m_is_automatic;
+  Geodesic_distance_method m_method;
+  std::vector<vertex_descriptor> m_by_index;
+  std::unique_ptr<internal::Heat_method> m_own;
+  std::unique_ptr<Cgal_intrinsic_delaunay> m_intrinsic_delaunay;
+  std::unique_ptr<Cgal_direct> m_direct;
 };
 
 namespace internal {
@@ -339,16 +461,8 @@ template <class TriangleMesh, class VertexPointMap, class Body>
 void with_geodesic_field(const TriangleMesh& tm, const VertexPointMap& vpm, const Geodesic_distance_options& options,
                          const Body& body)
 {
-  if(options.use_intrinsic_delaunay)
-  {
-    Geodesic_distance_field<TriangleMesh, CGAL::Heat_method_3::Intrinsic_Delaunay, VertexPointMap> field(tm, vpm);
-    body(field);
-  }
-  else
-  {
-    Geodesic_distance_field<TriangleMesh, CGAL::Heat_method_3::Direct, VertexPointMap> field(tm, vpm);
-    body(field);
-  }
+  Geodesic_distance_field<TriangleMesh, VertexPointMap> field(tm, vpm, options);
+  body(field);
 }
 
 template <class TriangleMesh, class VertexIndexMap>
@@ -372,7 +486,8 @@ vertices_from_indices(const TriangleMesh& tm, const VertexIndexMap& vim, const s
 
 /// Geodesic distance from the nearest of the given source vertices (heat method, see
 /// `Geodesic_distance_field`, which to use instead when several fields share the precomputation).
-/// Cost: two sparse factorizations + two back-solves. Throws std::invalid_argument if `sources` is
+/// Cost: one `Geodesic_distance_field` construction (package method: one symbolic analysis + two
+/// numerical factorizations) + two back-solves. Throws std::invalid_argument if `sources` is
 /// empty or the mesh is not a triangle mesh.
 /// \cgalNamedParamsBegin vertex_point_map \cgalNamedParamsEnd
 template <class TriangleMesh, class VertexRange, class FunctionMap,
@@ -404,7 +519,8 @@ struct Integral_geodesic_distance_options
 /// sampling (the first base is the vertex farthest from vertex 0; each next one maximises the distance
 /// to the bases chosen so far), then normalised to [0, 1] by (mu - min) / (max - min) (0 everywhere if
 /// mu is constant). Writes the field into `fmap`; returns the indices of the base vertices.
-/// Cost: one heat-method precomputation + 2 (number_of_base_vertices + 1) back-solves.
+/// Cost: one heat-method precomputation (package method: one symbolic analysis + two numerical
+/// factorizations) + 2 (number_of_base_vertices + 1) back-solves + O(n) per base.
 /// Throws std::invalid_argument if number_of_base_vertices is 0 or the mesh is not a triangle mesh.
 /// Precondition: a connected mesh (otherwise distances across components are meaningless).
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
@@ -582,7 +698,9 @@ std::vector<std::size_t> curvature_extrema(const TriangleMesh& tm,
 
 /// Geodesic distance from the curvature extrema of `curvature_extrema()` (the distance to the nearest
 /// one). Writes the field into `fmap`; returns the extrema's indices.
-/// Cost: O(n log n) + one heat-method precomputation + two back-solves.
+/// Cost: O(n log n) + one heat-method precomputation + two back-solves + O(n + number of extrema)
+/// (CGAL's modes: O(n x number of extrema), since CGAL 5.5 takes the minimum over the sources vertex
+/// by vertex; with the tens of thousands of extrema of a noisy 1M-vertex mesh that ran for minutes).
 /// Throws std::runtime_error if no extremum passes the threshold (lower `options.quantile`).
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 std::vector<std::size_t>
@@ -997,6 +1115,9 @@ inline std::string scalar_function_syntax()
          "geodesic[:I[,J...]]       geodesic distance from vertices I, J... (default: a far-apart vertex)\n"
          "integral-geodesic[:N]     integral geodesic distance over N base vertices (default 16)\n"
          "curvature-geodesic[:gaussian|mean[,Q]]  geodesic distance from curvature extrema above quantile Q (default 0.9)\n"
+         "  the three geodesic kinds take an optional last ':METHOD', one of auto (default: the package's\n"
+         "  heat method, CGAL's intrinsic Delaunay one where the heat is not positive), heat, cgal-idt,\n"
+         "  cgal-direct; e.g. geodesic:0:cgal-idt, integral-geodesic:cgal-direct\n"
          "harmonic[:MAX,MIN]        harmonic field, 1 at vertex MAX and 0 at MIN (default: two far-apart vertices)\n"
          "eigen[:K]                 K-th Laplacian eigenfunction (default 2, the Fiedler vector)\n"
          "file:PATH                 one value per vertex read from PATH\n";
@@ -1047,9 +1168,30 @@ void compute_scalar_function(const TriangleMesh& tm, const std::string& specific
 {
   const std::size_t colon = specification.find(':');
   const std::string name = specification.substr(0, colon);
-  const std::string arguments = colon == std::string::npos ? std::string() : specification.substr(colon + 1);
-  const bool has_arguments = colon != std::string::npos;
+  std::string arguments = colon == std::string::npos ? std::string() : specification.substr(colon + 1);
+  bool has_arguments = colon != std::string::npos;
   const Scalar_function_kind kind = parse_scalar_function_kind(name);
+  // the geodesic kinds take an optional last segment ":METHOD" (KIND:METHOD or KIND:ARGS:METHOD)
+  Geodesic_distance_options geodesic;
+  if(has_arguments && (kind == Scalar_function_kind::geodesic || kind == Scalar_function_kind::integral_geodesic ||
+                       kind == Scalar_function_kind::curvature_geodesic))
+  {
+    const std::size_t last = arguments.rfind(':');
+    const std::string tail = last == std::string::npos ? arguments : arguments.substr(last + 1);
+    if(const std::optional<Geodesic_distance_method> method = parse_geodesic_distance_method(tail))
+    {
+      geodesic.method = *method;
+      has_arguments = last != std::string::npos;
+      arguments = has_arguments ? arguments.substr(0, last) : std::string();
+    }
+    else if(last != std::string::npos)
+    {
+      std::string list;
+      for(const std::string& m : geodesic_distance_method_names()) list += (list.empty() ? "" : ", ") + m;
+      throw std::invalid_argument("scalar function '" + specification + "': unknown geodesic method '" + tail +
+                                  "' (expected one of: " + list + ")");
+    }
+  }
   // file paths may contain commas: do not split them
   const std::vector<std::string> args = kind == Scalar_function_kind::file ? std::vector<std::string>()
                                                                            : internal::split_arguments(arguments);
@@ -1082,11 +1224,12 @@ void compute_scalar_function(const TriangleMesh& tm, const std::string& specific
       for(const std::string& a : args) indices.push_back(internal::parse_index_argument(a, specification));
       if(indices.empty()) indices.push_back(internal::far_apart_vertices(tm, maps.vpm, maps.vim).first);
       geodesic_distance_function(tm, internal::vertices_from_indices(tm, maps.vim, indices, "geodesic distance"), fmap,
-                                 Geodesic_distance_options(), np);
+                                 geodesic, np);
       return;
     }
     case Scalar_function_kind::integral_geodesic: {
       Integral_geodesic_distance_options options;
+      options.geodesic = geodesic;
       if(has_arguments)
       {
         expect_count(1, 1, "the number of base vertices N");
@@ -1099,6 +1242,7 @@ void compute_scalar_function(const TriangleMesh& tm, const std::string& specific
     }
     case Scalar_function_kind::curvature_geodesic: {
       Curvature_extrema_options options;
+      options.geodesic = geodesic;
       if(has_arguments)
       {
         expect_count(1, 2, "gaussian|mean[,QUANTILE]");

@@ -1,0 +1,410 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The heat method for geodesic distances (Crane, Weischedel and Wardetzky, "Geodesics in heat: a new
+// approach to computing distance based on heat flow", ACM TOG 32(5), 2013), on the mesh as is, built
+// on the package's cotangent Laplacian and lumped mass matrix, the three steps of the paper's
+// Algorithm 1 discretised as in its section 3.2:
+//   I.   (M + t L) u = delta_sources                      (one backward Euler step of the heat flow)
+//   II.  X = -grad u / |grad u|, face by face
+//   III. (L + eps M) phi = b, b_i = sum_f A_f X_f . grad psi_i   (the Poisson problem
+//        Delta phi = div X in weak form, i.e. least squares for grad phi = X; eps M: see below)
+// The two matrices have the pattern of L, so CHOLMOD analyses it once and factors it twice; both
+// factors are kept, and each later set of sources costs two back-solves and O(n) flat-array work.
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_HEAT_METHOD_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_HEAT_METHOD_H
+
+#include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
+
+#include <CGAL/boost/graph/iterator.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+namespace internal {
+
+/// Sparse Cholesky factorizations of several matrices with one sparsity pattern: the symbolic
+/// analysis (fill-reducing ordering, supernodes) is done once by `analyze_pattern` and copied into
+/// the others by `share_analysis`; each then keeps its own numerical factor.
+/// With CHOLMOD: the analysis is copied with cholmod_copy_factor; CHOLMOD's default ordering
+/// (AMD, and METIS too when AMD's fill is heavy, as on 1M-vertex meshes); simplicial factors below
+/// `supernodal_threshold` rows, supernodal ones above: the supernodal kernels (dense BLAS calls)
+/// only pay off on large fronts. On the benchmark's plates (2026-12-12, OpenBLAS) a simplicial
+/// factorization took 0.3-0.6x the time of a supernodal one at 10k-30k vertices, 1.7x at 100k.
+/// Without CHOLMOD: Eigen's SimplicialLDLT, which cannot copy an analysis, so each `factorize`
+/// analyses again.
+class Shared_pattern_cholesky
+{
+public:
+  static constexpr Eigen::Index supernodal_threshold = 50000;
+
+  Shared_pattern_cholesky() : m_solver(new Solver()) {}
+
+  /// Symbolic analysis of the pattern of `A` (square, symmetric; only the lower triangle is read).
+  void analyze_pattern(const Sparse_matrix& A)
+  {
+    m_size = A.rows();
+    m_factored = false;
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    if(A.rows() < supernodal_threshold) m_solver->cholmod().supernodal = CHOLMOD_SIMPLICIAL;
+    m_solver->analyzePattern(A);
+    if(!m_solver->has_analysis() || m_solver->info() != Eigen::Success)
+      throw Linear_solver_error("heat method: the symbolic analysis of the Laplacian pattern failed: " +
+                                std::string(eigen_info_message(m_solver->info())));
+#endif
+    m_analysed = true;
+  }
+
+  /// Takes a copy of the analysis of `other` (which `analyze_pattern` must have been called on).
+  void share_analysis(const Shared_pattern_cholesky& other)
+  {
+    if(!other.m_analysed) throw Linear_solver_error("heat method: share_analysis() before analyze_pattern()");
+    m_size = other.m_size;
+    m_factored = false;
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    m_solver->cholmod().supernodal = other.m_solver->cholmod().supernodal;
+    m_solver->copy_analysis(*other.m_solver);
+#endif
+    m_analysed = true;
+  }
+
+  /// Numerical factorization of `A`, of the analysed pattern. Throws Linear_solver_error if `A` is
+  /// not positive definite within round-off.
+  void factorize(const Sparse_matrix& A)
+  {
+    if(!m_analysed || A.rows() != m_size || A.cols() != m_size)
+      throw Linear_solver_error("heat method: factorize() without a matching analysis");
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    m_solver->factorize(A);
+#else
+    m_solver->compute(A);
+#endif
+    if(m_solver->info() != Eigen::Success)
+      throw Linear_solver_error("heat method: factorization of a " + std::to_string(A.rows()) + " x " +
+                                std::to_string(A.cols()) + " matrix failed: " + eigen_info_message(m_solver->info()));
+    m_factored = true;
+  }
+
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const
+  {
+    if(!m_factored) throw Linear_solver_error("heat method: solve() before factorize()");
+    Eigen::VectorXd x = m_solver->solve(b);
+    if(m_solver->info() != Eigen::Success)
+      throw Linear_solver_error(std::string("heat method: solve failed: ") + eigen_info_message(m_solver->info()));
+    return x;
+  }
+
+private:
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+  // Eigen's wrapper keeps the CHOLMOD factor protected and analyses in analyzePattern() only; the
+  // derived class copies a finished analysis into its own (still unfactored) factor.
+  class Solver : public Eigen::CholmodSupernodalLLT<Sparse_matrix>
+  {
+  public:
+    Solver() { this->cholmod().print = 0; } // the library does not print; failures are thrown
+
+    bool has_analysis() const { return this->m_cholmodFactor != nullptr; } // cholmod_analyze may fail (memory)
+
+    void copy_analysis(const Solver& other)
+    {
+      if(this->m_cholmodFactor != nullptr)
+      {
+        cholmod_free_factor(&this->m_cholmodFactor, &this->cholmod());
+        this->m_cholmodFactor = nullptr;
+      }
+      this->m_cholmodFactor = cholmod_copy_factor(other.m_cholmodFactor, &this->cholmod());
+      if(this->m_cholmodFactor == nullptr)
+        throw Linear_solver_error("heat method: cannot copy the symbolic factorization (out of memory?)");
+      this->m_isInitialized = true;
+      this->m_info = Eigen::Success;
+      this->m_analysisIsOk = true;
+      this->m_factorizationIsOk = false;
+    }
+  };
+#else
+  typedef Eigen::SimplicialLDLT<Sparse_matrix> Solver;
+#endif
+
+  std::unique_ptr<Solver> m_solver; // neither copyable nor movable
+  Eigen::Index m_size = 0;
+  bool m_analysed = false, m_factored = false;
+};
+
+/// The package's heat method on the mesh as is (see the file comment). Holds flat arrays only; the
+/// mesh is read in the constructor and not needed afterwards.
+///
+/// Time step (underflow guard): t = max(h^2, (D / K)^2), h the mean edge length (the paper's
+/// recommended t = m h^2 with m = 1), D the edge-graph eccentricity of a far vertex (double-sweep Dijkstra,
+/// the largest over the connected components) and K = `diameter_steps`. The solution of step I
+/// decays like exp(-d / sqrt(t)) at distance d from the sources, so with t = h^2 it falls below the
+/// double range (exp(-708)) about 700 edge rings away, and the gradient there is 0 / 0. Every
+/// distance is at most the diameter, and the diameter at most 2 D (D is an eccentricity), so with
+/// K = 300 the heat stays above exp(-600) ~ 1e-261, clear of the smallest normal double (2.2e-308)
+/// with room for the kernel's polynomial prefactor; a larger K would sharpen the field but leave no
+/// margin for that factor of 2. Below K = D / h (meshes up to about 300 edge rings across, e.g.
+/// 100k-vertex plates) t = h^2 as in the paper.
+///
+/// Boundary conditions: Neumann in step I (what M + t L is, as in CGAL) rather than the paper's
+/// suggested average of the Neumann and Dirichlet solutions, which would need a third matrix (the
+/// interior block, another pattern) and its factorization, about 1.5x the cost; the Neumann heat's
+/// isolines meet a boundary at right angles, which distorts distances next to it a little. Step III
+/// has natural Neumann conditions (least squares).
+///
+/// Kernel of L: step III solves (L + eps M) phi = b with eps = 1e-5 / D^2, far below the first
+/// nonzero eigenvalue (about 10 / D^2), so the bias is about 1e-6 relative; it keeps the matrix
+/// definite on every connected component, whose constant offsets are removed by shifting each
+/// component so that its smallest value at a source is 0.
+///
+/// Several components: distances are meaningful in the components that hold a source; any other
+/// component is shifted to have minimum 0 and its values mean nothing. Degenerate faces (see
+/// `is_degenerate_triangle`) take no part; a vertex all of whose faces are degenerate (or with no
+/// face) gets a placeholder mass and a meaningless distance.
+class Heat_method
+{
+public:
+  /// See the class comment for K.
+  static constexpr double diameter_steps = 300.;
+
+  /// Assembles L (counting its negative weights), the masses, the per-face gradient operator and the
+  /// time step; `factorize()` does the rest. Cost O(n log n) (two Dijkstra sweeps) with a small
+  /// constant. Precondition: a triangle mesh (checked: throws std::invalid_argument), `vim` a
+  /// bijection onto 0..n-1.
+  template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
+  Heat_method(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
+  {
+    const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
+    m_L = cotangent_stiffness_matrix(tm, vpm, vim, &m_statistics);
+    m_mass = lumped_vertex_areas(tm, vpm, vim);
+    m_positions.resize(3 * n);
+    for(auto v : vertices(tm))
+    {
+      const Vector3d p = to_vector3d(get(vpm, v));
+      std::copy(p.begin(), p.end(), m_positions.begin() + 3 * std::ptrdiff_t(get(vim, v)));
+    }
+    // Per non-degenerate face: its vertex indices and r_k = A grad psi_k = (n x e_k) / (2 |n|),
+    // e_k the edge opposite vertex k (counter-clockwise), n the face normal; then the gradient of a
+    // linear u is sum_k u_k r_k / A and the divergence term of step III is X . r_k.
+    m_face_vertices.reserve(3 * std::size_t(num_faces(tm)));
+    m_face_operator.reserve(9 * std::size_t(num_faces(tm)));
+    std::array<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor, 3> hs;
+    for(auto f : faces(tm))
+    {
+      const std::array<std::size_t, 3> id = triangle_vertex_indices(tm, f, vim, hs);
+      const Vector3d p[3] = {position(id[0]), position(id[1]), position(id[2])};
+      if(is_degenerate_triangle(p[0], p[1], p[2])) continue;
+      const Vector3d normal = cross3(sub3(p[1], p[0]), sub3(p[2], p[0]));
+      const double scale = 0.5 / norm3(normal);
+      for(int k = 0; k < 3; ++k)
+      {
+        m_face_vertices.push_back(int(id[std::size_t(k)]));
+        const Vector3d r = cross3(normal, sub3(p[(k + 2) % 3], p[(k + 1) % 3]));
+        for(int c = 0; c < 3; ++c) m_face_operator.push_back(scale * r[std::size_t(c)]);
+      }
+    }
+    // a vertex without area has an empty row of L: give it a placeholder mass so that both matrices
+    // stay definite (its equation is decoupled from every other)
+    const double mean_mass = m_mass.sum() > 0 ? m_mass.sum() / double(n) : 1.;
+    for(Eigen::Index i = 0; i < m_mass.size(); ++i) if(!(m_mass[i] > 0)) m_mass[i] = mean_mass;
+    m_source_heat = mean_mass; // scale-free heat: u is O(1) near a source whatever the units
+
+    double length_sum = 0;
+    std::size_t edge_count = 0;
+    for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it)
+        if(it.row() < c) { length_sum += edge_length(std::size_t(it.row()), std::size_t(c)); ++edge_count; }
+    m_number_of_edges = edge_count;
+    m_mean_edge_length = edge_count > 0 ? length_sum / double(edge_count) : 0.;
+    m_diameter = estimate_diameter();
+    const double length = m_mean_edge_length > 0 ? m_mean_edge_length : 1.;
+    const double diameter = m_diameter > 0 ? m_diameter : length;
+    m_time_step = (std::max)(length * length, (diameter / diameter_steps) * (diameter / diameter_steps));
+    m_poisson_shift = 1e-5 / (diameter * diameter);
+  }
+
+  /// What the Laplacian assembly met (negative weights, degenerate faces).
+  const Cotangent_laplacian_statistics& laplacian_statistics() const { return m_statistics; }
+  std::size_t number_of_edges() const { return m_number_of_edges; }
+  double time_step() const { return m_time_step; }
+  double mean_edge_length() const { return m_mean_edge_length; }
+  /// Edge-graph eccentricity of a far vertex, the largest over the components (see the class comment).
+  double diameter_estimate() const { return m_diameter; }
+  std::size_t number_of_vertices() const { return std::size_t(m_mass.size()); }
+
+  /// Factors M + t L and L + eps M, one symbolic analysis for both. Cost: one analysis + two
+  /// numerical factorizations. Throws Linear_solver_error if a factorization fails.
+  void factorize()
+  {
+    Sparse_matrix heat = m_L, poisson = m_L;
+    // same pattern as L, whose diagonal is stored in every column: scale values, add the mass
+    for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
+    {
+      Sparse_matrix::InnerIterator h(heat, c), p(poisson, c);
+      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it, ++h, ++p)
+      {
+        h.valueRef() = m_time_step * it.value() + (it.row() == c ? m_mass[c] : 0.);
+        p.valueRef() = it.value() + (it.row() == c ? m_poisson_shift * m_mass[c] : 0.);
+      }
+    }
+    m_heat_solver.analyze_pattern(heat);
+    m_poisson_solver.share_analysis(m_heat_solver);
+    m_heat_solver.factorize(heat);
+    m_poisson_solver.factorize(poisson);
+    m_factored = true;
+    m_L = Sparse_matrix(); // its values live on in the two factors
+  }
+
+  bool is_factored() const { return m_factored; }
+
+  /// Geodesic distances (by vertex index) from the nearest of `sources` (indices, not empty, each
+  /// < n): 0 at every source, and values below 0 (discretisation error next to a source) set to 0.
+  /// `number_of_negative_heat_values`, if given, receives how many vertices the heat of step I is
+  /// negative at: 0 whenever M + t L is an M-matrix (non-negative cotangent weights), and in
+  /// practice also on smooth meshes with a fair share of negative weights; a positive count means
+  /// the discrete maximum principle failed (slivers, obtuse triangles along a boundary) and the
+  /// gradient directions there are unreliable. Cost: two back-solves + O(n + number of sources).
+  Eigen::VectorXd distances(const std::vector<std::size_t>& sources,
+                            std::size_t* number_of_negative_heat_values = nullptr) const
+  {
+    if(!m_factored) throw Linear_solver_error("heat method: distances() before factorize()");
+    if(sources.empty()) throw std::invalid_argument("geodesic distance: no source vertex given");
+    const std::size_t n = number_of_vertices();
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(Eigen::Index(n));
+    for(std::size_t s : sources)
+    {
+      if(s >= n) throw std::invalid_argument("geodesic distance: source index " + std::to_string(s) + " out of range");
+      delta[Eigen::Index(s)] = m_source_heat;
+    }
+    const Eigen::VectorXd u = m_heat_solver.solve(delta); // step I
+    if(number_of_negative_heat_values != nullptr)
+      *number_of_negative_heat_values = std::size_t((u.array() < 0).count());
+
+    // steps II and the right-hand side of III, face by face
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(Eigen::Index(n));
+    const std::size_t number_of_faces = m_face_vertices.size() / 3;
+    for(std::size_t f = 0; f < number_of_faces; ++f)
+    {
+      const int* id = &m_face_vertices[3 * f];
+      const double* r = &m_face_operator[9 * f];
+      const double u0 = u[id[0]], u1 = u[id[1]], u2 = u[id[2]];
+      double g[3];
+      for(int c = 0; c < 3; ++c) g[c] = u0 * r[c] + u1 * r[3 + c] + u2 * r[6 + c]; // A grad u
+      // normalise without squaring tiny components into 0: divide by the largest one first
+      const double largest = (std::max)({std::abs(g[0]), std::abs(g[1]), std::abs(g[2])});
+      if(!(largest > 0) || !std::isfinite(largest)) continue; // flat or non-finite heat: X = 0
+      for(double& c : g) c /= largest;
+      const double inverse_norm = -1. / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+      for(double& c : g) c *= inverse_norm; // X = -grad u / |grad u|
+      for(int k = 0; k < 3; ++k) b[id[k]] += g[0] * r[3 * k] + g[1] * r[3 * k + 1] + g[2] * r[3 * k + 2];
+    }
+    Eigen::VectorXd phi = m_poisson_solver.solve(b); // step III
+
+    // each component's constant is free: shift it so that its smallest source value is 0 (or, with
+    // no source in it, its smallest value)
+    const double infinity = std::numeric_limits<double>::infinity();
+    std::vector<double> offset(m_number_of_components, infinity);
+    std::vector<bool> has_source(m_number_of_components, false);
+    for(std::size_t s : sources)
+    {
+      const std::size_t c = m_component[s];
+      if(!has_source[c]) { has_source[c] = true; offset[c] = infinity; }
+      offset[c] = (std::min)(offset[c], phi[Eigen::Index(s)]);
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      if(!has_source[m_component[i]]) offset[m_component[i]] = (std::min)(offset[m_component[i]], phi[Eigen::Index(i)]);
+    for(std::size_t i = 0; i < n; ++i) phi[Eigen::Index(i)] = (std::max)(0., phi[Eigen::Index(i)] - offset[m_component[i]]);
+    for(std::size_t s : sources) phi[Eigen::Index(s)] = 0; // the other sources of a component are off by O(h)
+    return phi;
+  }
+
+private:
+  Vector3d position(std::size_t i) const
+  {
+    return {m_positions[3 * i], m_positions[3 * i + 1], m_positions[3 * i + 2]};
+  }
+  double edge_length(std::size_t i, std::size_t j) const { return norm3(sub3(position(i), position(j))); }
+
+  // Dijkstra over the pattern of L (the edge graph) from `starts`, writing into `distance` (by
+  // index, infinity where not reached, which must be its value on entry); returns the farthest
+  // vertex reached. Labels the component of each vertex reached if `component` >= 0.
+  std::size_t dijkstra(const std::vector<std::size_t>& starts, std::vector<double>& distance, long component)
+  {
+    typedef std::pair<double, std::size_t> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    for(std::size_t s : starts) { distance[s] = 0; queue.emplace(0., s); }
+    std::size_t farthest = starts.front();
+    while(!queue.empty())
+    {
+      const Entry top = queue.top();
+      queue.pop();
+      const std::size_t v = top.second;
+      if(top.first > distance[v]) continue;
+      if(component >= 0) m_component[v] = std::size_t(component);
+      if(top.first > distance[farthest] || (top.first == distance[farthest] && v < farthest)) farthest = v;
+      for(Sparse_matrix::InnerIterator it(m_L, Eigen::Index(v)); it; ++it)
+      {
+        const std::size_t w = std::size_t(it.row());
+        if(w == v) continue;
+        const double d = top.first + edge_length(v, w);
+        if(d < distance[w]) { distance[w] = d; queue.emplace(d, w); }
+      }
+    }
+    return farthest;
+  }
+
+  // Double sweep in each connected component of the edge graph (which also labels them): from its
+  // first vertex to the farthest one a, then from every such a at once (one per component, so
+  // each a only reaches its own component). Returns the largest eccentricity of an a.
+  double estimate_diameter()
+  {
+    const std::size_t n = number_of_vertices();
+    const double infinity = std::numeric_limits<double>::infinity();
+    m_component.assign(n, 0);
+    std::vector<double> distance(n, infinity);
+    std::vector<std::size_t> far_vertices;
+    for(std::size_t i = 0; i < n; ++i)
+      if(distance[i] == infinity)
+        far_vertices.push_back(dijkstra({i}, distance, long(far_vertices.size())));
+    m_number_of_components = far_vertices.size();
+    std::fill(distance.begin(), distance.end(), infinity);
+    dijkstra(far_vertices, distance, -1);
+    double result = 0;
+    for(double d : distance) if(std::isfinite(d)) result = (std::max)(result, d);
+    return result;
+  }
+
+  Sparse_matrix m_L; // kept until factorize()
+  Cotangent_laplacian_statistics m_statistics;
+  Eigen::VectorXd m_mass;
+  std::vector<double> m_positions;
+  std::vector<int> m_face_vertices;      // 3 per non-degenerate face
+  std::vector<double> m_face_operator;   // 9 per non-degenerate face: r_0, r_1, r_2
+  std::vector<std::size_t> m_component;  // by vertex index
+  std::size_t m_number_of_components = 0;
+  std::size_t m_number_of_edges = 0;
+  double m_mean_edge_length = 0, m_diameter = 0, m_time_step = 0, m_poisson_shift = 0, m_source_heat = 1;
+  Shared_pattern_cholesky m_heat_solver, m_poisson_solver;
+  bool m_factored = false;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_HEAT_METHOD_H
