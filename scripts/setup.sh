@@ -12,6 +12,11 @@ packages=(
   libbenchmark-dev
   libspectra-dev
   libsuitesparse-dev
+  # An optimised BLAS/LAPACK for CHOLMOD's and UMFPACK's dense kernels, installed as the system
+  # libblas.so.3 / liblapack.so.3 (Debian alternatives). The serial build: the pthread one spins
+  # idle threads (sched_yield) between calls, which halves the speed of small factorizations on a
+  # busy 2-core machine; parallelism belongs to the family level (members in parallel).
+  libopenblas0-serial
   libtbb-dev
   libgmp-dev libmpfr-dev
 )

@@ -6,6 +6,8 @@
 #include "Arguments.h"
 #include "Command_registry.h"
 
+#include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
+
 #include <exception>
 #include <iostream>
 #include <string>
@@ -31,6 +33,7 @@ void print_usage(std::ostream& out)
 int main(int argc, char** argv)
 {
   using namespace cut_graph_tool;
+  CGAL::Surface_mesh_cut_graph::internal::keep_freed_memory_for_reuse();
   std::vector<std::string> arguments(argv + 1, argv + argc);
   if(arguments.empty())
   {

@@ -2,15 +2,18 @@
 // those of the paper's Table 1 (generated at the paper's sizes and genera) and on CGAL's data set,
 // for each join variant and both schedules. Prints a table; `--quick` runs the small meshes only.
 //
-//   bench_table1 [--quick] [mesh.off ...]
+//   bench_table1 [--quick] [--generated-only] [mesh.off ...]
+//   bench_table1 --scaling      (mesh to unfolded disk, genus 1 and 10, 10k to 1M vertices, single schedule)
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -26,7 +29,22 @@ struct Entry
   double paper_seconds; // Table 1 of the paper (Pentium IV 2.8 GHz), or < 0
 };
 
-void run(const Entry& entry)
+std::string paper_column(double seconds)
+{
+  if(seconds <= 0) return "-";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2f s", seconds);
+  return text;
+}
+
+struct Member { SMCG::Link_variant join; SMCG::Embedding_schedule schedule; };
+
+const std::vector<Member> all_members = {Member{SMCG::Link_variant::bifurcations, SMCG::Embedding_schedule::single},
+                                         Member{SMCG::Link_variant::bifurcations, SMCG::Embedding_schedule::paper},
+                                         Member{SMCG::Link_variant::no_bifurcations, SMCG::Embedding_schedule::paper},
+                                         Member{SMCG::Link_variant::source_point, SMCG::Embedding_schedule::paper}};
+
+void run(const Entry& entry, const std::vector<Member>& members)
 {
   auto f = get(CGAL::dynamic_vertex_property_t<double>(), entry.mesh);
   const auto field_start = std::chrono::steady_clock::now();
@@ -36,11 +54,7 @@ void run(const Entry& entry)
   {
     SMCG::Cut_graph_family<Surface_mesh, decltype(f)> family(entry.mesh, f);
     const SMCG::Mesh_topology& t = family.input_topology();
-    struct Member { SMCG::Link_variant join; SMCG::Embedding_schedule schedule; };
-    for(const Member& member : {Member{SMCG::Link_variant::bifurcations, SMCG::Embedding_schedule::single},
-                                Member{SMCG::Link_variant::bifurcations, SMCG::Embedding_schedule::paper},
-                                Member{SMCG::Link_variant::no_bifurcations, SMCG::Embedding_schedule::paper},
-                                Member{SMCG::Link_variant::source_point, SMCG::Embedding_schedule::paper}})
+    for(const Member& member : members)
     {
       SMCG::Cut_graph_options options;
       options.join = member.join;
@@ -50,13 +64,14 @@ void run(const Entry& entry)
       family.compute(options, result);
       const double first_cut_graph = family.reeb_graph_milliseconds() + result.timings.handle_cuts +
                                      result.timings.cut_graph;
-      std::printf("%-26s %8zu %4ld %4zu  %-16s %-6s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %8.2f %9.3g %5zu %s\n",
+      const double to_disk = field_ms + first_cut_graph + result.timings.unfolding;
+      std::printf("%-26s %8zu %4ld %4zu  %-16s %-6s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %8.2f %9.3g %5zu %s\n",
                   entry.name.c_str(), t.vertices, t.genus, t.boundaries, SMCG::link_variant_name(member.join),
                   SMCG::embedding_schedule_name(member.schedule), field_ms, family.reeb_graph_milliseconds(),
                   result.timings.handle_cuts, result.timings.cut_graph, first_cut_graph, result.timings.unfolding,
-                  result.cut_graph.statistics.cut_length, result.unfolding.distortion.l2_stretch,
+                  to_disk, result.cut_graph.statistics.cut_length, result.unfolding.distortion.l2_stretch,
                   result.unfolding.distortion.flipped_triangles,
-                  entry.paper_seconds > 0 ? (std::to_string(entry.paper_seconds) + " s").c_str() : "-");
+                  paper_column(entry.paper_seconds).c_str());
     }
   }
   catch(const std::exception& e)
@@ -70,21 +85,40 @@ void run(const Entry& entry)
 int main(int argc, char** argv)
 {
   bool quick = false;
+  bool data_set = true;
+  bool scaling = false;
+  if(!std::getenv("SMCG_DEFAULT_MALLOC")) SMCG::internal::keep_freed_memory_for_reuse();
   std::vector<std::string> files;
   for(int i = 1; i < argc; ++i)
   {
     const std::string argument = argv[i];
     if(argument == "--quick") quick = true;
+    else if(argument == "--generated-only") data_set = false;
+    else if(argument == "--scaling") scaling = true;
     else files.push_back(argument);
   }
-  std::printf("%-26s %8s %4s %4s  %-16s %-6s %9s %9s %9s %9s %9s %9s %8s %9s %5s %s\n", "mesh", "V", "g", "b",
-              "join", "sched", "f ms", "Reeb ms", "cuts ms", "links ms", "R+M+C ms", "unfold ms", "|cut|", "L2",
-              "flip", "paper (R+M+C)");
+  std::printf("%-26s %8s %4s %4s  %-16s %-6s %9s %9s %9s %9s %9s %9s %9s %8s %9s %5s %s\n", "mesh", "V", "g", "b",
+              "join", "sched", "f ms", "Reeb ms", "cuts ms", "links ms", "R+M+C ms", "unfold ms", "total ms", "|cut|",
+              "L2", "flip", "paper (R+M+C)");
+  if(scaling)
+  {
+    // Mesh to unfolded disk with the single schedule (the aims: genus 1 at 10k under 50 ms,
+    // genus 10 at 1M under 10 s); the mesh generation is not timed.
+    for(int genus : {1, 10})
+      for(double vertices : {1e4, 1e5, 1e6})
+      {
+        Entry entry{"generated g" + std::to_string(genus) + " b0",
+                    generate_surface(genus, 0, resolution_for_vertices(genus, vertices)), -1};
+        run(entry, {all_members[0]});
+        std::fflush(stdout);
+      }
+    return 0;
+  }
 
   std::vector<Entry> entries;
   // The paper's Table 1 sizes and genera, generated (height field, as in the paper's figures).
   struct Paper_row { int genus, boundaries; double vertices, seconds; };
-  for(const Paper_row& row : {Paper_row{2, 0, 12286, 1.14}, Paper_row{9, 0, 15320, 14.12}, Paper_row{3, 0, 33233, 37.01},
+  for(const Paper_row& row : {Paper_row{1, 0, 10044, 8.51}, Paper_row{2, 0, 12286, 1.14}, Paper_row{9, 0, 15320, 14.12}, Paper_row{3, 0, 33233, 37.01},
                               Paper_row{5, 0, 41160, 47.33}, Paper_row{2, 2, 49864, 51.12}})
   {
     if(quick && row.vertices > 20000) continue;
@@ -96,6 +130,7 @@ int main(int argc, char** argv)
                                     "femur.off", "turbine.off", "polygon_mesh.off", "elephant-with-holes.off",
                                     "mech-holes-shark.off", "cheese.off"};
   if(!quick) names.push_back("refined_elephant.off");
+  if(!data_set) names.clear();
   for(const std::string& name : names)
   {
     Surface_mesh mesh;
@@ -108,6 +143,6 @@ int main(int argc, char** argv)
     else std::printf("%s: cannot read\n", file.c_str());
   }
   for(const Entry& entry : entries)
-    run(entry);
+    run(entry, all_members);
   return 0;
 }

@@ -45,6 +45,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -318,19 +319,93 @@ inline Unfolding_status smp_status(int code)
 // weights): UMFPACK when SuiteSparse is linked, Eigen's SparseLU otherwise. SMP's default
 // (BiCGSTAB + incomplete LU) is an iterative solver with a tolerance, and no faster here.
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-typedef CGAL::Eigen_solver_traits<Eigen::UmfPackLU<CGAL::Eigen_sparse_matrix<double>::EigenType> >
-  Direct_sparse_solver;
+typedef Eigen::UmfPackLU<CGAL::Eigen_sparse_matrix<double>::EigenType> Direct_sparse_lu;
 #else
-typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType,
-                                                  Eigen::COLAMDOrdering<int> > > Direct_sparse_solver;
+typedef Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::COLAMDOrdering<int> > Direct_sparse_lu;
 #endif
+
+// A model of SMP's `SparseLinearAlgebraWithFactorTraits_d` that factors each matrix once: the
+// fixed-border parameterizers call `linear_solver(A, Bu, Xu, D)` and then `linear_solver(A, Bv, Xv, D)`
+// with the same A, and `CGAL::Eigen_solver_traits` factors it both times. The factorization is
+// reused when the matrix has the same address, size and entries as the last one (compared entry by
+// entry: O(nnz), far less than a factorization).
+class Factor_once_solver_traits
+{
+public:
+  typedef double NT;
+  typedef CGAL::Eigen_vector<double> Vector;
+  typedef CGAL::Eigen_sparse_matrix<double> Matrix;
+  typedef Matrix::EigenType Eigen_matrix;
+
+  Factor_once_solver_traits() : m_state(std::make_shared<State>()) {}
+
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D)
+  {
+    D = 1;
+    if(!factor(A, D)) return false;
+    return linear_solver(B, X);
+  }
+
+  bool factor(const Matrix& A, NT& D)
+  {
+    D = 1;
+    const Eigen_matrix& M = A.eigen_object();
+    State& state = *m_state;
+    if(state.factored && state.matrix == &A && same_entries(state.copy, M))
+      return true;
+    state.factored = false;
+    state.copy = M;
+    state.copy.makeCompressed();
+    state.lu.reset(new Direct_sparse_lu());
+    silence(*state.lu);
+    state.lu->compute(state.copy);
+    state.matrix = &A;
+    state.factored = (state.lu->info() == Eigen::Success);
+    return state.factored;
+  }
+
+  bool linear_solver(const Vector& B, Vector& X)
+  {
+    if(!m_state->factored) return false;
+    X = m_state->lu->solve(B);
+    return m_state->lu->info() == Eigen::Success && X.allFinite();
+  }
+
+private:
+  struct State
+  {
+    const Matrix* matrix = nullptr;
+    Eigen_matrix copy;
+    std::unique_ptr<Direct_sparse_lu> lu;
+    bool factored = false;
+  };
+
+  static bool same_entries(const Eigen_matrix& a, const Eigen_matrix& b)
+  {
+    if(a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros() || !b.isCompressed())
+      return false;
+    const Eigen::Index nnz = a.nonZeros();
+    return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + nnz, b.innerIndexPtr()) &&
+           std::equal(a.valuePtr(), a.valuePtr() + nnz, b.valuePtr());
+  }
+
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+  static void silence(Eigen::UmfPackLU<Eigen_matrix>& lu) { lu.umfpackControl()(UMFPACK_PRL) = 0; }
+#endif
+  template <class Other>
+  static void silence(Other&) {}
+
+  // Shared so that copies of the traits (SMP stores its own) see one factorization.
+  std::shared_ptr<State> m_state;
+};
 
 template <class SeamMesh, class UVMap, class BorderParameterizer>
 int run_fixed_border(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::halfedge_descriptor bhd,
                      UVMap uv, Parameterization_method method, BorderParameterizer border)
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
-  typedef Direct_sparse_solver Solver;
+  typedef Factor_once_solver_traits Solver;
   switch(method)
   {
   case Parameterization_method::mean_value:
