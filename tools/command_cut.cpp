@@ -31,7 +31,9 @@ const char* cut_help =
   "  --meridian shortest|middle   which iso-contour of a handle becomes its meridian (default shortest)\n"
   "  --join bifurcations|no-bifurcations|source:VERTEX   how the boundaries are linked (default\n"
   "                           bifurcations); source:V makes every link path start at vertex V\n"
-  "  --weights mean-value|floater|uniform|cotangent   weights of the planar embedding (default mean-value)\n"
+  "  --weights mean-value|floater|uniform|cotangent|symmetric-mean-value\n"
+  "                                weights of the planar embedding (default mean-value; symmetric-mean-value\n"
+  "                                is solved by Cholesky, about 2x faster on large meshes)\n"
   "  --schedule paper|single  re-embed after each link (paper) or embed once (single, default)\n"
   "  --unfold METHOD          parameterization of the disk: mean-value (default), tutte-barycentric,\n"
   "                           discrete-conformal, discrete-authalic, lscm, arap\n"
@@ -61,24 +63,15 @@ SMCG::Link_variant parse_join(const std::string& text, std::size_t& source)
 
 SMCG::Embedding_weights parse_weights(const std::string& text)
 {
-  if(text == "mean-value") return SMCG::Embedding_weights::mean_value;
-  if(text == "floater") return SMCG::Embedding_weights::floater_shape_preserving;
-  if(text == "uniform") return SMCG::Embedding_weights::uniform;
-  if(text == "cotangent") return SMCG::Embedding_weights::cotangent;
-  throw Usage_error("--weights must be mean-value, floater, uniform or cotangent, not '" + text + "'");
+  for(SMCG::Embedding_weights w : {SMCG::Embedding_weights::mean_value, SMCG::Embedding_weights::floater_shape_preserving,
+                                   SMCG::Embedding_weights::uniform, SMCG::Embedding_weights::cotangent,
+                                   SMCG::Embedding_weights::symmetric_mean_value})
+    if(text == SMCG::internal::embedding_weights_name(w)) return w;
+  throw Usage_error("--weights must be mean-value, floater, uniform, cotangent or symmetric-mean-value, not '" + text +
+                    "'");
 }
 
-const char* weights_name(SMCG::Embedding_weights weights)
-{
-  switch(weights)
-  {
-  case SMCG::Embedding_weights::mean_value: return "mean-value";
-  case SMCG::Embedding_weights::floater_shape_preserving: return "floater";
-  case SMCG::Embedding_weights::uniform: return "uniform";
-  case SMCG::Embedding_weights::cotangent: return "cotangent";
-  }
-  return "unknown";
-}
+const char* weights_name(SMCG::Embedding_weights weights) { return SMCG::internal::embedding_weights_name(weights); }
 
 Json topology_json(const SMCG::Mesh_topology& t)
 {

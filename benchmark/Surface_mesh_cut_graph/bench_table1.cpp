@@ -109,8 +109,13 @@ int main(int argc, char** argv)
       {
         Entry entry{"generated g" + std::to_string(genus) + " b0",
                     generate_surface(genus, 0, resolution_for_vertices(genus, vertices)), -1};
-        run(entry, {all_members[0]});
-        std::fflush(stdout);
+        // Three runs below 1M (each from the mesh: a new family, nothing cached); the first one of
+        // the process also pays for mapping fresh memory.
+        for(int repetition = 0; repetition < (vertices < 5e5 ? 3 : 1); ++repetition)
+        {
+          run(entry, {all_members[0]});
+          std::fflush(stdout);
+        }
       }
     return 0;
   }

@@ -168,6 +168,8 @@ TEST(cut_graph_main_job, other_options_work)
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function eigen --levels 24 --meridian middle "
                           "--weights floater --schedule paper --unfold discrete-authalic -o \"" + out + "\"", &err), 0) << err;
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function harmonic --weights uniform -o \"" + out + "\"", &err), 0) << err;
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --weights symmetric-mean-value -o \"" + out + "\"", &err), 0)
+    << err;
 }
 
 TEST(cut_graph_main_job, bad_input_and_usage_errors_write_nothing)

@@ -45,16 +45,12 @@ namespace internal {
 /// the others by `share_analysis`; each then keeps its own numerical factor.
 /// With CHOLMOD: the analysis is copied with cholmod_copy_factor; CHOLMOD's default ordering
 /// (AMD, and METIS too when AMD's fill is heavy, as on 1M-vertex meshes); simplicial factors below
-/// `supernodal_threshold` rows, supernodal ones above: the supernodal kernels (dense BLAS calls)
-/// only pay off on large fronts. On the benchmark's plates (2026-12-12, OpenBLAS) a simplicial
-/// factorization took 0.3-0.6x the time of a supernodal one at 10k-30k vertices, 1.7x at 100k.
+/// `cholmod_supernodal_threshold` rows, supernodal ones above.
 /// Without CHOLMOD: Eigen's SimplicialLDLT, which cannot copy an analysis, so each `factorize`
 /// analyses again.
 class Shared_pattern_cholesky
 {
 public:
-  static constexpr Eigen::Index supernodal_threshold = 50000;
-
   Shared_pattern_cholesky() : m_solver(new Solver()) {}
 
   /// Symbolic analysis of the pattern of `A` (square, symmetric; only the lower triangle is read).
@@ -63,7 +59,7 @@ public:
     m_size = A.rows();
     m_factored = false;
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-    if(A.rows() < supernodal_threshold) m_solver->cholmod().supernodal = CHOLMOD_SIMPLICIAL;
+    if(A.rows() < cholmod_supernodal_threshold) m_solver->cholmod().supernodal = CHOLMOD_SIMPLICIAL;
     m_solver->analyzePattern(A);
     if(!m_solver->has_analysis() || m_solver->info() != Eigen::Success)
       throw Linear_solver_error("heat method: the symbolic analysis of the Laplacian pattern failed: " +

@@ -46,6 +46,12 @@ inline const char* eigen_info_message(Eigen::ComputationInfo info)
   return "unknown error";
 }
 
+/// Below this many rows CHOLMOD factors simplicially, above it supernodally: the supernodal kernels
+/// (dense BLAS calls on fronts, with OpenMP regions around them) only pay off on large fronts. On the
+/// benchmark's plates (2026-12-12, OpenBLAS) a simplicial factorization took 0.3-0.6x the time of a
+/// supernodal one at 10k-30k rows, 1.7x at 100k.
+constexpr Eigen::Index cholmod_supernodal_threshold = 50000;
+
 /// Base of both solvers: factor once, then solve as many right-hand sides as needed.
 /// `Solver` is an Eigen sparse direct solver type. Not copyable (CHOLMOD's are not).
 template <class Solver>
@@ -67,6 +73,7 @@ public:
                                   std::to_string(A.rows()) + " x " + std::to_string(A.cols()) + ")");
     m_size = A.rows();
     m_factored = false;
+    choose_factor_kind(*m_solver, A.rows());
     m_solver->compute(A);
     if(m_solver->info() != Eigen::Success)
       throw Linear_solver_error(std::string(m_name) + ": factorization of a " + std::to_string(A.rows()) +
@@ -97,6 +104,16 @@ private:
 #endif
   template <class Other>
   static void silence(Other&) {}
+
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+  template <class M, int UpLo>
+  static void choose_factor_kind(Eigen::CholmodSupernodalLLT<M, UpLo>& solver, Eigen::Index rows)
+  {
+    solver.cholmod().supernodal = (rows < cholmod_supernodal_threshold) ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+  }
+#endif
+  template <class Other>
+  static void choose_factor_kind(Other&, Eigen::Index) {}
 
   template <class Dense>
   Dense solve_impl(const Dense& b) const
