@@ -41,6 +41,9 @@ const char* cut_help =
   "  --cut CUT.obj            the cut-graph as OBJ polylines (l)\n"
   "  --report REPORT.json     JSON report of every stage\n"
   "  --svg PICTURE.svg        picture of the unfolding, seam in red, input boundaries in blue\n"
+  "  --select length|l2|linf  compute a family of members (both meridian choices x bifurcations with the\n"
+  "                           single and paper schedules, no bifurcations; and the source point if given)\n"
+  "                           and keep the one with the shortest cut or the least L2 / Linf stretch\n"
   "  --quiet                  no summary on standard output\n"
   "Exit codes: 0 success, 1 bad input or a stage that cannot be done (the message says why),\n"
   "2 usage error. Outputs are written only when every stage succeeded.\n";
@@ -89,7 +92,7 @@ int run_cut(const std::vector<std::string>& raw)
 {
   Arguments arguments(raw,
                       {"--function", "--levels", "--meridian", "--join", "--weights", "--schedule", "--unfold",
-                       "--output", "--cut", "--report", "--svg"},
+                       "--output", "--cut", "--report", "--svg", "--select"},
                       {"--quiet"}, {{"-o", "--output"}});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
@@ -114,6 +117,17 @@ int run_cut(const std::vector<std::string>& raw)
   else throw Usage_error("--schedule must be paper or single, not '" + schedule + "'");
   try { options.unfolding.method = SMCG::parameterization_method_from_name(arguments.value("--unfold", "mean-value")); }
   catch(const std::invalid_argument& e) { throw Usage_error(e.what()); }
+  const bool select = arguments.has("--select");
+  SMCG::Member_criterion criterion = SMCG::Member_criterion::cut_length;
+  if(select)
+  {
+    const std::string name = arguments.value("--select");
+    bool known = false;
+    for(SMCG::Member_criterion c : {SMCG::Member_criterion::cut_length, SMCG::Member_criterion::l2_stretch,
+                                    SMCG::Member_criterion::linf_stretch})
+      if(name == SMCG::member_criterion_name(c)) { criterion = c; known = true; }
+    if(!known) throw Usage_error("--select must be length, l2 or linf, not '" + name + "'");
+  }
 
   const auto start = std::chrono::steady_clock::now();
   Surface_mesh mesh;
@@ -141,10 +155,18 @@ int run_cut(const std::vector<std::string>& raw)
   typedef decltype(f) Function_map;
   std::unique_ptr<SMCG::Cut_graph_family<Surface_mesh, Function_map> > family;
   SMCG::Cut_graph_result<Surface_mesh> result;
+  std::vector<SMCG::Member_summary> members;
+  std::size_t selected = 0;
   try
   {
     family.reset(new SMCG::Cut_graph_family<Surface_mesh, Function_map>(mesh, f, reeb_options));
-    family->compute(options, result);
+    if(select)
+    {
+      selected = family->compute_best(SMCG::standard_family_members(options), criterion, result, &members);
+      options = members[selected].options;
+    }
+    else
+      family->compute(options, result);
   }
   catch(const SMCG::No_handle_cut_error& e)
   {
@@ -173,7 +195,7 @@ int run_cut(const std::vector<std::string>& raw)
   Json& settings = report["options"] = Json::object();
   settings["function"] = function;
   settings["levels"] = levels;
-  settings["meridian"] = meridian;
+  settings["meridian"] = SMCG::to_string(options.meridian);
   settings["join"] = SMCG::link_variant_name(options.join);
   if(options.join == SMCG::Link_variant::source_point)
     settings["source_vertex"] = options.source_vertex;
@@ -182,6 +204,27 @@ int run_cut(const std::vector<std::string>& raw)
   settings["defaults_used"] = arguments.has("--function") && arguments.has("--join") ? "none" :
     "unset options take the defaults: height along the principal axis, 16 levels, shortest meridians, "
     "bifurcations, mean-value weights, single embedding, mean-value unfolding on the unit circle";
+  if(select)
+  {
+    Json& family_json = report["family"] = Json::object();
+    family_json["criterion"] = SMCG::member_criterion_name(criterion);
+    family_json["selected"] = selected;
+    Json& list = family_json["members"] = Json::array();
+    for(const SMCG::Member_summary& m : members)
+    {
+      Json j = Json::object();
+      j["meridian"] = SMCG::to_string(m.options.meridian);
+      j["join"] = SMCG::link_variant_name(m.options.join);
+      j["schedule"] = SMCG::embedding_schedule_name(m.options.schedule);
+      j["valid"] = m.valid;
+      if(!m.valid) j["error"] = m.error;
+      j["length"] = m.cut_length;
+      j["l2_stretch"] = m.l2_stretch;
+      j["linf_stretch"] = m.linf_stretch;
+      j["milliseconds"] = m.milliseconds;
+      list.push_back(j);
+    }
+  }
   Json& reeb_json = report["reeb_graph"] = Json::object();
   reeb_json["nodes"] = reeb.number_of_nodes();
   reeb_json["arcs"] = reeb.number_of_arcs();
@@ -275,6 +318,11 @@ int run_cut(const std::vector<std::string>& raw)
               << "  unfolding (" << SMCG::parameterization_method_name(result.unfolding.method) << "): L2 stretch "
               << result.unfolding.distortion.l2_stretch << ", Linf stretch " << result.unfolding.distortion.linf_stretch
               << ", " << result.unfolding.distortion.flipped_triangles << " flipped triangles\n"
+              << (select ? "  selected member " + std::to_string(selected) + " of " + std::to_string(members.size()) +
+                             " by " + SMCG::member_criterion_name(criterion) + " (" +
+                             SMCG::to_string(options.meridian) + " meridians, " +
+                             SMCG::embedding_schedule_name(options.schedule) + " schedule)\n"
+                         : std::string())
               << "  total " << SMCG::internal::milliseconds_since(start) << " ms\n";
   }
   return success;

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 
@@ -170,6 +171,14 @@ TEST(cut_graph_main_job, other_options_work)
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function harmonic --weights uniform -o \"" + out + "\"", &err), 0) << err;
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --weights symmetric-mean-value -o \"" + out + "\"", &err), 0)
     << err;
+  const std::string report = output_directory + "/select.json";
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --select l2 -o \"" + out + "\" --report \"" +
+                          report + "\"", &err), 0)
+    << err;
+  std::ifstream in(report);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"family\""), std::string::npos);
+  EXPECT_NE(text.find("\"criterion\": \"l2\""), std::string::npos);
 }
 
 TEST(cut_graph_main_job, bad_input_and_usage_errors_write_nothing)
@@ -182,6 +191,7 @@ TEST(cut_graph_main_job, bad_input_and_usage_errors_write_nothing)
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --join sideways -o \"" + out + "\""), 2);
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --levels many -o \"" + out + "\""), 2);
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --weights heavy -o \"" + out + "\""), 2);
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --select shortest -o \"" + out + "\""), 2);
   // Bad input: exit code 1, a message naming the file, no output.
   EXPECT_EQ(run_cut_graph("/nonexistent.off -o \"" + out + "\"", &err), 1);
   EXPECT_NE(err.find("/nonexistent.off"), std::string::npos);

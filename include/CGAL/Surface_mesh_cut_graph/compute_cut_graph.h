@@ -113,6 +113,78 @@ inline double milliseconds_since(std::chrono::steady_clock::time_point start)
 
 } // namespace internal
 
+/// What makes a member of a family the best one (section 3 of the paper): the shortest cut, or the
+/// least distorted unfolding (Sander et al. 2001 stretch, L2 or Linf).
+enum class Member_criterion
+{
+  cut_length,
+  l2_stretch,
+  linf_stretch
+};
+
+inline const char* member_criterion_name(Member_criterion criterion)
+{
+  switch(criterion)
+  {
+  case Member_criterion::cut_length: return "length";
+  case Member_criterion::l2_stretch: return "l2";
+  case Member_criterion::linf_stretch: return "linf";
+  }
+  return "unknown";
+}
+
+/// One member of a selection: its options, whether it could be built and unfolded without a flipped
+/// triangle, and its figures.
+struct Member_summary
+{
+  Cut_graph_options options;
+  bool valid = false;
+  std::string error; ///< why the member is not valid (empty if it is)
+  double cut_length = 0., l2_stretch = 0., linf_stretch = 0.;
+  std::size_t flipped_triangles = 0;
+  double milliseconds = 0.;
+
+  double value(Member_criterion criterion) const
+  {
+    switch(criterion)
+    {
+    case Member_criterion::cut_length: return cut_length;
+    case Member_criterion::l2_stretch: return l2_stretch;
+    case Member_criterion::linf_stretch: return linf_stretch;
+    }
+    return cut_length;
+  }
+};
+
+/// The members `Cut_graph_family::compute_best` tries by default: both meridian choices, each with
+/// bifurcations (single and paper schedules) and without bifurcations; the other choices (weights,
+/// unfolding, snap tolerance) are those of `base`. With a source point in `base`, its variant too.
+inline std::vector<Cut_graph_options> standard_family_members(const Cut_graph_options& base = Cut_graph_options())
+{
+  std::vector<Cut_graph_options> members;
+  for(Meridian_choice meridian : {Meridian_choice::shortest, Meridian_choice::middle})
+  {
+    struct Join { Link_variant variant; Embedding_schedule schedule; };
+    for(const Join& join : {Join{Link_variant::bifurcations, Embedding_schedule::single},
+                            Join{Link_variant::bifurcations, Embedding_schedule::paper},
+                            Join{Link_variant::no_bifurcations, Embedding_schedule::paper}})
+    {
+      Cut_graph_options member = base;
+      member.meridian = meridian;
+      member.join = join.variant;
+      member.schedule = join.schedule;
+      members.push_back(member);
+    }
+    if(base.join == Link_variant::source_point)
+    {
+      Cut_graph_options member = base;
+      member.meridian = meridian;
+      members.push_back(member);
+    }
+  }
+  return members;
+}
+
 /// \brief A family of cut-graphs of a mesh for one scalar field f (section 3 of the paper).
 ///
 /// The Reeb graph of f is built once; the handle cuts are made once per meridian choice, and the
@@ -222,6 +294,63 @@ public:
     }
     result.timings.unfolding = internal::milliseconds_since(unfold_start);
     result.timings.total = internal::milliseconds_since(start) + result.timings.reeb_graph;
+  }
+
+  /// Computes every member of `members` (sharing the Reeb graph, the handle cuts per meridian
+  /// choice and the planar embeddings) and keeps in `best` the valid member with the smallest value
+  /// of `criterion`; ties go to the earlier member. A member is valid when it is built, its disk
+  /// unfolds and no triangle is flipped; a member that throws is recorded as invalid with its message.
+  /// Returns the index of the selected member; `summaries` (if given) receives one entry per member.
+  /// Cost: the members' link paths and unfoldings (see `compute`), and the selected member once more
+  /// into `best` (its handle cuts and embeddings are cached by then); one result is held at a time.
+  /// (A result is not moved: its label maps refer to the meshes it holds.)
+  /// \throws std::invalid_argument if `members` is empty, std::runtime_error if no member is valid
+  ///         (the message gives each member's reason).
+  std::size_t compute_best(const std::vector<Cut_graph_options>& members, Member_criterion criterion, Result& best,
+                           std::vector<Member_summary>* summaries = nullptr)
+  {
+    if(members.empty()) throw std::invalid_argument("compute_best: no member to compute");
+    std::vector<Member_summary> local;
+    std::vector<Member_summary>& all = summaries ? *summaries : local;
+    all.assign(members.size(), Member_summary());
+    std::size_t chosen = members.size();
+    Result candidate;
+    for(std::size_t k = 0; k < members.size(); ++k)
+    {
+      Member_summary& summary = all[k];
+      summary.options = members[k];
+      const auto start = std::chrono::steady_clock::now();
+      try
+      {
+        compute(members[k], candidate);
+        summary.cut_length = candidate.cut_graph.statistics.cut_length;
+        summary.l2_stretch = candidate.unfolding.distortion.l2_stretch;
+        summary.linf_stretch = candidate.unfolding.distortion.linf_stretch;
+        summary.flipped_triangles = candidate.unfolding.distortion.flipped_triangles;
+        if(candidate.unfolding.status != Unfolding_status::ok)
+          summary.error = "the unfolding failed: " + candidate.unfolding.message;
+        else if(summary.flipped_triangles > 0)
+          summary.error = std::to_string(summary.flipped_triangles) + " flipped triangles in the unfolding";
+        else
+          summary.valid = true;
+      }
+      catch(const std::exception& e)
+      {
+        summary.error = e.what();
+      }
+      summary.milliseconds = internal::milliseconds_since(start);
+      if(summary.valid && (chosen == members.size() || summary.value(criterion) < all[chosen].value(criterion)))
+        chosen = k;
+    }
+    if(chosen == members.size())
+    {
+      std::string message = "no member of the family could be built and unfolded:";
+      for(std::size_t k = 0; k < all.size(); ++k)
+        message += " [" + std::to_string(k) + "] " + all[k].error + ";";
+      throw std::runtime_error(message);
+    }
+    compute(members[chosen], best);
+    return chosen;
   }
 
 private:
