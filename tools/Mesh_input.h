@@ -10,6 +10,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
 #include <algorithm>
@@ -256,10 +257,22 @@ inline bool check_pipeline_input(const std::string& path, const Surface_mesh& me
   return false;
 }
 
-/// Reads and checks a mesh for the pipeline: read_input_mesh followed by check_pipeline_input.
-inline bool read_pipeline_mesh(const std::string& path, Surface_mesh& mesh, std::string& error)
+/// Reads and checks a mesh for the pipeline: read_input_mesh, then faces with more than three sides
+/// are triangulated (PMP::triangulate_faces, each face in its best-fitting plane; `triangulated`
+/// receives how many), then check_pipeline_input (a face that could not be triangulated is reported
+/// there).
+inline bool read_pipeline_mesh(const std::string& path, Surface_mesh& mesh, std::string& error,
+                               std::size_t* triangulated = nullptr)
 {
-  return read_input_mesh(path, mesh, error) && check_pipeline_input(path, mesh, error);
+  if(!read_input_mesh(path, mesh, error))
+    return false;
+  std::size_t polygons = 0;
+  for(Surface_mesh::Face_index f : faces(mesh))
+    if(mesh.degree(f) > 3) ++polygons;
+  if(polygons > 0)
+    CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
+  if(triangulated) *triangulated = polygons;
+  return check_pipeline_input(path, mesh, error);
 }
 
 } // namespace cut_graph_tool

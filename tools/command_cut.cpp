@@ -132,11 +132,15 @@ int run_cut(const std::vector<std::string>& raw)
   const auto start = std::chrono::steady_clock::now();
   Surface_mesh mesh;
   std::string error;
-  if(!read_pipeline_mesh(path, mesh, error))
+  std::size_t triangulated = 0;
+  if(!read_pipeline_mesh(path, mesh, error, &triangulated))
   {
     std::cerr << "cut_graph: " << error << "\n";
     return bad_input;
   }
+  if(triangulated > 0 && !arguments.has("--quiet"))
+    std::cerr << "cut_graph: " << path << ": note: " << triangulated << " faces with more than three sides were "
+              << "triangulated\n";
 
   // 1. The scalar field.
   auto field_start = std::chrono::steady_clock::now();
@@ -192,6 +196,7 @@ int run_cut(const std::vector<std::string>& raw)
   Json report = Json::object();
   report["file"] = path;
   report["input"] = topology_json(result.input_topology);
+  report["input"]["triangulated_faces"] = triangulated;
   Json& settings = report["options"] = Json::object();
   settings["function"] = function;
   settings["levels"] = levels;

@@ -181,6 +181,17 @@ TEST(cut_graph_main_job, other_options_work)
   EXPECT_NE(text.find("\"criterion\": \"l2\""), std::string::npos);
 }
 
+TEST(cut_graph_main_job, polygonal_faces_are_triangulated_and_said_so)
+{
+  // cube_quad.off: a closed cube of six quadrilaterals (genus 0), cut by one slit after triangulation.
+  const std::string out = output_directory + "/cube_quad.obj";
+  std::string err;
+  EXPECT_EQ(run_cut_graph("\"" + cgal_data_path("cube_quad.off") + "\" -o \"" + out + "\"", &err), 0) << err;
+  EXPECT_NE(err.find("6 faces with more than three sides were triangulated"), std::string::npos) << err;
+  std::ifstream in(out);
+  EXPECT_TRUE(in.good());
+}
+
 TEST(cut_graph_main_job, bad_input_and_usage_errors_write_nothing)
 {
   const std::string out = output_directory + "/must_not_exist.obj";
@@ -195,8 +206,6 @@ TEST(cut_graph_main_job, bad_input_and_usage_errors_write_nothing)
   // Bad input: exit code 1, a message naming the file, no output.
   EXPECT_EQ(run_cut_graph("/nonexistent.off -o \"" + out + "\"", &err), 1);
   EXPECT_NE(err.find("/nonexistent.off"), std::string::npos);
-  EXPECT_EQ(run_cut_graph("\"" + cgal_data_path("cube_quad.off") + "\" -o \"" + out + "\"", &err), 1);
-  EXPECT_NE(err.find("not a triangle"), std::string::npos) << err;
   EXPECT_EQ(run_cut_graph("\"" + cgal_data_path("blobby_3cc.off") + "\" -o \"" + out + "\"", &err), 1);
   EXPECT_NE(err.find("components"), std::string::npos) << err;
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function file:/nonexistent.txt -o \"" + out + "\"", &err), 1);

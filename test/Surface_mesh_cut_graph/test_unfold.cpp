@@ -629,3 +629,61 @@ TEST(Writers, svg_picture_and_atomic_writes)
   EXPECT_THROW(SMCG::IO::write_unfolded_obj(std::string(SMCG_TEST_OUTPUT_DIR) + "/no/such/dir/x.obj",
                                             grid.mesh, uv), std::runtime_error);
 }
+
+// The solver traits given to SMP's fixed-border parameterizers: border rows "x_i = c" are
+// eliminated, a symmetric definite rest goes to a Cholesky (also when SMP writes it with a negative
+// diagonal), anything else to an LU; the result solves the full system, and a second call with the
+// same matrix reuses the factorization.
+namespace {
+
+// A path of `n` unknowns with fixed ends: rows 0 and n-1 are "x = c"; the inner rows carry weights
+// w(i, i+1) and w(i+1, i) (symmetric when `symmetric`), written with diagonal `sign` * sum of weights.
+CGAL::Eigen_sparse_matrix<double> path_system(int n, bool symmetric, double sign)
+{
+  CGAL::Eigen_sparse_matrix<double> A(n, n);
+  A.set_coef(0, 0, 2., true);
+  A.set_coef(n - 1, n - 1, 4., true);
+  for(int i = 1; i + 1 < n; ++i)
+  {
+    const double left = 1. + 0.1 * i, right = symmetric ? 1. + 0.1 * (i + 1) : 2. + 0.3 * i;
+    A.set_coef(i, i - 1, -sign * left, true);
+    A.set_coef(i, i + 1, -sign * right, true);
+    A.set_coef(i, i, sign * (left + right), true);
+  }
+  return A;
+}
+
+void expect_solves(CGAL::Eigen_sparse_matrix<double>& A, bool expect_cholesky)
+{
+  const int n = static_cast<int>(A.row_dimension());
+  CGAL::Eigen_vector<double> b(n), x(n);
+  for(int i = 0; i < n; ++i) b[i] = (i == 0) ? 2. : (i == n - 1) ? -8. : 0.01 * i;
+  SMCG::internal::Factor_once_solver_traits solver;
+  double D = 0;
+  ASSERT_TRUE(solver.linear_solver(A, b, x, D));
+  EXPECT_EQ(D, 1.);
+  EXPECT_EQ(solver.used_cholesky(), expect_cholesky);
+  const Eigen::VectorXd residual = A.eigen_object() * Eigen::VectorXd(x) - Eigen::VectorXd(b);
+  EXPECT_LT(residual.norm(), 1e-10 * Eigen::VectorXd(b).norm());
+  EXPECT_DOUBLE_EQ(x[0], 1.);
+  EXPECT_DOUBLE_EQ(x[n - 1], -2.);
+  // Same matrix, another right-hand side: the stored factorization answers.
+  CGAL::Eigen_vector<double> b2 = b, x2(n);
+  b2[1] += 1.;
+  ASSERT_TRUE(solver.linear_solver(A, b2, x2, D));
+  const Eigen::VectorXd residual2 = A.eigen_object() * Eigen::VectorXd(x2) - Eigen::VectorXd(b2);
+  EXPECT_LT(residual2.norm(), 1e-10 * Eigen::VectorXd(b2).norm());
+}
+
+} // namespace
+
+TEST(Factor_once_solver_traits, symmetric_systems_go_to_cholesky_others_to_lu)
+{
+  for(double sign : {1., -1.})
+  {
+    CGAL::Eigen_sparse_matrix<double> symmetric = path_system(200, true, sign);
+    expect_solves(symmetric, true);
+    CGAL::Eigen_sparse_matrix<double> general = path_system(200, false, sign);
+    expect_solves(general, false);
+  }
+}

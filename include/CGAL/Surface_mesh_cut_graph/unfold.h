@@ -33,6 +33,7 @@
 #include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
 
 #include <Eigen/SparseLU>
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
@@ -315,20 +316,16 @@ inline Unfolding_status smp_status(int code)
   return Unfolding_status::other_parameterization_error;
 }
 
-// A sparse direct LU for the fixed-border systems (not symmetric for mean-value and authalic
-// weights): UMFPACK when SuiteSparse is linked, Eigen's SparseLU otherwise. SMP's default
-// (BiCGSTAB + incomplete LU) is an iterative solver with a tolerance, and no faster here.
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-typedef Eigen::UmfPackLU<CGAL::Eigen_sparse_matrix<double>::EigenType> Direct_sparse_lu;
-#else
-typedef Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::COLAMDOrdering<int> > Direct_sparse_lu;
-#endif
-
-// A model of SMP's `SparseLinearAlgebraWithFactorTraits_d` that factors each matrix once: the
-// fixed-border parameterizers call `linear_solver(A, Bu, Xu, D)` and then `linear_solver(A, Bv, Xv, D)`
-// with the same A, and `CGAL::Eigen_solver_traits` factors it both times. The factorization is
-// reused when the matrix has the same address, size and entries as the last one (compared entry by
-// entry: O(nnz), far less than a factorization).
+// A model of SMP's `SparseLinearAlgebraWithFactorTraits_d` for the fixed-border parameterizers.
+// - It factors each matrix once: they call `linear_solver(A, Bu, Xu, D)` and then
+//   `linear_solver(A, Bv, Xv, D)` with the same A, and `CGAL::Eigen_solver_traits` factors it both
+//   times. The factorization is reused when the matrix has the same address, size and entries as the
+//   last one (compared entry by entry: O(nnz), far less than a factorization).
+// - It eliminates the rows whose only entry is on the diagonal (SMP's "u = constant" rows of the
+//   border vertices), and factors what is left with a sparse Cholesky (CHOLMOD) when it is symmetric
+//   and definite (Tutte and discrete conformal weights; SMP writes them with a negative diagonal),
+//   with a sparse LU (UMFPACK) otherwise (mean-value, authalic) or when the Cholesky fails. SMP's
+//   default (BiCGSTAB + incomplete LU) is iterative, with a tolerance, and no faster here.
 class Factor_once_solver_traits
 {
 public:
@@ -353,31 +350,119 @@ public:
     State& state = *m_state;
     if(state.factored && state.matrix == &A && same_entries(state.copy, M))
       return true;
-    state.factored = false;
+    state = State();
     state.copy = M;
     state.copy.makeCompressed();
-    state.lu.reset(new Direct_sparse_lu());
-    silence(*state.lu);
-    state.lu->compute(state.copy);
     state.matrix = &A;
-    state.factored = (state.lu->info() == Eigen::Success);
+    try { state.factored = state.factor(); }
+    catch(const internal::Linear_solver_error&) { state.factored = false; }
     return state.factored;
   }
 
   bool linear_solver(const Vector& B, Vector& X)
   {
-    if(!m_state->factored) return false;
-    X = m_state->lu->solve(B);
-    return m_state->lu->info() == Eigen::Success && X.allFinite();
+    if(!m_state->factored || B.size() != m_state->copy.rows()) return false;
+    try { X = m_state->solve(B); }
+    catch(const internal::Linear_solver_error&) { return false; }
+    return X.allFinite();
   }
+
+  /// Whether the last factorization was a Cholesky (for tests and reports).
+  bool used_cholesky() const { return m_state->cholesky != nullptr; }
 
 private:
   struct State
   {
     const Matrix* matrix = nullptr;
     Eigen_matrix copy;
-    std::unique_ptr<Direct_sparse_lu> lu;
+    std::vector<Eigen::Index> free_index; // row -> index among the free rows, or -1 if fixed
+    Eigen::VectorXd fixed_diagonal;       // diagonal entry of the fixed rows (0 for free ones)
+    internal::Sparse_matrix free_block;    // sign * A restricted to the free rows and columns (UMFPACK
+                                           // keeps a reference to the matrix it factored)
+    internal::Sparse_matrix free_to_fixed; // A restricted to free rows x fixed columns
+    double sign = 1.;                      // the free block is factored as sign * A_FF
+    std::unique_ptr<internal::Symmetric_sparse_solver> cholesky;
+    std::unique_ptr<internal::General_sparse_solver> lu;
     bool factored = false;
+
+    bool factor()
+    {
+      const Eigen::Index n = copy.rows();
+      std::vector<int> entries_in_row(static_cast<std::size_t>(n), 0);
+      fixed_diagonal = Eigen::VectorXd::Zero(n);
+      for(Eigen::Index c = 0; c < copy.outerSize(); ++c)
+        for(Eigen_matrix::InnerIterator it(copy, c); it; ++it)
+          if(it.value() != 0.)
+          {
+            ++entries_in_row[static_cast<std::size_t>(it.row())];
+            if(it.row() == c) fixed_diagonal[c] = it.value();
+          }
+      free_index.assign(static_cast<std::size_t>(n), -1);
+      Eigen::Index number_free = 0;
+      for(Eigen::Index i = 0; i < n; ++i)
+      {
+        const bool fixed = entries_in_row[static_cast<std::size_t>(i)] == 1 && fixed_diagonal[i] != 0.;
+        if(fixed) continue;
+        fixed_diagonal[i] = 0.;
+        free_index[static_cast<std::size_t>(i)] = number_free++;
+      }
+      std::vector<Eigen::Triplet<double> > ff, fb;
+      double diagonal_sum = 0.;
+      for(Eigen::Index c = 0; c < copy.outerSize(); ++c)
+        for(Eigen_matrix::InnerIterator it(copy, c); it; ++it)
+        {
+          const Eigen::Index r = free_index[static_cast<std::size_t>(it.row())];
+          if(r < 0) continue;
+          const Eigen::Index fc = free_index[static_cast<std::size_t>(c)];
+          if(fc >= 0)
+          {
+            ff.emplace_back(static_cast<int>(r), static_cast<int>(fc), it.value());
+            if(r == fc) diagonal_sum += it.value();
+          }
+          else
+            fb.emplace_back(static_cast<int>(r), static_cast<int>(c), it.value());
+        }
+      internal::Sparse_matrix& A_ff = free_block;
+      A_ff.resize(number_free, number_free);
+      A_ff.setFromTriplets(ff.begin(), ff.end());
+      free_to_fixed.resize(number_free, n);
+      free_to_fixed.setFromTriplets(fb.begin(), fb.end());
+      if(number_free == 0) return true;
+      sign = diagonal_sum < 0. ? -1. : 1.;
+      const internal::Sparse_matrix transposed = A_ff.transpose();
+      const bool symmetric = (A_ff - transposed).norm() <= 1e-12 * A_ff.norm();
+      if(symmetric)
+      {
+        if(sign < 0.) A_ff = -A_ff;
+        cholesky.reset(new internal::Symmetric_sparse_solver());
+        try { cholesky->compute(A_ff); return true; }
+        catch(const internal::Linear_solver_error&) { cholesky.reset(); }
+        if(sign < 0.) A_ff = -A_ff;
+      }
+      sign = 1.;
+      lu.reset(new internal::General_sparse_solver());
+      lu->compute(A_ff);
+      return true;
+    }
+
+    Eigen::VectorXd solve(const Eigen::VectorXd& b) const
+    {
+      const Eigen::Index n = copy.rows();
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+      for(Eigen::Index i = 0; i < n; ++i)
+        if(free_index[static_cast<std::size_t>(i)] < 0) x[i] = b[i] / fixed_diagonal[i];
+      Eigen::VectorXd rhs(free_to_fixed.rows());
+      for(Eigen::Index i = 0; i < n; ++i)
+        if(free_index[static_cast<std::size_t>(i)] >= 0) rhs[free_index[static_cast<std::size_t>(i)]] = b[i];
+      rhs -= free_to_fixed * x;
+      if(rhs.size() > 0)
+      {
+        const Eigen::VectorXd y = cholesky ? cholesky->solve(Eigen::VectorXd(sign * rhs)) : lu->solve(rhs);
+        for(Eigen::Index i = 0; i < n; ++i)
+          if(free_index[static_cast<std::size_t>(i)] >= 0) x[i] = y[free_index[static_cast<std::size_t>(i)]];
+      }
+      return x;
+    }
   };
 
   static bool same_entries(const Eigen_matrix& a, const Eigen_matrix& b)
@@ -389,12 +474,6 @@ private:
            std::equal(a.innerIndexPtr(), a.innerIndexPtr() + nnz, b.innerIndexPtr()) &&
            std::equal(a.valuePtr(), a.valuePtr() + nnz, b.valuePtr());
   }
-
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-  static void silence(Eigen::UmfPackLU<Eigen_matrix>& lu) { lu.umfpackControl()(UMFPACK_PRL) = 0; }
-#endif
-  template <class Other>
-  static void silence(Other&) {}
 
   // Shared so that copies of the traits (SMP stores its own) see one factorization.
   std::shared_ptr<State> m_state;
