@@ -76,6 +76,15 @@ SMCG::Embedding_weights parse_weights(const std::string& text)
 
 const char* weights_name(SMCG::Embedding_weights weights) { return SMCG::internal::embedding_weights_name(weights); }
 
+// The schema's word for the summary: whole up to 160 characters, else its start (the report has it all).
+std::string abbreviated(const std::string& word)
+{
+  const std::size_t limit = 160;
+  if(word.size() <= limit) return word;
+  const std::size_t cut = word.rfind(' ', limit);
+  return word.substr(0, cut == std::string::npos ? limit : cut) + " ... (the report has the whole word)";
+}
+
 Json topology_json(const SMCG::Mesh_topology& t)
 {
   Json j = Json::object();
@@ -316,8 +325,8 @@ int run_cut(const std::vector<std::string>& raw)
               << ", " << result.genus0_topology.boundaries << " boundaries\n"
               << "  " << statistics.link_paths << " link paths (" << SMCG::link_variant_name(options.join)
               << ", " << statistics.bifurcations << " bifurcations), cut length " << statistics.cut_length << "\n"
-              << "  polygonal schema (" << result.schema.number_of_sides() << " sides): " << result.schema.to_string()
-              << "\n"
+              << "  polygonal schema (" << result.schema.number_of_sides()
+              << " sides): " << abbreviated(result.schema.to_string()) << "\n"
               << "  disk: Euler characteristic " << result.disk_topology.euler_characteristic << ", "
               << result.disk_topology.boundaries << " boundary\n"
               << "  unfolding (" << SMCG::parameterization_method_name(result.unfolding.method) << "): L2 stretch "
