@@ -171,7 +171,7 @@ void check_all_variants(const TriangleMesh& tm, const std::string& name,
     // Known limitation (issue 6 note): through a source point, the 265 link paths of cheese.off
     // (genus 133) all leave s, so later ones run in the narrow corridors between earlier ones and
     // split every edge across them: the mesh grows exponentially (100k vertices of M* to millions
-    // after ~60 links). The builder stops at 16x the size of M* + 1M with a message that says so; the
+    // after ~60 links). The builder stops at 16x the size of M* with a message that says so; the
     // test requires that message (a clear error in seconds, not a hang).
     const bool growth_limited = variant == SMCG::Link_variant::source_point && family.input_topology().genus > 50;
     std::string summary;

@@ -107,12 +107,11 @@ struct Cut_graph_builder_options
   /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
   double snap_tolerance = 0.05;
   /// The builder stops with std::runtime_error when the disk grows past this many times the
-  /// vertices of M* plus one million: link paths that must all leave one source point can squeeze
+  /// vertices of M* (plus 200000): link paths that must all leave one source point can squeeze
   /// between the earlier ones and cross ever more edges, which doubles the mesh at every link on
-  /// meshes with hundreds of boundaries (the genus-133 cheese: 2.4M vertices after 59 of 265 links).
-  /// Elsewhere the refinement along the link paths stays well below it (the largest in CGAL's data
-  /// set: elephant-with-holes.off through a source point, about 100x its small M* of 2942 vertices
-  /// but 0.3M in all; turbine.off, 17x).
+  /// meshes with hundreds of boundaries (the genus-133 cheese). Elsewhere the refinement along the
+  /// link paths stays well below it (the largest in CGAL's data set: turbine.off through a source
+  /// point, 17x M*).
   double maximum_growth = 16.;
 };
 
@@ -1423,7 +1422,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       if(options.schedule == Embedding_schedule::paper) state.uv_valid = false;
       cut_and_label(paths[0]);
       stats.surgery_ms += ms_since(t1);
-      if(double(num_vertices(disk)) > options.maximum_growth * double(n_star) + 1e6)
+      if(double(num_vertices(disk)) > options.maximum_growth * double(n_star) + 200000.)
         throw std::runtime_error("Cut_graph_builder: after " + std::to_string(step) + " link paths (M* has " +
                                  std::to_string(m_indexed.border_loops.size()) + " boundaries) the disk has " +
                                  std::to_string(num_vertices(disk)) + " vertices (M* has " + std::to_string(n_star) +
