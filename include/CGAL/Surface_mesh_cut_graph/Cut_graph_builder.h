@@ -106,13 +106,6 @@ struct Cut_graph_builder_options
   typename GT::halfedge_descriptor outer_boundary = GT::null_halfedge();
   /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
   double snap_tolerance = 0.05;
-  /// The builder stops with std::runtime_error when the disk grows past this many times the
-  /// vertices of M* (plus 200000): link paths that must all leave one source point can squeeze
-  /// between the earlier ones and cross ever more edges, which doubles the mesh at every link on
-  /// meshes with hundreds of boundaries (the genus-133 cheese). Elsewhere the refinement along the
-  /// link paths stays well below it (the largest in CGAL's data set: turbine.off through a source
-  /// point, 17x M*).
-  double maximum_growth = 16.;
 };
 
 /// Figures of one run of the builder.
@@ -129,8 +122,7 @@ struct Cut_graph_statistics
   /// Steps of the single schedule that needed a fresh embedding because the segment met a slit.
   std::size_t reembeddings = 0;
   /// Link paths that could not be traced as a straight segment of the embedding and were laid
-  /// along a shortest interior edge path between the same kinds of boundaries instead (through a
-  /// source point: a shortest path through vertices and edge midpoints, see `Cut_graph_builder`).
+  /// along a shortest interior edge path between the same kinds of boundaries instead.
   std::size_t edge_path_fallbacks = 0;
   /// Cotangent embeddings that folded and were redone with mean-value weights.
   std::size_t cotangent_fallbacks = 0;
@@ -355,15 +347,6 @@ private:
 /// starts to any other boundary through interior vertices and edges only, and counted in
 /// `Cut_graph_statistics::edge_path_fallbacks`.
 ///
-/// Through a source point, only s and the copies that the link cuts make of it are link starts
-/// (not the partner copy of s across a meridian through s), so every link is inserted at a corner
-/// of the word and the schema keeps 3b̄ - 2 (or 3b̄) sides. In an embedding where earlier holes are
-/// already linked, the remaining holes are tried by increasing distance from s until a segment can
-/// be traced (a linked hole is still a hole of the plane domain and can block the nearest one);
-/// if none can, before any re-embedding, the link follows a shortest path from s that may cross
-/// up to three faces near s (through edge midpoints) and then runs along interior edges (counted
-/// in `edge_path_fallbacks`; after a fresh embedding failed too, any number of faces).
-///
 /// A closed M* (b̄ = 0, a sphere) is cut along one slit, the paper's schema γ₁γ₁⁻¹: the shortest
 /// edge path (Dijkstra, 3D edge lengths) from a vertex a to the vertex b farthest from it, where
 /// a is the source point if one is given, otherwise the vertex farthest from the first vertex
@@ -526,7 +509,6 @@ struct Link_state
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::pair<std::size_t, std::size_t> > >::type Stamp_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<bool> >::type Flag_map;
-  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<bool> >::type Vertex_flag_map;
 
   TriangleMesh& tm;
   LabelMap labels;
@@ -534,7 +516,6 @@ struct Link_state
   Id_map uncut;      // the point of the uncut surface the vertex stands for
   Stamp_map stamp;   // (step + 1, position along the link path of that step)
   Flag_map labelled; // border halfedge with a label
-  Vertex_flag_map is_source; // the source vertex s and the copies the link cuts make of it
   std::size_t next_uncut_id = 0;
   bool uv_valid = false;
 
@@ -543,8 +524,7 @@ struct Link_state
       uv(get(CGAL::dynamic_vertex_property_t<Uv>(), m)),
       uncut(get(CGAL::dynamic_vertex_property_t<std::size_t>(), m)),
       stamp(get(CGAL::dynamic_vertex_property_t<std::pair<std::size_t, std::size_t> >(), m)),
-      labelled(get(CGAL::dynamic_halfedge_property_t<bool>(), m)),
-      is_source(get(CGAL::dynamic_vertex_property_t<bool>(), m))
+      labelled(get(CGAL::dynamic_halfedge_property_t<bool>(), m))
   {}
 };
 
@@ -563,7 +543,6 @@ struct Link_visitor : public Surgery_visitor_base<TriangleMesh>
     put(state.uv, v, Uv{(1. - t) * ua[0] + t * ub[0], (1. - t) * ua[1] + t * ub[1]});
     put(state.uncut, v, state.next_uncut_id++);
     put(state.stamp, v, std::make_pair(std::size_t(0), std::size_t(0)));
-    put(state.is_source, v, false);
     // A split border edge (not expected: link ends are snapped to vertices): both halves keep
     // the label of the old edge.
     for(halfedge_descriptor h : halfedges_around_target(v, state.tm))
@@ -579,7 +558,6 @@ struct Link_visitor : public Surgery_visitor_base<TriangleMesh>
     put(state.uv, copy, get(state.uv, original));
     put(state.uncut, copy, get(state.uncut, original));
     put(state.stamp, copy, get(state.stamp, original));
-    put(state.is_source, copy, get(state.is_source, original));
   }
 };
 
@@ -681,10 +659,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     }
   }
   const vertex_descriptor s = (source_index != npos) ? disk_vertex[source_index] : GT::null_vertex();
-  // Only s itself and the copies the link cuts make of it are link starts: a meridian through s
-  // leaves a second copy of the same surface point on the partner side of the meridian, and a link
-  // from there would split that side (one extra side in the schema, 3b̄ - 1 instead of 3b̄ - 2).
-  for(vertex_descriptor v : vertices(disk)) put(state.is_source, v, v == s);
+  const std::size_t s_uncut = (source_index != npos) ? m_gluing[source_index] : npos;
   auto vpm = get(CGAL::vertex_point, disk);
   auto point_of = [&](vertex_descriptor v) {
     const auto& p = get(vpm, v);
@@ -910,15 +885,12 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       if(way_out == none)
       {
         const std::size_t id = get(state.uncut, vp);
-        // Copies of vp are border vertices with the same uncut id and the same uv (and, for the
-        // source point, copies of s itself, not of its partner across a meridian).
-        const bool source_copy = get(state.is_source, vp);
+        // Copies of vp are border vertices with the same uncut id and the same uv.
         for(std::size_t r = 0; r < loops.size() && way_out == none; ++r)
           for(halfedge_descriptor b : halfedges_around_face(loops[r], disk))
           {
             const vertex_descriptor c = target(b, disk);
             if(c == vp || get(state.uncut, c) != id || get(state.uv, c) != P) continue;
-            if(get(state.is_source, c) != source_copy) continue;
             way_out = leave_vertex(c, corner);
             if(way_out != none) { v = c; break; }
           }
@@ -973,218 +945,6 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         if(is_border(entry, disk)) return false;
       }
       return false;
-    };
-
-    // The source variant's link: the remaining holes sorted by their distance from the nearest
-    // distinct start point (the copies of s share one uv until a re-embedding spreads them over the
-    // circle), then traced in that order until one segment reaches its hole; the hole's end is put
-    // on the nearer vertex of the closest edge, then on the other one. At most
-    // `maximum_candidates` holes are tried, so a step costs O(#starts * boundary size + tried
-    // traces). Returns false if none can be traced.
-    auto trace_from_source = [&](const std::vector<std::pair<Uv, vertex_descriptor> >& starts,
-                                 const std::vector<Segment_tree::Segment>& targets,
-                                 const std::vector<halfedge_descriptor>& target_halfedges,
-                                 const std::vector<std::size_t>& loop_of_target,
-                                 Surface_curve<TriangleMesh>& curve_out, vertex_descriptor& vp_out,
-                                 vertex_descriptor& vq_out, std::size_t& loop_out) {
-      const std::size_t maximum_candidates = 16;
-      std::vector<std::size_t> distinct;
-      for(std::size_t i = 0; i < starts.size(); ++i)
-      {
-        bool seen = false;
-        for(std::size_t j : distinct) seen = seen || starts[j].first == starts[i].first;
-        if(!seen) distinct.push_back(i);
-      }
-      struct Candidate
-      {
-        double squared_distance = std::numeric_limits<double>::infinity();
-        std::size_t start = 0, segment = 0;
-        double t = 0.;
-      };
-      std::vector<Candidate> nearest(loops.size());
-      for(std::size_t i : distinct)
-        for(std::size_t k = 0; k < targets.size(); ++k)
-        {
-          double t;
-          const double d = Segment_tree::point_segment(starts[i].first, targets[k].a, targets[k].b, t);
-          Candidate& c = nearest[loop_of_target[k]];
-          if(d < c.squared_distance) { c.squared_distance = d; c.start = i; c.segment = k; c.t = t; }
-        }
-      std::vector<std::size_t> order;
-      for(std::size_t r = 0; r < loops.size(); ++r)
-        if(nearest[r].squared_distance < std::numeric_limits<double>::infinity()) order.push_back(r);
-      std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-        return nearest[x].squared_distance < nearest[y].squared_distance ||
-               (nearest[x].squared_distance == nearest[y].squared_distance && x < y);
-      });
-      if(order.size() > maximum_candidates) order.resize(maximum_candidates);
-      for(std::size_t r : order)
-      {
-        const Candidate& c = nearest[r];
-        const halfedge_descriptor e = target_halfedges[c.segment];
-        const vertex_descriptor first = (c.t < 0.5) ? source(e, disk) : target(e, disk);
-        const vertex_descriptor second = (c.t < 0.5) ? target(e, disk) : source(e, disk);
-        vp_out = starts[c.start].second;
-        loop_out = r;
-        if(trace(vp_out, first, curve_out)) { vq_out = first; return true; }
-        if(trace(vp_out, second, curve_out)) { vq_out = second; return true; }
-      }
-      return false;
-    };
-
-    // The source variant's path when no straight segment serves: a multi-source Dijkstra from the
-    // copies of s whose nodes are the interior vertices, the vertices of the loops other than
-    // `base` (the goals), and the midpoints of the interior edges, joined inside each face (a
-    // vertex to the midpoint of its opposite edge or along an interior edge to a corner, a
-    // midpoint to the opposite corner or to the midpoints of the two other edges); 3D lengths.
-    // Unlike an edge path it can leave s through the middle of a face, so the number of links
-    // through s is not bounded by the degree of s, and it splits at most two faces per midpoint
-    // (a straight segment from s crosses the fans that the earlier links through s left, which
-    // refines the mesh around s faster and faster). Fills `curve` and its ends; false if no goal
-    // can be reached or the path would cross a face twice. O(n log n).
-    auto shortest_crossing_path = [&](const std::vector<vertex_descriptor>& starts, int maximum_midpoints,
-                                      Surface_curve<TriangleMesh>& curve_out, vertex_descriptor& vp_out,
-                                      vertex_descriptor& vq_out, std::size_t& reached_loop) {
-      typedef std::array<double, 3> Point_3d;
-      auto loop_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), disk);
-      auto is_start = get(CGAL::dynamic_vertex_property_t<bool>(), disk);
-      auto vertex_distance = get(CGAL::dynamic_vertex_property_t<double>(), disk);
-      auto edge_distance = get(CGAL::dynamic_edge_property_t<double>(), disk);
-      // Predecessor of a node: a vertex (kind 0) or an edge midpoint (kind 1), and the halfedge of
-      // the face the step runs in (for a vertex predecessor, a halfedge with target that vertex).
-      struct Step { int kind = -1; halfedge_descriptor h; };
-      auto vertex_pred = get(CGAL::dynamic_vertex_property_t<Step>(), disk);
-      auto edge_pred = get(CGAL::dynamic_edge_property_t<Step>(), disk);
-      // Midpoints in a row since the start: only the first `maximum_midpoints` steps may cross
-      // faces (enough to get out of the thin fans around s); elsewhere the path runs along edges,
-      // so that later paths do not keep halving the edges next to earlier ones.
-      auto edge_depth = get(CGAL::dynamic_edge_property_t<int>(), disk);
-      const double infinity = std::numeric_limits<double>::infinity();
-      for(vertex_descriptor v : vertices(disk))
-      {
-        put(loop_of, v, npos);
-        put(is_start, v, false);
-        put(vertex_distance, v, infinity);
-        put(vertex_pred, v, Step());
-      }
-      for(edge_descriptor e : edges(disk)) { put(edge_distance, e, infinity); put(edge_pred, e, Step()); }
-      for(std::size_t r = 0; r < loops.size(); ++r)
-        for(halfedge_descriptor b : halfedges_around_face(loops[r], disk)) put(loop_of, target(b, disk), r);
-      auto is_goal = [&](vertex_descriptor v) { return get(loop_of, v) != npos && get(loop_of, v) != base; };
-      auto is_free_vertex = [&](vertex_descriptor v) { return !is_border(v, disk) || is_goal(v); };
-      auto is_interior_edge = [&](halfedge_descriptor h) { return !is_border(h, disk) && !is_border(opposite(h, disk), disk); };
-      auto midpoint = [&](halfedge_descriptor h) {
-        const Point_3d a = point_of(source(h, disk)), b = point_of(target(h, disk));
-        return Point_3d{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
-      };
-      auto length = [](const Point_3d& a, const Point_3d& b) {
-        return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-      };
-      struct Item { double d; int kind; halfedge_descriptor h; vertex_descriptor v; };
-      auto greater = [](const Item& x, const Item& y) { return x.d > y.d; };
-      std::priority_queue<Item, std::vector<Item>, decltype(greater)> queue(greater);
-      auto relax_vertex = [&](vertex_descriptor w, double d, const Step& from) {
-        if(get(is_start, w) || !is_free_vertex(w) || d >= get(vertex_distance, w)) return;
-        put(vertex_distance, w, d);
-        put(vertex_pred, w, from);
-        queue.push(Item{d, 0, GT::null_halfedge(), w});
-      };
-      auto relax_edge = [&](halfedge_descriptor g, double d, const Step& from, int depth) {
-        if((maximum_midpoints >= 0 && depth > maximum_midpoints) || !is_interior_edge(g) || d >= get(edge_distance, edge(g, disk))) return;
-        put(edge_distance, edge(g, disk), d);
-        put(edge_pred, edge(g, disk), from);
-        put(edge_depth, edge(g, disk), depth);
-        queue.push(Item{d, 1, g, GT::null_vertex()});
-      };
-      for(vertex_descriptor v : starts)
-      {
-        put(is_start, v, true);
-        put(vertex_distance, v, 0.);
-        queue.push(Item{0., 0, GT::null_halfedge(), v});
-      }
-      vertex_descriptor reached = GT::null_vertex();
-      while(!queue.empty())
-      {
-        const Item it = queue.top();
-        queue.pop();
-        if(it.kind == 0)
-        {
-          const vertex_descriptor v = it.v;
-          if(it.d > get(vertex_distance, v)) continue;
-          if(is_goal(v) && !get(is_start, v)) { reached = v; break; }
-          const Point_3d pv = point_of(v);
-          for(halfedge_descriptor h : halfedges_around_target(v, disk))
-          {
-            if(is_border(h, disk)) continue;
-            // The face of h: corners u = source(h), v, w = target(next(h)).
-            Step from;
-            from.kind = 0;
-            from.h = h;
-            const halfedge_descriptor vw = next(h, disk), wu = next(vw, disk);
-            if(is_interior_edge(vw)) relax_vertex(target(vw, disk), it.d + length(pv, point_of(target(vw, disk))), from);
-            if(get(is_start, v) || maximum_midpoints < 0) relax_edge(wu, it.d + length(pv, midpoint(wu)), from, 1);
-          }
-        }
-        else
-        {
-          const halfedge_descriptor g = it.h;
-          if(it.d > get(edge_distance, edge(g, disk))) continue;
-          const Point_3d pm = midpoint(g);
-          const int depth = get(edge_depth, edge(g, disk)) + 1;
-          for(halfedge_descriptor side : {g, opposite(g, disk)})
-          {
-            Step from;
-            from.kind = 1;
-            from.h = side;
-            const halfedge_descriptor n = next(side, disk), p = next(n, disk);
-            relax_vertex(target(n, disk), it.d + length(pm, point_of(target(n, disk))), from);
-            relax_edge(n, it.d + length(pm, midpoint(n)), from, depth);
-            relax_edge(p, it.d + length(pm, midpoint(p)), from, depth);
-          }
-        }
-      }
-      if(reached == GT::null_vertex()) return false;
-      // Walk back: the points from the goal to the start, and the faces of the steps.
-      std::vector<Edge_point<TriangleMesh> > points;
-      std::vector<face_descriptor> step_faces;
-      Edge_point<TriangleMesh> ep;
-      Step step_back = get(vertex_pred, reached);
-      ep.t = 1.;
-      ep.halfedge = halfedge(reached, disk);
-      points.push_back(ep);
-      vertex_descriptor start = GT::null_vertex();
-      for(std::size_t guard = 0; guard <= num_vertices(disk) + num_edges(disk); ++guard)
-      {
-        if(step_back.kind < 0) return false;
-        step_faces.push_back(face(step_back.h, disk));
-        if(step_back.kind == 0)
-        {
-          const vertex_descriptor u = target(step_back.h, disk);
-          ep.halfedge = step_back.h;
-          ep.t = 1.;
-          points.push_back(ep);
-          if(get(is_start, u)) { start = u; break; }
-          step_back = get(vertex_pred, u);
-        }
-        else
-        {
-          ep.halfedge = step_back.h;
-          ep.t = 0.5;
-          points.push_back(ep);
-          step_back = get(edge_pred, edge(step_back.h, disk));
-        }
-      }
-      if(start == GT::null_vertex()) return false;
-      std::vector<face_descriptor> sorted_faces = step_faces;
-      std::sort(sorted_faces.begin(), sorted_faces.end());
-      if(std::adjacent_find(sorted_faces.begin(), sorted_faces.end()) != sorted_faces.end()) return false;
-      std::reverse(points.begin(), points.end());
-      curve_out.points = points;
-      curve_out.is_closed = false;
-      vp_out = start;
-      vq_out = reached;
-      reached_loop = get(loop_of, reached);
-      return true;
     };
 
     // Multi-source Dijkstra (3D edge lengths) from `starts` to the nearest vertex of a loop other
@@ -1303,7 +1063,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
             const vertex_descriptor x = source(b, disk), y = target(b, disk);
             if(source_variant)
             {
-              if(get(state.is_source, y)) a_points.emplace_back(get(state.uv, y), y);
+              if(get(state.uncut, y) == s_uncut) a_points.emplace_back(get(state.uv, y), y);
               continue;
             }
             if(options.variant == Link_variant::no_bifurcations)
@@ -1326,25 +1086,6 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         Segment_tree t_tree, a_tree;
         t_tree.build(t_segments);
         a_tree.build(a_segments);
-        if(source_variant)
-        {
-          // Through s (section 2.2, "with a given source point"): all starts are copies of s. In
-          // an embedding where earlier holes are already linked (the single schedule, or any step
-          // after the first one of a fresh embedding), the segment from s to the nearest remaining
-          // hole may be blocked by a linked hole, which still is a hole of the plane domain: the
-          // closest-pair argument only covers the remaining holes. So try the remaining holes in
-          // the order of their distance from s and take the first whose segment can be traced.
-          traced = trace_from_source(a_points, t_segments, t_halfedges, t_loop_of_segment, curve, vp, vq, target_loop);
-          // Before paying for a re-embedding, link along a shortest path that leaves s through at
-          // most three faces and then runs along edges.
-          if(!traced && !uv_fresh)
-          {
-            traced = shortest_crossing_path(allowed_starts, 3, curve, vp, vq, target_loop);
-            if(traced) ++stats.edge_path_fallbacks;
-          }
-          stats.linking_ms += ms_since(t0);
-          continue;
-        }
         // Exact closest pair of two sets of disjoint segments: it is attained at an end point of
         // one of them, so query each end point against the other set. The ends are then put on
         // the nearer vertex of their edge (the other one is kept as a second choice).
@@ -1402,8 +1143,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         // The straight segment could not be traced (see `Cut_graph_statistics::edge_path_fallbacks`):
         // link instead along a shortest edge path (3D lengths) through interior vertices and edges,
         // from an allowed start to a vertex of another boundary.
-        traced = source_variant ? shortest_crossing_path(allowed_starts, -1, curve, vp, vq, target_loop)
-                                : shortest_interior_edge_path(allowed_starts, curve, vp, vq, target_loop);
+        traced = shortest_interior_edge_path(allowed_starts, curve, vp, vq, target_loop);
         if(!traced)
           throw std::runtime_error("Cut_graph_builder: link path " + std::to_string(step) +
                                    ": no segment can be traced and no interior edge path joins the allowed "
@@ -1422,13 +1162,6 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       if(options.schedule == Embedding_schedule::paper) state.uv_valid = false;
       cut_and_label(paths[0]);
       stats.surgery_ms += ms_since(t1);
-      if(double(num_vertices(disk)) > options.maximum_growth * double(n_star) + 200000.)
-        throw std::runtime_error("Cut_graph_builder: after " + std::to_string(step) + " link paths (M* has " +
-                                 std::to_string(m_indexed.border_loops.size()) + " boundaries) the disk has " +
-                                 std::to_string(num_vertices(disk)) + " vertices (M* has " + std::to_string(n_star) +
-                                 "): the paths " + (source_variant ? "through the source point " : "") +
-                                 "cross ever more edges between the earlier ones on this mesh; " +
-                                 (source_variant ? "use the bifurcation variant" : "try another scalar field"));
       // The target loop merged into the base loop (a slit from an interior s leaves it as the base).
       if(base == npos)
         base = target_loop;
