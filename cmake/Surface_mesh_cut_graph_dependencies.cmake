@@ -36,4 +36,12 @@ if(NOT TARGET SMCG::SuiteSparse)
   set_target_properties(SMCG::SuiteSparse PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES "${SMCG_CHOLMOD_INCLUDE_DIR}"
     INTERFACE_LINK_LIBRARIES "${SMCG_CHOLMOD_LIBRARY};${SMCG_UMFPACK_LIBRARY};${SMCG_AMD_LIBRARY};${SMCG_COLAMD_LIBRARY};${SMCG_SUITESPARSECONFIG_LIBRARY}")
+  # Debian's CHOLMOD runs OpenMP regions; the package links the OpenMP runtime (not -fopenmp: its own
+  # code has no pragmas) to keep them on the calling thread (internal::Serial_openmp_scope).
+  find_package(OpenMP QUIET COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND AND OpenMP_CXX_LIBRARIES)
+    set_property(TARGET SMCG::SuiteSparse APPEND PROPERTY INTERFACE_LINK_LIBRARIES "${OpenMP_CXX_LIBRARIES}")
+    set_property(TARGET SMCG::SuiteSparse APPEND PROPERTY
+      INTERFACE_COMPILE_DEFINITIONS CGAL_SURFACE_MESH_CUT_GRAPH_HAS_OPENMP_RUNTIME)
+  endif()
 endif()

@@ -7,17 +7,20 @@
 // which the package's method does once for its two factorizations.
 //
 // The argument of every benchmark is the target number of vertices; pick sizes with
-// --benchmark_filter, e.g. `bench_scalar_functions --benchmark_filter='/100000$'`.
+// --benchmark_filter, e.g. `bench_scalar_functions --benchmark_filter='/100000/'`
+// (the names end in /real_time; '/10000' alone would also match the 100000 and 1000000 runs).
 // The mesh is `generate_surface(1, 0, resolution)` (a genus-1 plate) of about that many vertices.
 
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <map>
 #include <memory>
 
@@ -86,6 +89,12 @@ void BM_Cholesky_factorize_only(benchmark::State& state)
   const Eigen::VectorXd area = SMCG::internal::lumped_vertex_areas(tm, get(CGAL::vertex_point, tm), vim);
   const SMCG::internal::Sparse_matrix A = L + (1e-6 * L.diagonal().sum() / area.sum()) * SMCG::internal::diagonal_matrix(area);
   SMCG::internal::Symmetric_sparse_solver solver;
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+  // the factor kind compute() would choose
+  solver.eigen_solver().cholmod().supernodal =
+    A.rows() < SMCG::internal::cholmod_supernodal_threshold ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+#endif
+  SMCG::internal::Serial_openmp_scope serial; // as Symmetric_sparse_solver::compute() runs it
   solver.eigen_solver().analyzePattern(A);
   for(auto _ : state)
   {
@@ -126,13 +135,14 @@ void BM_Height_given_direction(benchmark::State& state)
   set_counters(state, tm);
 }
 
-template <SMCG::Geodesic_distance_method method>
+template <SMCG::Geodesic_distance_method method, bool parallel = true>
 void BM_Geodesic(benchmark::State& state)
 {
   const Surface_mesh& tm = mesh_of_size(state.range(0));
   Field f = field_of(tm);
   SMCG::Geodesic_distance_options options;
   options.method = method;
+  options.parallel = parallel;
   const std::vector<Surface_mesh::Vertex_index> sources(1, *vertices(tm).begin());
   for(auto _ : state) SMCG_BENCH_TRY(SMCG::geodesic_distance_function(tm, sources, f, options));
   set_counters(state, tm);
@@ -199,6 +209,7 @@ BENCHMARK(BM_Laplacian_assembly)->Apply(sizes);
 BENCHMARK(BM_Height)->Apply(sizes);
 BENCHMARK(BM_Height_given_direction)->Apply(sizes);
 BENCHMARK_TEMPLATE(BM_Geodesic, SMCG::Geodesic_distance_method::heat_method)->Name("BM_Geodesic_heat_method")->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_Geodesic, SMCG::Geodesic_distance_method::heat_method, false)->Name("BM_Geodesic_heat_method_one_thread")->Apply(sizes);
 BENCHMARK_TEMPLATE(BM_Geodesic, SMCG::Geodesic_distance_method::cgal_intrinsic_delaunay)->Name("BM_Geodesic_cgal_intrinsic_Delaunay")->Apply(sizes);
 BENCHMARK_TEMPLATE(BM_Geodesic, SMCG::Geodesic_distance_method::cgal_direct)->Name("BM_Geodesic_cgal_direct")->Apply(sizes);
 BENCHMARK(BM_Geodesic_one_more_source)->Apply(sizes);
@@ -207,4 +218,15 @@ BENCHMARK(BM_Curvature_geodesic)->Apply(sizes);
 BENCHMARK(BM_Harmonic)->Apply(sizes);
 BENCHMARK(BM_Eigen_2)->Apply(sizes);
 
-BENCHMARK_MAIN();
+// As the cut_graph program does: freed memory stays in the process (internal/Process_memory.h), so
+// a repeated factorization does not pay first-touch page faults again; SMCG_DEFAULT_MALLOC=1 keeps
+// glibc's defaults.
+int main(int argc, char** argv)
+{
+  if(!std::getenv("SMCG_DEFAULT_MALLOC")) SMCG::internal::keep_freed_memory_for_reuse();
+  benchmark::Initialize(&argc, argv);
+  if(benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

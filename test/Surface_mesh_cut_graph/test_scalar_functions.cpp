@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -480,6 +481,49 @@ TYPED_TEST(Scalar_functions_typed, GeodesicFieldSharesFactorizationAcrossSources
     ASSERT_NEAR(from_both[i], exact, 0.05) << "vertex " << i;
   }
   EXPECT_NEAR(from_north[south], CGAL_PI, 0.05 * CGAL_PI);
+}
+
+// The two threads of the package's method (analysis beside the operators, the two simplicial
+// factorizations at once) change when things run, not what is computed: the same bits either way.
+TYPED_TEST(Scalar_functions_typed, HeatMethodOnTwoThreadsGivesTheSameBits)
+{
+  TypeParam& tm = sphere<TypeParam>(4);
+  const auto by_index = SMCG::internal::vertices_by_index(tm, CGAL::get_initialized_vertex_index_map(tm));
+  std::vector<std::vector<double> > results;
+  for(bool parallel : {false, true})
+  {
+    SMCG::Geodesic_distance_options options;
+    options.method = SMCG::Geodesic_distance_method::heat_method;
+    options.parallel = parallel;
+    SMCG::Geodesic_distance_field<TypeParam> field(tm, options);
+    Vertex_field<TypeParam> f(tm);
+    field.compute(by_index[nearest_vertex(tm, 0, 0, 1)], f.map);
+    results.push_back(f.values());
+  }
+  ASSERT_EQ(results[0].size(), results[1].size());
+  for(std::size_t i = 0; i < results[0].size(); ++i) ASSERT_EQ(results[0][i], results[1][i]) << "vertex " << i;
+}
+
+// CHOLMOD's OpenMP regions are kept on the calling thread inside the scope, and the setting of the
+// thread is restored after it (nested scopes included).
+TEST(Scalar_functions, SerialOpenmpScopeRestoresTheThreadSetting)
+{
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_OPENMP_RUNTIME
+  if(std::getenv("SMCG_CHOLMOD_OPENMP")) GTEST_SKIP() << "SMCG_CHOLMOD_OPENMP is set";
+  const int before = omp_get_max_active_levels();
+  {
+    SMCG::internal::Serial_openmp_scope outer;
+    EXPECT_EQ(omp_get_max_active_levels(), 0);
+    {
+      SMCG::internal::Serial_openmp_scope inner;
+      EXPECT_EQ(omp_get_max_active_levels(), 0);
+    }
+    EXPECT_EQ(omp_get_max_active_levels(), 0);
+  }
+  EXPECT_EQ(omp_get_max_active_levels(), before);
+#else
+  GTEST_SKIP() << "built without an OpenMP runtime";
+#endif
 }
 
 TYPED_TEST(Scalar_functions_typed, IntegralGeodesicIsNormalisedAndSymmetricOnSphere)

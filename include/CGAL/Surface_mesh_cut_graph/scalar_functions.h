@@ -311,6 +311,11 @@ inline std::optional<Geodesic_distance_method> parse_geodesic_distance_method(co
 struct Geodesic_distance_options
 {
   Geodesic_distance_method method = Geodesic_distance_method::automatic;
+  /// The package's method: use a second thread (TBB) for the symbolic analysis beside the other
+  /// precomputation, and for one of the two factorizations where that is safe (simplicial factors,
+  /// meshes below `internal::cholmod_supernodal_threshold` vertices). The results are the same
+  /// either way; false keeps the construction on the calling thread.
+  bool parallel = true;
 };
 
 /// Geodesic distances from sets of source vertices by the heat method, with its precomputation done
@@ -351,12 +356,13 @@ public:
       m_method(m_is_automatic ? Geodesic_distance_method::heat_method : options.method)
   {
     internal::check_scalar_function_input(tm, "Geodesic_distance_field");
+    internal::Serial_openmp_scope serial; // CGAL's modes factor with CHOLMOD too
     switch(m_method)
     {
       case Geodesic_distance_method::automatic: // resolved above
       case Geodesic_distance_method::heat_method:
         m_by_index = internal::vertices_by_index(tm, m_vim);
-        m_own.reset(new internal::Heat_method(tm, vpm, m_vim));
+        m_own.reset(new internal::Heat_method(tm, vpm, m_vim, options.parallel));
         m_own->factorize();
         break;
       case Geodesic_distance_method::cgal_intrinsic_delaunay:
@@ -374,6 +380,7 @@ public:
   template <class VertexRange, class DistanceMap>
   void compute(const VertexRange& sources, DistanceMap dmap)
   {
+    internal::Serial_openmp_scope serial; // CGAL's modes factor with CHOLMOD too
     if(m_own)
     {
       std::vector<std::size_t> indices;

@@ -23,6 +23,10 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB
+#include <tbb/parallel_invoke.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -60,6 +64,7 @@ public:
     m_factored = false;
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
     if(A.rows() < cholmod_supernodal_threshold) m_solver->cholmod().supernodal = CHOLMOD_SIMPLICIAL;
+    Serial_openmp_scope serial;
     m_solver->analyzePattern(A);
     if(!m_solver->has_analysis() || m_solver->info() != Eigen::Success)
       throw Linear_solver_error("heat method: the symbolic analysis of the Laplacian pattern failed: " +
@@ -88,6 +93,7 @@ public:
     if(!m_analysed || A.rows() != m_size || A.cols() != m_size)
       throw Linear_solver_error("heat method: factorize() without a matching analysis");
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    Serial_openmp_scope serial;
     m_solver->factorize(A);
 #else
     m_solver->compute(A);
@@ -98,9 +104,23 @@ public:
     m_factored = true;
   }
 
+  /// Whether `factorize` may run on two objects of this class at once: true for simplicial factors
+  /// (CHOLMOD's own loops, one cholmod_common per object), false for supernodal ones, whose dense
+  /// kernels call the system BLAS, and Debian's serial OpenBLAS is not built to be called from two
+  /// threads at once (no USE_LOCKING).
+  bool may_factorize_concurrently() const
+  {
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    return m_analysed && m_solver->cholmod().supernodal == CHOLMOD_SIMPLICIAL;
+#else
+    return m_analysed;
+#endif
+  }
+
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const
   {
     if(!m_factored) throw Linear_solver_error("heat method: solve() before factorize()");
+    Serial_openmp_scope serial;
     Eigen::VectorXd x = m_solver->solve(b);
     if(m_solver->info() != Eigen::Success)
       throw Linear_solver_error(std::string("heat method: solve failed: ") + eigen_info_message(m_solver->info()));
@@ -179,59 +199,36 @@ public:
   static constexpr double diameter_steps = 300.;
 
   /// Assembles L (counting its negative weights), the masses, the per-face gradient operator and the
-  /// time step; `factorize()` does the rest. Cost O(n log n) (two Dijkstra sweeps) with a small
-  /// constant. Precondition: a triangle mesh (checked: throws std::invalid_argument), `vim` a
-  /// bijection onto 0..n-1.
+  /// time step, and analyses L's pattern for both factorizations; `factorize()` does the rest.
+  /// Cost: one symbolic analysis + O(n log n) (two Dijkstra sweeps) with a small constant. With
+  /// `in_parallel` (and TBB) the work runs as two pairs of halves on two threads: L beside the face
+  /// operators, then the analysis beside the sweeps (at 100k vertices each pair takes about as
+  /// long as each other); `factorize()` may factor on two threads. Precondition: a
+  /// triangle mesh (checked: throws std::invalid_argument), `vim` a bijection onto 0..n-1.
   template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
-  Heat_method(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
+  Heat_method(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim,
+              bool in_parallel = true)
+    : m_in_parallel(in_parallel)
   {
     const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
-    m_L = cotangent_stiffness_matrix(tm, vpm, vim, &m_statistics);
-    m_mass = lumped_vertex_areas(tm, vpm, vim);
     m_positions.resize(3 * n);
     for(auto v : vertices(tm))
     {
       const Vector3d p = to_vector3d(get(vpm, v));
       std::copy(p.begin(), p.end(), m_positions.begin() + 3 * std::ptrdiff_t(get(vim, v)));
     }
-    // Per non-degenerate face: its vertex indices and r_k = A grad psi_k = (n x e_k) / (2 |n|),
-    // e_k the edge opposite vertex k (counter-clockwise), n the face normal; then the gradient of a
-    // linear u is sum_k u_k r_k / A and the divergence term of step III is X . r_k.
-    m_face_vertices.reserve(3 * std::size_t(num_faces(tm)));
-    m_face_operator.reserve(9 * std::size_t(num_faces(tm)));
-    std::array<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor, 3> hs;
-    for(auto f : faces(tm))
-    {
-      const std::array<std::size_t, 3> id = triangle_vertex_indices(tm, f, vim, hs);
-      const Vector3d p[3] = {position(id[0]), position(id[1]), position(id[2])};
-      if(is_degenerate_triangle(p[0], p[1], p[2])) continue;
-      const Vector3d normal = cross3(sub3(p[1], p[0]), sub3(p[2], p[0]));
-      const double scale = 0.5 / norm3(normal);
-      for(int k = 0; k < 3; ++k)
-      {
-        m_face_vertices.push_back(int(id[std::size_t(k)]));
-        const Vector3d r = cross3(normal, sub3(p[(k + 2) % 3], p[(k + 1) % 3]));
-        for(int c = 0; c < 3; ++c) m_face_operator.push_back(scale * r[std::size_t(c)]);
-      }
-    }
-    // a vertex without area has an empty row of L: give it a placeholder mass so that both matrices
-    // stay definite (its equation is decoupled from every other)
-    const double mean_mass = m_mass.sum() > 0 ? m_mass.sum() / double(n) : 1.;
-    for(Eigen::Index i = 0; i < m_mass.size(); ++i) if(!(m_mass[i] > 0)) m_mass[i] = mean_mass;
-    m_source_heat = mean_mass; // scale-free heat: u is O(1) near a source whatever the units
-
-    double length_sum = 0;
-    std::size_t edge_count = 0;
-    for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
-      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it)
-        if(it.row() < c) { length_sum += edge_length(std::size_t(it.row()), std::size_t(c)); ++edge_count; }
-    m_number_of_edges = edge_count;
-    m_mean_edge_length = edge_count > 0 ? length_sum / double(edge_count) : 0.;
-    m_diameter = estimate_diameter();
-    const double length = m_mean_edge_length > 0 ? m_mean_edge_length : 1.;
-    const double diameter = m_diameter > 0 ? m_diameter : length;
-    m_time_step = (std::max)(length * length, (diameter / diameter_steps) * (diameter / diameter_steps));
-    m_poisson_shift = 1e-5 / (diameter * diameter);
+    // Two rounds of two independent halves (each reads the mesh and writes its own members):
+    // L | masses and face operators, then the analysis of L's pattern (all it reads; no BLAS) |
+    // the time step from L's edge graph.
+    run_together(in_parallel,
+                 [&] { m_L = cotangent_stiffness_matrix(tm, vpm, vim, &m_statistics); },
+                 [&] { prepare_face_operators(tm, vpm, vim); });
+    run_together(in_parallel,
+                 [&] {
+                   m_heat_solver.analyze_pattern(m_L);
+                   m_poisson_solver.share_analysis(m_heat_solver);
+                 },
+                 [&] { choose_time_step(); });
   }
 
   /// What the Laplacian assembly met (negative weights, degenerate faces).
@@ -243,9 +240,13 @@ public:
   double diameter_estimate() const { return m_diameter; }
   std::size_t number_of_vertices() const { return std::size_t(m_mass.size()); }
 
-  /// Factors M + t L and L + eps M, one symbolic analysis for both. Cost: one analysis + two
-  /// numerical factorizations. Throws Linear_solver_error if a factorization fails.
-  void factorize()
+  /// Factors M + t L and L + eps M from the constructor's analysis. Cost: two numerical
+  /// factorizations; with `in_parallel` (by default the constructor's choice; needs TBB) they run at
+  /// once on two threads where that is safe (simplicial factors, below
+  /// `cholmod_supernodal_threshold` rows; see Shared_pattern_cholesky::may_factorize_concurrently),
+  /// so the wall time is about one factorization. Throws Linear_solver_error if one fails.
+  void factorize() { factorize(m_in_parallel); }
+  void factorize(bool in_parallel)
   {
     Sparse_matrix heat = m_L, poisson = m_L;
     // same pattern as L, whose diagonal is stored in every column: scale values, add the mass
@@ -258,10 +259,9 @@ public:
         p.valueRef() = it.value() + (it.row() == c ? m_poisson_shift * m_mass[c] : 0.);
       }
     }
-    m_heat_solver.analyze_pattern(heat);
-    m_poisson_solver.share_analysis(m_heat_solver);
-    m_heat_solver.factorize(heat);
-    m_poisson_solver.factorize(poisson);
+    run_together(in_parallel && m_heat_solver.may_factorize_concurrently(),
+                 [&] { m_heat_solver.factorize(heat); },
+                 [&] { m_poisson_solver.factorize(poisson); });
     m_factored = true;
     m_L = Sparse_matrix(); // its values live on in the two factors
   }
@@ -330,6 +330,74 @@ public:
   }
 
 private:
+  // Runs `first` and `second`, at once on two threads if `in_parallel` (and TBB); an exception of
+  // either is rethrown.
+  template <class First, class Second>
+  static void run_together(bool in_parallel, const First& first, const Second& second)
+  {
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB
+    if(in_parallel)
+    {
+      tbb::parallel_invoke(first, second);
+      return;
+    }
+#endif
+    (void)in_parallel;
+    first();
+    second();
+  }
+
+  // The masses and the per-face operators of step II.
+  template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
+  void prepare_face_operators(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
+  {
+    const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
+    m_mass = lumped_vertex_areas(tm, vpm, vim);
+    // Per non-degenerate face: its vertex indices and r_k = A grad psi_k = (n x e_k) / (2 |n|),
+    // e_k the edge opposite vertex k (counter-clockwise), n the face normal; then the gradient of a
+    // linear u is sum_k u_k r_k / A and the divergence term of step III is X . r_k.
+    m_face_vertices.reserve(3 * std::size_t(num_faces(tm)));
+    m_face_operator.reserve(9 * std::size_t(num_faces(tm)));
+    std::array<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor, 3> hs;
+    for(auto f : faces(tm))
+    {
+      const std::array<std::size_t, 3> id = triangle_vertex_indices(tm, f, vim, hs);
+      const Vector3d p[3] = {position(id[0]), position(id[1]), position(id[2])};
+      if(is_degenerate_triangle(p[0], p[1], p[2])) continue;
+      const Vector3d normal = cross3(sub3(p[1], p[0]), sub3(p[2], p[0]));
+      const double scale = 0.5 / norm3(normal);
+      for(int k = 0; k < 3; ++k)
+      {
+        m_face_vertices.push_back(int(id[std::size_t(k)]));
+        const Vector3d r = cross3(normal, sub3(p[(k + 2) % 3], p[(k + 1) % 3]));
+        for(int c = 0; c < 3; ++c) m_face_operator.push_back(scale * r[std::size_t(c)]);
+      }
+    }
+    // a vertex without area has an empty row of L: give it a placeholder mass so that both matrices
+    // stay definite (its equation is decoupled from every other)
+    const double mean_mass = m_mass.sum() > 0 ? m_mass.sum() / double(n) : 1.;
+    for(Eigen::Index i = 0; i < m_mass.size(); ++i) if(!(m_mass[i] > 0)) m_mass[i] = mean_mass;
+    m_source_heat = mean_mass; // scale-free heat: u is O(1) near a source whatever the units
+  }
+
+  // Mean edge length, diameter estimate (which also labels the components), time step and shift,
+  // from L's pattern and the positions.
+  void choose_time_step()
+  {
+    double length_sum = 0;
+    std::size_t edge_count = 0;
+    for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it)
+        if(it.row() < c) { length_sum += edge_length(std::size_t(it.row()), std::size_t(c)); ++edge_count; }
+    m_number_of_edges = edge_count;
+    m_mean_edge_length = edge_count > 0 ? length_sum / double(edge_count) : 0.;
+    m_diameter = estimate_diameter();
+    const double length = m_mean_edge_length > 0 ? m_mean_edge_length : 1.;
+    const double diameter = m_diameter > 0 ? m_diameter : length;
+    m_time_step = (std::max)(length * length, (diameter / diameter_steps) * (diameter / diameter_steps));
+    m_poisson_shift = 1e-5 / (diameter * diameter);
+  }
+
   Vector3d position(std::size_t i) const
   {
     return {m_positions[3 * i], m_positions[3 * i + 1], m_positions[3 * i + 2]};
@@ -396,6 +464,7 @@ private:
   std::size_t m_number_of_edges = 0;
   double m_mean_edge_length = 0, m_diameter = 0, m_time_step = 0, m_poisson_shift = 0, m_source_heat = 1;
   Shared_pattern_cholesky m_heat_solver, m_poisson_solver;
+  bool m_in_parallel = true;
   bool m_factored = false;
 };
 
