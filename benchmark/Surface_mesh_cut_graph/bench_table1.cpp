@@ -5,6 +5,8 @@
 //   bench_table1 [--quick] [--generated-only] [mesh.off ...]
 //   bench_table1 --scaling      (mesh to unfolded disk, genus 1 and 10, 10k to 1M vertices, single schedule)
 //   --symmetric-weights         embed M* with symmetric mean-value weights (Cholesky) instead of mean-value (LU)
+//   --symmetric-unfolding       unfold the disk with symmetric mean-value weights (Cholesky) instead of
+//                               mean-value (LU)
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
@@ -39,6 +41,7 @@ std::string paper_column(double seconds)
 }
 
 SMCG::Embedding_weights embedding_weights = SMCG::Embedding_weights::mean_value;
+SMCG::Parameterization_method unfolding_method = SMCG::Parameterization_method::mean_value;
 
 struct Member { SMCG::Link_variant join; SMCG::Embedding_schedule schedule; };
 
@@ -64,6 +67,7 @@ void run(const Entry& entry, const std::vector<Member>& members)
       options.schedule = member.schedule;
       options.source_vertex = 0;
       options.weights = embedding_weights;
+      options.unfolding.method = unfolding_method;
       SMCG::Cut_graph_result<Surface_mesh> result;
       family.compute(options, result);
       const double first_cut_graph = family.reeb_graph_milliseconds() + result.timings.handle_cuts +
@@ -100,6 +104,7 @@ int main(int argc, char** argv)
     else if(argument == "--generated-only") data_set = false;
     else if(argument == "--scaling") scaling = true;
     else if(argument == "--symmetric-weights") embedding_weights = SMCG::Embedding_weights::symmetric_mean_value;
+    else if(argument == "--symmetric-unfolding") unfolding_method = SMCG::Parameterization_method::symmetric_mean_value;
     else files.push_back(argument);
   }
   std::printf("%-26s %8s %4s %4s  %-16s %-6s %9s %9s %9s %9s %9s %9s %9s %8s %9s %5s %s\n", "mesh", "V", "g", "b",

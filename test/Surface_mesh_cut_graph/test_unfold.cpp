@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_cut_graph/IO/write_unfolding_svg.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <gtest/gtest.h>
@@ -141,7 +142,8 @@ corner_uv_map(const TriangleMesh& mesh)
 }
 
 const Parameterization_method all_methods[] = {
-  Parameterization_method::mean_value, Parameterization_method::tutte_barycentric,
+  Parameterization_method::mean_value, Parameterization_method::symmetric_mean_value,
+  Parameterization_method::tutte_barycentric,
   Parameterization_method::discrete_conformal, Parameterization_method::discrete_authalic,
   Parameterization_method::lscm, Parameterization_method::arap};
 
@@ -346,6 +348,33 @@ TYPED_TEST(Unfold, planar_disk_on_the_unit_circle)
     }
 }
 
+// Symmetric mean-value weights: SMP's system is symmetric (so the solver traits take the Cholesky
+// path, where mean-value's goes to LU), and the map onto the circle is one-to-one.
+TYPED_TEST(Unfold, symmetric_mean_value_is_symmetric_and_one_to_one)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef SMP::Circular_border_arc_length_parameterizer_3<TypeParam> Border;
+  typedef SMCG::internal::Factor_once_solver_traits Solver;
+  Grid<TypeParam> grid = make_flat_patch<TypeParam>(12); // SMP's parameterize() takes the mesh by non-const reference
+  const auto border_halfedge = CGAL::Polygon_mesh_processing::longest_border(grid.mesh).first;
+  for(bool symmetric : {true, false})
+  {
+    auto uv = get(CGAL::dynamic_vertex_property_t<CGAL::Epick::Point_2>(), grid.mesh);
+    Solver solver; // copies share its factorization, so this one sees what SMP's copy did
+    const int code = symmetric
+      ? SMP::parameterize(grid.mesh, SMCG::internal::Symmetric_mean_value_parameterizer_3<TypeParam, Border, Solver>(Border(), solver), border_halfedge, uv)
+      : SMP::parameterize(grid.mesh, SMP::Mean_value_coordinates_parameterizer_3<TypeParam, Border, Solver>(Border(), solver), border_halfedge, uv);
+    ASSERT_EQ(code, SMP::OK) << symmetric;
+    EXPECT_EQ(solver.used_cholesky(), symmetric);
+  }
+  const Unfolding_result r = SMCG::unfold(grid.mesh, no_seam(grid.mesh), corner_uv_map(grid.mesh),
+                                          with_method(Parameterization_method::symmetric_mean_value));
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.method, Parameterization_method::symmetric_mean_value);
+  EXPECT_EQ(r.distortion.flipped_triangles, 0u);
+  EXPECT_LT(r.distortion.l2_stretch, 2.);
+}
+
 TYPED_TEST(Unfold, cylinder_cut_along_a_generator)
 {
   const int n = 32, m = 10;
@@ -378,8 +407,8 @@ TYPED_TEST(Unfold, torus_cut_along_meridian_and_longitude)
   for(int j = 0; j < m; ++j) put(seam, grid.edge_between(0, j, 0, j + 1), true);   // meridian i = 0
   for(int i = 0; i < n; ++i) put(seam, grid.edge_between(i, 0, i + 1, 0), true);   // longitude j = 0
   auto uv = corner_uv_map(grid.mesh);
-  for(Parameterization_method method : {Parameterization_method::mean_value, Parameterization_method::tutte_barycentric,
-                                        Parameterization_method::lscm})
+  for(Parameterization_method method : {Parameterization_method::mean_value, Parameterization_method::symmetric_mean_value,
+                                        Parameterization_method::tutte_barycentric, Parameterization_method::lscm})
   {
     const std::string name = SMCG::parameterization_method_name(method);
     const Unfolding_result r = SMCG::unfold(grid.mesh, seam, uv, with_method(method));
