@@ -90,9 +90,7 @@ void BM_Cholesky_factorize_only(benchmark::State& state)
   const SMCG::internal::Sparse_matrix A = L + (1e-6 * L.diagonal().sum() / area.sum()) * SMCG::internal::diagonal_matrix(area);
   SMCG::internal::Symmetric_sparse_solver solver;
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-  // the factor kind compute() would choose
-  solver.eigen_solver().cholmod().supernodal =
-    A.rows() < SMCG::internal::cholmod_supernodal_threshold ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+  SMCG::internal::configure_cholmod(solver.eigen_solver().cholmod(), A.rows()); // as compute() does
 #endif
   SMCG::internal::Serial_openmp_scope serial; // as Symmetric_sparse_solver::compute() runs it
   solver.eigen_solver().analyzePattern(A);

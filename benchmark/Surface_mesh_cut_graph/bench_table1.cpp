@@ -3,7 +3,8 @@
 // for each join variant and both schedules. Prints a table; `--quick` runs the small meshes only.
 //
 //   bench_table1 [--quick] [--generated-only] [mesh.off ...]
-//   bench_table1 --scaling      (mesh to unfolded disk, genus 1 and 10, 10k to 1M vertices, single schedule)
+//   bench_table1 --scaling      (mesh to unfolded disk, genus 1 and 10, 10k to 1M vertices, single schedule
+//                               three times, then the paper's schedule once)
 //   --symmetric-weights         embed M* with symmetric mean-value weights (Cholesky) instead of mean-value (LU)
 //   --symmetric-unfolding       unfold the disk with symmetric mean-value weights (Cholesky) instead of
 //                               mean-value (LU)
@@ -112,20 +113,23 @@ int main(int argc, char** argv)
               "L2", "flip", "paper (R+M+C)");
   if(scaling)
   {
-    // Mesh to unfolded disk with the single schedule (the aims: genus 1 at 10k under 50 ms,
-    // genus 10 at 1M under 10 s); the mesh generation is not timed.
+    // Mesh to unfolded disk with both schedules (the aims, single schedule: genus 1 at 10k
+    // under 50 ms, genus 10 at 1M under 10 s); the mesh generation is not timed.
     for(int genus : {1, 10})
       for(double vertices : {1e4, 1e5, 1e6})
       {
         Entry entry{"generated g" + std::to_string(genus) + " b0",
                     generate_surface(genus, 0, resolution_for_vertices(genus, vertices)), -1};
         // Three runs below 1M (each from the mesh: a new family, nothing cached); the first one of
-        // the process also pays for mapping fresh memory.
+        // the process also pays for mapping fresh memory. Then the paper's schedule once (it
+        // re-embeds M* after each of its 2g - 1 links).
         for(int repetition = 0; repetition < (vertices < 5e5 ? 3 : 1); ++repetition)
         {
           run(entry, {all_members[0]});
           std::fflush(stdout);
         }
+        run(entry, {all_members[1]});
+        std::fflush(stdout);
       }
     return 0;
   }

@@ -47,9 +47,9 @@ namespace internal {
 /// Sparse Cholesky factorizations of several matrices with one sparsity pattern: the symbolic
 /// analysis (fill-reducing ordering, supernodes) is done once by `analyze_pattern` and copied into
 /// the others by `share_analysis`; each then keeps its own numerical factor.
-/// With CHOLMOD: the analysis is copied with cholmod_copy_factor; CHOLMOD's default ordering
-/// (AMD, and METIS too when AMD's fill is heavy, as on 1M-vertex meshes); simplicial factors below
-/// `cholmod_supernodal_threshold` rows, supernodal ones above.
+/// With CHOLMOD: the analysis is copied with cholmod_copy_factor; the package's settings
+/// (`configure_cholmod`: AMD ordering; simplicial factors below `cholmod_supernodal_threshold`
+/// rows, supernodal ones above).
 /// Without CHOLMOD: Eigen's SimplicialLDLT, which cannot copy an analysis, so each `factorize`
 /// analyses again.
 class Shared_pattern_cholesky
@@ -63,7 +63,7 @@ public:
     m_size = A.rows();
     m_factored = false;
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-    if(A.rows() < cholmod_supernodal_threshold) m_solver->cholmod().supernodal = CHOLMOD_SIMPLICIAL;
+    configure_cholmod(m_solver->cholmod(), A.rows());
     Serial_openmp_scope serial;
     m_solver->analyzePattern(A);
     if(!m_solver->has_analysis() || m_solver->info() != Eigen::Success)

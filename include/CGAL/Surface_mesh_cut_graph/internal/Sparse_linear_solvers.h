@@ -92,6 +92,21 @@ private:
 /// supernodal one at 10k-30k rows, 1.7x at 100k.
 constexpr Eigen::Index cholmod_supernodal_threshold = 50000;
 
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+/// The package's CHOLMOD settings for a matrix of `rows` rows: simplicial or supernodal (see
+/// `cholmod_supernodal_threshold`), and AMD as the only fill-reducing ordering. CHOLMOD's default
+/// also tries METIS when AMD's fill is heavy and keeps the better one; on the benchmark's 1M-vertex
+/// plates (2026-12-12) that analysis took 5.3 s to save 0.5 s of factorization (3.0 s instead of
+/// 3.5 s), so one analysis + factorization took 8.3 s instead of 4.0 s; the heat method, which
+/// factors twice, also gains. Below about 500k rows the default picks AMD anyway.
+inline void configure_cholmod(cholmod_common& common, Eigen::Index rows)
+{
+  common.supernodal = (rows < cholmod_supernodal_threshold) ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_AMD;
+}
+#endif
+
 /// Base of both solvers: factor once, then solve as many right-hand sides as needed.
 /// `Solver` is an Eigen sparse direct solver type. Not copyable (CHOLMOD's are not).
 template <class Solver>
@@ -150,7 +165,7 @@ private:
   template <class M, int UpLo>
   static void choose_factor_kind(Eigen::CholmodSupernodalLLT<M, UpLo>& solver, Eigen::Index rows)
   {
-    solver.cholmod().supernodal = (rows < cholmod_supernodal_threshold) ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+    configure_cholmod(solver.cholmod(), rows);
   }
 #endif
   template <class Other>
