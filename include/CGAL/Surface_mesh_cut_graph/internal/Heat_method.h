@@ -48,8 +48,8 @@ namespace internal {
 /// analysis (fill-reducing ordering, supernodes) is done once by `analyze_pattern` and copied into
 /// the others by `share_analysis`; each then keeps its own numerical factor.
 /// With CHOLMOD: the analysis is copied with cholmod_copy_factor; the package's settings
-/// (`configure_cholmod`: AMD ordering; simplicial factors below `cholmod_supernodal_threshold`
-/// rows, supernodal ones above).
+/// (`configure_cholmod`: CHOLMOD's default orderings; simplicial factors below
+/// `cholmod_supernodal_threshold` rows, supernodal ones above).
 /// Without CHOLMOD: Eigen's SimplicialLDLT, which cannot copy an analysis, so each `factorize`
 /// analyses again.
 class Shared_pattern_cholesky

@@ -94,16 +94,16 @@ constexpr Eigen::Index cholmod_supernodal_threshold = 50000;
 
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
 /// The package's CHOLMOD settings for a matrix of `rows` rows: simplicial or supernodal (see
-/// `cholmod_supernodal_threshold`), and AMD as the only fill-reducing ordering. CHOLMOD's default
-/// also tries METIS when AMD's fill is heavy and keeps the better one; on the benchmark's 1M-vertex
-/// plates (2026-12-12) that analysis took 5.3 s to save 0.5 s of factorization (3.0 s instead of
-/// 3.5 s), so one analysis + factorization took 8.3 s instead of 4.0 s; the heat method, which
-/// factors twice, also gains. Below about 500k rows the default picks AMD anyway.
+/// `cholmod_supernodal_threshold`), and CHOLMOD's default orderings (AMD, and METIS too when AMD's
+/// fill is heavy; the better of the two is kept). Tried and measured (2026-12-12): AMD alone. On the
+/// benchmark's 1M-vertex plate Laplacian it is the better choice (METIS's analysis took 5.3 s to save
+/// 0.5 s of factorization: 10.1 s instead of 6.7 s for analysis + factorization + solve), but on the
+/// cut-graph pipeline's systems (M* with its holes' virtual fans, the cut disk) METIS's ordering
+/// pays off: the genus-10 plate of 1M vertices went from mesh to disk in 27.9 s with AMD alone,
+/// 18.2 s with the default.
 inline void configure_cholmod(cholmod_common& common, Eigen::Index rows)
 {
   common.supernodal = (rows < cholmod_supernodal_threshold) ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
-  common.nmethods = 1;
-  common.method[0].ordering = CHOLMOD_AMD;
 }
 #endif
 
