@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <map>
+#include <type_traits>
 #include <set>
 #include <string>
 #include <vector>
@@ -414,24 +415,18 @@ TEST(Cut_graph_builder_real, PolyhedronOnARealMesh)
 // Chained with the handle cutter: genus g -> M* (genus 0, b̄ boundaries) -> disk, with the
 // meridian gluing, so that the refined mesh is the input surface again.
 
-template <class TM>
-void check_chain(const TM& input, int genus, int boundaries, const std::string& what)
-{
-  typedef boost::graph_traits<TM> GT;
-  auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
-  SMCG::height_function(input, f);
-  typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
-  Reeb_graph reeb_graph(input, f);
-  SMCG::Handle_cutter<TM, decltype(f)> cutter(reeb_graph);
-  const TM& m_star = cutter.mesh();
-  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
-  ASSERT_EQ(star.genus, 0) << what;
-  ASSERT_EQ(star.boundaries, cutter.expected_number_of_boundaries()) << what;
 
+// The labels of M*'s border halfedges and the gluing of its vertices: the two copies of a meridian
+// vertex are one point of the input, glued through the cutter's partner halfedges (union-find).
+template <class Cutter>
+auto labels_and_gluing(const Cutter& cutter)
+{
+  typedef typename std::decay<decltype(cutter.mesh())>::type TM;
+  typedef boost::graph_traits<TM> GT;
+  const TM& m_star = cutter.mesh();
   auto labels = get(CGAL::dynamic_halfedge_property_t<SMCG::Boundary_label>(), m_star);
   for(auto h : halfedges(m_star))
     put(labels, h, is_border(h, m_star) ? cutter.label(h) : SMCG::Boundary_label());
-  // The two copies of a meridian vertex are one point of the input: glue them through partners.
   auto vim = CGAL::get_initialized_vertex_index_map(m_star);
   std::vector<std::size_t> parent(num_vertices(m_star));
   for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
@@ -446,6 +441,26 @@ void check_chain(const TM& input, int genus, int boundaries, const std::string& 
   }
   auto gluing = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m_star);
   for(auto v : vertices(m_star)) put(gluing, v, find(get(vim, v)));
+  return std::make_pair(labels, gluing);
+}
+
+template <class TM>
+void check_chain(const TM& input, int genus, int boundaries, const std::string& what)
+{
+  typedef boost::graph_traits<TM> GT;
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
+  SMCG::height_function(input, f);
+  typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
+  Reeb_graph reeb_graph(input, f);
+  SMCG::Handle_cutter<TM, decltype(f)> cutter(reeb_graph);
+  const TM& m_star = cutter.mesh();
+  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
+  ASSERT_EQ(star.genus, 0) << what;
+  ASSERT_EQ(star.boundaries, cutter.expected_number_of_boundaries()) << what;
+
+  const auto labelled = labels_and_gluing(cutter);
+  const auto labels = labelled.first;
+  const auto gluing = labelled.second;
 
   SMCG::Cut_graph_builder<TM> builder(m_star, labels);
   builder.set_vertex_gluing(gluing);
@@ -579,6 +594,76 @@ TEST(Cut_graph_builder_regression, GenusNinePlateWithAnInteriorSource)
   const std::vector<Case> cases = {
       Case{SMCG::Link_variant::source_point, SMCG::Embedding_schedule::single, Source_kind::interior}};
   check_chain_with_collapsed_embedding(generate_surface(9, 0, 4), 9, cases, "generate_surface(9, 0, 4)");
+}
+
+// Through a source point on a meridian (section 2.2, "with a given source point"): M* holds two
+// copies of s, one on each side of the meridian. The links used to start from both copies (the
+// second one once its side was linked), which split that side: eight.off had 11 sides instead of
+// 3b̄ - 2 = 10. Every link must start at s or at a copy the link cuts made of it.
+template <class TM>
+void check_source_on_a_meridian(const TM& input, int genus, const std::string& what)
+{
+  typedef boost::graph_traits<TM> GT;
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
+  SMCG::height_function(input, f);
+  typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
+  Reeb_graph reeb_graph(input, f);
+  SMCG::Handle_cutter<TM, decltype(f)> cutter(reeb_graph);
+  const TM& m_star = cutter.mesh();
+  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
+  ASSERT_EQ(star.genus, 0) << what;
+  ASSERT_EQ(star.boundaries, std::size_t(2 * genus)) << what << ": every meridian closed";
+  const auto labelled = labels_and_gluing(cutter);
+  const auto labels = labelled.first;
+  const auto gluing = labelled.second;
+  std::map<std::size_t, std::size_t> class_size;
+  for(auto v : vertices(m_star)) ++class_size[get(gluing, v)];
+  // s: a meridian vertex, so that its partner copy is a vertex of M* too.
+  typename GT::vertex_descriptor s = GT::null_vertex();
+  for(auto v : vertices(m_star))
+    if(is_border(v, m_star) && class_size[get(gluing, v)] >= 2) { s = v; break; }
+  ASSERT_NE(s, GT::null_vertex()) << what;
+
+  SMCG::Cut_graph_builder<TM> builder(m_star, labels);
+  builder.set_vertex_gluing(gluing);
+  const std::size_t b = star.boundaries;
+  for(SMCG::Embedding_schedule schedule : {SMCG::Embedding_schedule::single, SMCG::Embedding_schedule::paper})
+  {
+    SCOPED_TRACE(what + " " + SMCG::embedding_schedule_name(schedule));
+    SMCG::Cut_graph_builder_options<TM> options;
+    options.variant = SMCG::Link_variant::source_point;
+    options.schedule = schedule;
+    options.source_point = s;
+    SMCG::Cut_graph<TM> out;
+    ASSERT_NO_THROW(builder.build(options, out));
+    EXPECT_TRUE(SMCG::compute_mesh_topology(out.disk).is_disk());
+    EXPECT_EQ(out.statistics.link_paths, b - 1);
+    EXPECT_EQ(out.statistics.bifurcations, 0u);
+    const SMCG::Mesh_topology refined = SMCG::compute_mesh_topology(out.refined_mesh);
+    EXPECT_EQ(refined.genus, genus);
+    EXPECT_EQ(refined.boundaries, 0u);
+    const SMCG::Polygonal_schema schema = SMCG::compute_polygonal_schema(out.disk, out.labels);
+    EXPECT_EQ(schema.number_of_sides(), 3 * b - 2) << schema.to_string();
+    const SMCG::Glued_surface glued = schema.glue();
+    EXPECT_TRUE(glued.is_manifold) << schema.to_string();
+    EXPECT_TRUE(glued.is_orientable) << schema.to_string();
+    EXPECT_EQ(glued.genus, genus) << schema.to_string();
+    EXPECT_EQ(glued.boundaries, 0u) << schema.to_string();
+  }
+}
+
+TEST(Cut_graph_builder_regression, EightThroughASourceOnAMeridian)
+{
+  Surface_mesh input;
+  ASSERT_TRUE(read_mesh(cgal_data_path("eight.off"), input));
+  ASSERT_EQ(SMCG::compute_mesh_topology(input).genus, 2);
+  check_source_on_a_meridian(input, 2, "eight.off");
+}
+
+// Higher genus through a source point on a meridian: 24 boundaries of M*, 23 link paths from s.
+TEST(Cut_graph_builder_regression, GenusTwelveThroughASourceOnAMeridian)
+{
+  check_source_on_a_meridian(generate_surface(12, 0, 4), 12, "generate_surface(12, 0, 4)");
 }
 
 // Closed genus-0 meshes with 4 vertices: the farthest vertex is a neighbour, so the slit used to

@@ -152,12 +152,8 @@ Check check_member(const TriangleMesh& tm, SMCG::Cut_graph_family<TriangleMesh, 
 // test says when one starts to pass, but they do not fail the suite. Keep this list short and dated.
 const std::set<std::string>& known_failures()
 {
-  static const std::set<std::string> cases = {
-    // 2026-12-12: the source vertex lies on the meridian gamma_1, so M* holds two copies of it; the
-    // link paths then leave gamma_1+ from two points and the word has 11 sides, not 3b - 2 = 10
-    // (it still glues back to genus 2).
-    "eight.off source",
-  };
+  // (2026-12-12: "eight.off source" passes since the links start only at s and its link-cut copies.)
+  static const std::set<std::string> cases = {};
   return cases;
 }
 

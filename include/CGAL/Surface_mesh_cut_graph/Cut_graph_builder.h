@@ -347,6 +347,10 @@ private:
 /// starts to any other boundary through interior vertices and edges only, and counted in
 /// `Cut_graph_statistics::edge_path_fallbacks`.
 ///
+/// Through a source point, only s and the copies that the link cuts make of it are link starts,
+/// not the partner copy of s across a meridian through s: every link then leaves a corner of the
+/// word at s, and the schema keeps 3b̄ - 2 sides (3b̄ for an interior s).
+///
 /// A closed M* (b̄ = 0, a sphere) is cut along one slit, the paper's schema γ₁γ₁⁻¹: the shortest
 /// edge path (Dijkstra, 3D edge lengths) from a vertex a to the vertex b farthest from it, where
 /// a is the source point if one is given, otherwise the vertex farthest from the first vertex
@@ -509,6 +513,7 @@ struct Link_state
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::pair<std::size_t, std::size_t> > >::type Stamp_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<bool> >::type Flag_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<bool> >::type Vertex_flag_map;
 
   TriangleMesh& tm;
   LabelMap labels;
@@ -516,6 +521,7 @@ struct Link_state
   Id_map uncut;      // the point of the uncut surface the vertex stands for
   Stamp_map stamp;   // (step + 1, position along the link path of that step)
   Flag_map labelled; // border halfedge with a label
+  Vertex_flag_map is_source; // the source vertex s and the copies the link cuts make of it
   std::size_t next_uncut_id = 0;
   bool uv_valid = false;
 
@@ -524,7 +530,8 @@ struct Link_state
       uv(get(CGAL::dynamic_vertex_property_t<Uv>(), m)),
       uncut(get(CGAL::dynamic_vertex_property_t<std::size_t>(), m)),
       stamp(get(CGAL::dynamic_vertex_property_t<std::pair<std::size_t, std::size_t> >(), m)),
-      labelled(get(CGAL::dynamic_halfedge_property_t<bool>(), m))
+      labelled(get(CGAL::dynamic_halfedge_property_t<bool>(), m)),
+      is_source(get(CGAL::dynamic_vertex_property_t<bool>(), m))
   {}
 };
 
@@ -543,6 +550,7 @@ struct Link_visitor : public Surgery_visitor_base<TriangleMesh>
     put(state.uv, v, Uv{(1. - t) * ua[0] + t * ub[0], (1. - t) * ua[1] + t * ub[1]});
     put(state.uncut, v, state.next_uncut_id++);
     put(state.stamp, v, std::make_pair(std::size_t(0), std::size_t(0)));
+    put(state.is_source, v, false);
     // A split border edge (not expected: link ends are snapped to vertices): both halves keep
     // the label of the old edge.
     for(halfedge_descriptor h : halfedges_around_target(v, state.tm))
@@ -558,6 +566,7 @@ struct Link_visitor : public Surgery_visitor_base<TriangleMesh>
     put(state.uv, copy, get(state.uv, original));
     put(state.uncut, copy, get(state.uncut, original));
     put(state.stamp, copy, get(state.stamp, original));
+    put(state.is_source, copy, get(state.is_source, original));
   }
 };
 
@@ -659,16 +668,19 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     }
   }
   const vertex_descriptor s = (source_index != npos) ? disk_vertex[source_index] : GT::null_vertex();
-  const std::size_t s_uncut = (source_index != npos) ? m_gluing[source_index] : npos;
+  // Only s itself and the copies that the link cuts make of it are link starts. A meridian through
+  // s leaves a second copy of the same surface point on the partner side of the meridian; a link
+  // from there would split that side (one extra side: eight.off had 11 instead of 3b̄ - 2 = 10).
+  for(vertex_descriptor v : vertices(disk)) put(state.is_source, v, v == s);
   auto vpm = get(CGAL::vertex_point, disk);
   auto point_of = [&](vertex_descriptor v) {
     const auto& p = get(vpm, v);
     return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   };
-  auto distance3 = [&](vertex_descriptor a, vertex_descriptor b) {
-    const std::array<double, 3> x = point_of(a), y = point_of(b);
+  auto length3 = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
     return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
   };
+  auto distance3 = [&](vertex_descriptor a, vertex_descriptor b) { return length3(point_of(a), point_of(b)); };
 
   Link_visitor<TriangleMesh, State> visitor(state);
   internal::Surgery_options surgery_options;
@@ -885,12 +897,15 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       if(way_out == none)
       {
         const std::size_t id = get(state.uncut, vp);
-        // Copies of vp are border vertices with the same uncut id and the same uv.
+        // Copies of vp are border vertices with the same uncut id and the same uv; for the source
+        // point, copies of s itself, not of its partner across a meridian (see `is_source`).
+        const bool is_source_copy = get(state.is_source, vp);
         for(std::size_t r = 0; r < loops.size() && way_out == none; ++r)
           for(halfedge_descriptor b : halfedges_around_face(loops[r], disk))
           {
             const vertex_descriptor c = target(b, disk);
             if(c == vp || get(state.uncut, c) != id || get(state.uv, c) != P) continue;
+            if(get(state.is_source, c) != is_source_copy) continue;
             way_out = leave_vertex(c, corner);
             if(way_out != none) { v = c; break; }
           }
@@ -951,16 +966,25 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     // than `base`, through interior vertices and interior edges only, so that the path is a simple
     // chord of the surface like a traced segment. Fills `curve` (vertex points), its ends and the
     // loop reached. O(n log n).
-    auto shortest_interior_edge_path = [&](const std::vector<vertex_descriptor>& starts, Surface_curve<TriangleMesh>& curve,
+    // With `leave_through_faces`, a start may also leave through the middle of the edge opposite
+    // to it in one of its faces, to the far corner of the face beyond: a start whose only face is
+    // an ear (both neighbours on the boundary; e.g. the copies of s after several links through a
+    // source point) has no interior edge, but that step still is a chord. It splits two faces.
+    auto shortest_interior_edge_path = [&](const std::vector<vertex_descriptor>& starts, bool leave_through_faces,
+                                           Surface_curve<TriangleMesh>& curve,
                                            vertex_descriptor& vp, vertex_descriptor& vq, std::size_t& reached_loop) {
       auto loop_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), disk);
       auto dist = get(CGAL::dynamic_vertex_property_t<double>(), disk);
       auto pred = get(CGAL::dynamic_vertex_property_t<halfedge_descriptor>(), disk);
+      // For a vertex reached from a start through a face: the edge crossed (from the start's face,
+      // so its source and target are the two other corners of that face); null otherwise.
+      auto crossed = get(CGAL::dynamic_vertex_property_t<halfedge_descriptor>(), disk);
       for(vertex_descriptor v : vertices(disk))
       {
         put(loop_of, v, npos);
         put(dist, v, std::numeric_limits<double>::infinity());
         put(pred, v, GT::null_halfedge());
+        put(crossed, v, GT::null_halfedge());
       }
       for(std::size_t r = 0; r < loops.size(); ++r)
         for(halfedge_descriptor b : halfedges_around_face(loops[r], disk)) put(loop_of, target(b, disk), r);
@@ -982,22 +1006,60 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
           if(is_border(h, disk) || is_border(opposite(h, disk), disk)) continue; // a boundary edge
           const vertex_descriptor w = target(h, disk);
           const double d = it.first + distance3(it.second, w);
-          if(d < get(dist, w)) { put(dist, w, d); put(pred, w, h); queue.push(Item(d, w)); }
+          if(d < get(dist, w)) { put(dist, w, d); put(pred, w, h); put(crossed, w, GT::null_halfedge()); queue.push(Item(d, w)); }
+        }
+        if(!leave_through_faces || get(pred, it.second) != GT::null_halfedge()) continue;
+        // A start: through the midpoint of the opposite edge x -> y of each of its faces (h runs
+        // start -> x) to the corner z of the face beyond, if z is interior or on another loop.
+        for(halfedge_descriptor h : halfedges_around_source(it.second, disk))
+        {
+          if(is_border(h, disk)) continue;
+          const halfedge_descriptor xy = next(h, disk);
+          if(is_border(opposite(xy, disk), disk)) continue;
+          const vertex_descriptor z = target(next(opposite(xy, disk), disk), disk);
+          if(is_border(z, disk) && (get(loop_of, z) == npos || get(loop_of, z) == base)) continue;
+          if(z == it.second) continue;
+          const std::array<double, 3> x = point_of(source(xy, disk)), y = point_of(target(xy, disk));
+          const std::array<double, 3> m{0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1]), 0.5 * (x[2] + y[2])};
+          const double d = it.first + length3(point_of(it.second), m) + length3(m, point_of(z));
+          if(d < get(dist, z))
+          {
+            put(dist, z, d);
+            put(pred, z, h); // only its source (the start) is read back
+            put(crossed, z, xy);
+            queue.push(Item(d, z));
+          }
         }
       }
       if(reached == GT::null_vertex()) return false;
-      std::vector<halfedge_descriptor> chain;
+      // The vertices from the goal back to the start; a step reached through a face is the only
+      // one whose halfedge does not point at its vertex (see `crossed`).
+      std::vector<vertex_descriptor> chain;
       for(vertex_descriptor v = reached; get(pred, v) != GT::null_halfedge(); v = source(get(pred, v), disk))
-        chain.push_back(get(pred, v));
+        chain.push_back(v);
       std::reverse(chain.begin(), chain.end());
       curve.points.clear();
       curve.is_closed = false;
       Edge_point<TriangleMesh> ep;
       ep.t = 1.;
-      ep.halfedge = opposite(chain.front(), disk); // target: the start vertex
+      ep.halfedge = opposite(get(pred, chain.front()), disk); // target: the start vertex
       curve.points.push_back(ep);
-      for(halfedge_descriptor h : chain) { ep.halfedge = h; curve.points.push_back(ep); }
-      vp = source(chain.front(), disk);
+      for(vertex_descriptor v : chain)
+      {
+        if(get(crossed, v) != GT::null_halfedge())
+        {
+          ep.halfedge = get(crossed, v);
+          ep.t = 0.5;
+          curve.points.push_back(ep);
+          ep.halfedge = next(opposite(get(crossed, v), disk), disk); // target: v, in the face beyond
+          ep.t = 1.;
+          curve.points.push_back(ep);
+          continue;
+        }
+        ep.halfedge = get(pred, v);
+        curve.points.push_back(ep);
+      }
+      vp = source(get(pred, chain.front()), disk);
       vq = reached;
       reached_loop = get(loop_of, reached);
       return true;
@@ -1063,7 +1125,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
             const vertex_descriptor x = source(b, disk), y = target(b, disk);
             if(source_variant)
             {
-              if(get(state.uncut, y) == s_uncut) a_points.emplace_back(get(state.uv, y), y);
+              if(get(state.is_source, y)) a_points.emplace_back(get(state.uv, y), y);
               continue;
             }
             if(options.variant == Link_variant::no_bifurcations)
@@ -1143,7 +1205,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         // The straight segment could not be traced (see `Cut_graph_statistics::edge_path_fallbacks`):
         // link instead along a shortest edge path (3D lengths) through interior vertices and edges,
         // from an allowed start to a vertex of another boundary.
-        traced = shortest_interior_edge_path(allowed_starts, curve, vp, vq, target_loop);
+        traced = shortest_interior_edge_path(allowed_starts, false, curve, vp, vq, target_loop);
+        if(!traced) traced = shortest_interior_edge_path(allowed_starts, true, curve, vp, vq, target_loop);
         if(!traced)
           throw std::runtime_error("Cut_graph_builder: link path " + std::to_string(step) +
                                    ": no segment can be traced and no interior edge path joins the allowed "
