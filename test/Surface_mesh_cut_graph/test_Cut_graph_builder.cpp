@@ -522,7 +522,6 @@ template <class TM>
 void check_chain_with_collapsed_embedding(const TM& input, int genus, const std::vector<Case>& cases,
                                           const std::string& what)
 {
-  typedef boost::graph_traits<TM> GT;
   auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
   SMCG::height_function(input, f);
   typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
@@ -531,23 +530,9 @@ void check_chain_with_collapsed_embedding(const TM& input, int genus, const std:
   const TM& m_star = cutter.mesh();
   const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
   ASSERT_EQ(star.genus, 0) << what;
-  auto labels = get(CGAL::dynamic_halfedge_property_t<SMCG::Boundary_label>(), m_star);
-  for(auto h : halfedges(m_star))
-    put(labels, h, is_border(h, m_star) ? cutter.label(h) : SMCG::Boundary_label());
-  auto vim = CGAL::get_initialized_vertex_index_map(m_star);
-  std::vector<std::size_t> parent(num_vertices(m_star));
-  for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
-  auto find = [&](std::size_t i) { while(parent[i] != i) i = parent[i] = parent[parent[i]]; return i; };
-  for(auto h : halfedges(m_star))
-  {
-    if(!is_border(h, m_star)) continue;
-    const auto p = cutter.partner(h);
-    if(p == GT::null_halfedge()) continue;
-    parent[find(get(vim, target(h, m_star)))] = find(get(vim, source(p, m_star)));
-    parent[find(get(vim, source(h, m_star)))] = find(get(vim, target(p, m_star)));
-  }
-  auto gluing = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m_star);
-  for(auto v : vertices(m_star)) put(gluing, v, find(get(vim, v)));
+  const auto labelled = labels_and_gluing(cutter);
+  const auto labels = labelled.first;
+  const auto gluing = labelled.second;
   SMCG::Cut_graph_builder<TM> builder(m_star, labels);
   builder.set_vertex_gluing(gluing);
   for(const Case& c : cases)
@@ -664,6 +649,39 @@ TEST(Cut_graph_builder_regression, EightThroughASourceOnAMeridian)
 TEST(Cut_graph_builder_regression, GenusTwelveThroughASourceOnAMeridian)
 {
   check_source_on_a_meridian(generate_surface(12, 0, 4), 12, "generate_surface(12, 0, 4)");
+}
+
+// The growth guard: a disk that outgrows the limit stops the builder with a runtime_error that
+// names the problem (here a limit of M*'s own size, which the first link path's copies exceed),
+// and the same build passes under the default limit.
+TEST(Cut_graph_builder_regression, GrowthGuardGivesAClearError)
+{
+  const Surface_mesh m_star = generate_surface(0, 6, 4);
+  SMCG::Cut_graph_builder<Surface_mesh> builder(m_star);
+  for(SMCG::Link_variant variant : {SMCG::Link_variant::source_point, SMCG::Link_variant::bifurcations})
+  {
+    SCOPED_TRACE(SMCG::link_variant_name(variant));
+    SMCG::Cut_graph_builder_options<Surface_mesh> options;
+    options.variant = variant;
+    options.source_point = pick_source(m_star, Source_kind::interior);
+    SMCG::Cut_graph<Surface_mesh> out;
+    ASSERT_NO_THROW(builder.build(options, out));
+    EXPECT_TRUE(SMCG::compute_mesh_topology(out.disk).is_disk());
+    options.maximum_growth = 1.;
+    options.growth_allowance = 0;
+    try
+    {
+      builder.build(options, out);
+      ADD_FAILURE() << "no error past the growth limit";
+    }
+    catch(const std::runtime_error& e)
+    {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("the disk grew to"), std::string::npos) << message;
+      EXPECT_NE(message.find("cross ever more edges"), std::string::npos) << message;
+      EXPECT_NE(message.find(std::to_string(num_vertices(m_star)) + " vertices"), std::string::npos) << message;
+    }
+  }
 }
 
 // Closed genus-0 meshes with 4 vertices: the farthest vertex is a neighbour, so the slit used to

@@ -34,6 +34,7 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -106,6 +107,14 @@ struct Cut_graph_builder_options
   typename GT::halfedge_descriptor outer_boundary = GT::null_halfedge();
   /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
   double snap_tolerance = 0.05;
+  /// Growth guard: `build()` stops with std::runtime_error once the disk has more than
+  /// `maximum_growth` times the vertices of M* plus `growth_allowance` vertices. Cutting along the
+  /// link paths copies their vertices and splits the faces they cross, so the disk normally stays
+  /// within a few times M* (elephant-with-holes through a source point, 109 boundaries: 6x); link
+  /// paths that must squeeze between earlier ones can double it every few links instead (cheese.off
+  /// through a source point, 266 boundaries), and the guard turns that into a clear error.
+  double maximum_growth = 16.;
+  std::size_t growth_allowance = 200000;
 };
 
 /// Figures of one run of the builder.
@@ -795,6 +804,15 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     const bool s_interior = source_variant && m_indexed.loop_of_vertex[source_index] == npos;
     if(s_interior) base = npos;
     bool uv_fresh = false; // the uv map is a solve of the current surface (no surgery since)
+    // The cost of one face crossed by a routed source link (`shortest_source_route`): twice the
+    // mean edge length of M*, so that running along k edges of free surface is cheaper than
+    // crossing about k/2 faces next to an earlier link.
+    double crossing_penalty = 0.;
+    if(source_variant)
+    {
+      for(edge_descriptor e : edges(disk)) crossing_penalty += distance3(source(halfedge(e, disk), disk), target(halfedge(e, disk), disk));
+      crossing_penalty *= 2. / double((std::max)(std::size_t(1), std::size_t(num_edges(disk))));
+    }
 
     auto embed = [&](std::size_t outer_loop_representative_index) {
       const Clock::time_point t0 = Clock::now();
@@ -1065,6 +1083,167 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       return true;
     };
 
+    // The source variant's link when the straight segment from s cannot be traced in the current
+    // embedding (it meets a linked hole, which still is a hole of the plane domain). A fresh
+    // embedding would put the copies of s at the ends of the earlier link paths, and the next
+    // segment would run alongside them, crossing every edge their insertion made: the mesh then
+    // doubles every few links (elephant-with-holes, b̄ = 109: 2942 vertices of M* to 680k; cheese,
+    // b̄ = 266: millions). Instead, a multi-source Dijkstra from the copies of s whose nodes are
+    // the vertices and the edge midpoints of the disk, to the nearest vertex of another loop, with
+    // 3D lengths plus `crossing_penalty` for each face crossed (each crossing adds a vertex and
+    // splits two faces). The path follows interior edges where the surface is free, and crosses
+    // faces only where earlier links leave no interior vertex, near s; no path gains by squeezing
+    // along an earlier one, so each link adds O(its crossings) vertices.
+    // Steps inside a face (u, v, w): vertex v to w along an interior edge; v to the midpoint of
+    // the opposite edge; a midpoint into the face beyond its edge, to the far corner or to the
+    // midpoint of one of the two other edges. Border vertices are entered only as goals.
+    // Fills `curve` and its ends; false if no goal can be reached. O(n log n).
+    auto shortest_source_route = [&](const std::vector<vertex_descriptor>& starts, Surface_curve<TriangleMesh>& curve_out,
+                                     vertex_descriptor& vp_out, vertex_descriptor& vq_out, std::size_t& reached_loop) {
+      const double infinity = std::numeric_limits<double>::infinity();
+      // How a node was reached: from a vertex (`from_vertex`) or from the midpoint of the edge of
+      // `from_edge`; `face_side` is the halfedge of that edge in the face the step crossed (null
+      // for a step along an edge).
+      struct Step
+      {
+        vertex_descriptor from_vertex = GT::null_vertex();
+        halfedge_descriptor from_edge = GT::null_halfedge();
+        halfedge_descriptor face_side = GT::null_halfedge();
+      };
+      auto loop_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), disk);
+      auto vertex_distance = get(CGAL::dynamic_vertex_property_t<double>(), disk);
+      auto edge_distance = get(CGAL::dynamic_edge_property_t<double>(), disk);
+      auto vertex_step = get(CGAL::dynamic_vertex_property_t<Step>(), disk);
+      auto is_start = get(CGAL::dynamic_vertex_property_t<bool>(), disk);
+      auto edge_step = get(CGAL::dynamic_edge_property_t<Step>(), disk);
+      for(vertex_descriptor v : vertices(disk))
+      {
+        put(loop_of, v, npos);
+        put(vertex_distance, v, infinity);
+        put(is_start, v, false);
+      }
+      for(edge_descriptor e : edges(disk)) put(edge_distance, e, infinity);
+      for(std::size_t r = 0; r < loops.size(); ++r)
+        for(halfedge_descriptor b : halfedges_around_face(loops[r], disk)) put(loop_of, target(b, disk), r);
+      auto is_goal = [&](vertex_descriptor v) { return get(loop_of, v) != npos && get(loop_of, v) != base; };
+      auto is_interior_edge = [&](halfedge_descriptor h) {
+        return !is_border(h, disk) && !is_border(opposite(h, disk), disk);
+      };
+      auto midpoint = [&](halfedge_descriptor h) {
+        const std::array<double, 3> a = point_of(source(h, disk)), b = point_of(target(h, disk));
+        return std::array<double, 3>{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+      };
+      // Nodes in the queue: a vertex, or an edge (its midpoint) given by one of its halfedges.
+      struct Item { double d; vertex_descriptor v; halfedge_descriptor e; };
+      auto greater = [](const Item& x, const Item& y) { return x.d > y.d; };
+      std::priority_queue<Item, std::vector<Item>, decltype(greater)> queue(greater);
+      auto relax_vertex = [&](vertex_descriptor w, double d, const Step& step_in) {
+        if(is_border(w, disk) && !is_goal(w)) return;
+        if(d >= get(vertex_distance, w)) return;
+        put(vertex_distance, w, d);
+        put(vertex_step, w, step_in);
+        queue.push(Item{d, w, GT::null_halfedge()});
+      };
+      auto relax_edge = [&](halfedge_descriptor g, double d, const Step& step_in) {
+        if(!is_interior_edge(g) || d >= get(edge_distance, edge(g, disk))) return;
+        put(edge_distance, edge(g, disk), d);
+        put(edge_step, edge(g, disk), step_in);
+        queue.push(Item{d, GT::null_vertex(), g});
+      };
+      for(vertex_descriptor v : starts)
+      {
+        put(vertex_distance, v, 0.);
+        put(vertex_step, v, Step());
+        put(is_start, v, true);
+        queue.push(Item{0., v, GT::null_halfedge()});
+      }
+      vertex_descriptor reached = GT::null_vertex();
+      while(!queue.empty() && reached == GT::null_vertex())
+      {
+        const Item it = queue.top();
+        queue.pop();
+        if(it.v != GT::null_vertex())
+        {
+          const vertex_descriptor v = it.v;
+          if(it.d > get(vertex_distance, v)) continue;
+          if(is_goal(v)) { reached = v; break; }
+          const std::array<double, 3> pv = point_of(v);
+          for(halfedge_descriptor h : halfedges_around_target(v, disk))
+          {
+            if(is_border(h, disk)) continue;
+            const halfedge_descriptor vw = next(h, disk), wu = next(vw, disk);
+            Step along;
+            along.from_vertex = v;
+            if(is_interior_edge(vw)) relax_vertex(target(vw, disk), it.d + length3(pv, point_of(target(vw, disk))), along);
+            Step across = along;
+            across.face_side = wu;
+            relax_edge(wu, it.d + length3(pv, midpoint(wu)) + crossing_penalty, across);
+          }
+          continue;
+        }
+        const halfedge_descriptor e = it.e;
+        if(it.d > get(edge_distance, edge(e, disk))) continue;
+        // Into the face beyond the edge: the side of the edge not in the face it was entered from.
+        const halfedge_descriptor entered = get(edge_step, edge(e, disk)).face_side;
+        const halfedge_descriptor g = opposite(entered, disk); // x -> y in the face beyond
+        if(is_border(g, disk)) continue;
+        const std::array<double, 3> pm = midpoint(g);
+        Step across;
+        across.from_edge = g;
+        across.face_side = g;
+        const halfedge_descriptor yz = next(g, disk), zx = next(yz, disk);
+        relax_vertex(target(yz, disk), it.d + length3(pm, point_of(target(yz, disk))), across);
+        Step to_yz = across, to_zx = across;
+        to_yz.face_side = yz;
+        to_zx.face_side = zx;
+        relax_edge(yz, it.d + length3(pm, midpoint(yz)) + crossing_penalty, to_yz);
+        relax_edge(zx, it.d + length3(pm, midpoint(zx)) + crossing_penalty, to_zx);
+      }
+      if(reached == GT::null_vertex()) return false;
+      // Walk back from the goal to a start; every crossing step names its face, and a face
+      // crossed twice would make the curve touch itself there.
+      std::vector<Edge_point<TriangleMesh> > points;
+      std::vector<face_descriptor> crossed_faces;
+      Edge_point<TriangleMesh> ep;
+      ep.halfedge = halfedge(reached, disk);
+      ep.t = 1.;
+      points.push_back(ep);
+      Step step_back = get(vertex_step, reached);
+      vertex_descriptor start = GT::null_vertex();
+      for(std::size_t guard = 0; guard <= num_vertices(disk) + num_edges(disk); ++guard)
+      {
+        if(step_back.face_side != GT::null_halfedge()) crossed_faces.push_back(face(step_back.face_side, disk));
+        if(step_back.from_vertex != GT::null_vertex())
+        {
+          const vertex_descriptor u = step_back.from_vertex;
+          ep.halfedge = halfedge(u, disk);
+          ep.t = 1.;
+          points.push_back(ep);
+          if(get(is_start, u)) { start = u; break; }
+          step_back = get(vertex_step, u);
+        }
+        else if(step_back.from_edge != GT::null_halfedge())
+        {
+          ep.halfedge = step_back.from_edge;
+          ep.t = 0.5;
+          points.push_back(ep);
+          step_back = get(edge_step, edge(step_back.from_edge, disk));
+        }
+        else
+          return false;
+      }
+      if(start == GT::null_vertex()) return false;
+      std::sort(crossed_faces.begin(), crossed_faces.end());
+      if(std::adjacent_find(crossed_faces.begin(), crossed_faces.end()) != crossed_faces.end()) return false;
+      std::reverse(points.begin(), points.end());
+      curve_out.points = points;
+      curve_out.is_closed = false;
+      vp_out = start;
+      vq_out = reached;
+      reached_loop = get(loop_of, reached);
+      return true;
+    };
+
     while(true)
     {
       // Current loops: mark each border vertex with its loop.
@@ -1198,6 +1377,13 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
           traced = trace(vp_other, vq, curve);
           if(traced) vp = vp_other;
         }
+        // Through s, a segment that meets a linked hole is replaced by a routed path in the same
+        // surface, not by a fresh embedding (see `shortest_source_route`).
+        if(!traced && source_variant)
+        {
+          traced = shortest_source_route(allowed_starts, curve, vp, vq, target_loop);
+          if(traced) ++stats.edge_path_fallbacks;
+        }
         stats.linking_ms += ms_since(t0);
       }
       if(!traced)
@@ -1225,6 +1411,17 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       if(options.schedule == Embedding_schedule::paper) state.uv_valid = false;
       cut_and_label(paths[0]);
       stats.surgery_ms += ms_since(t1);
+      if(double(num_vertices(disk)) > options.maximum_growth * double(n_star) + double(options.growth_allowance))
+      {
+        std::ostringstream message;
+        message << "Cut_graph_builder: the disk grew to " << num_vertices(disk) << " vertices after " << step
+                << " link paths (M* has " << n_star << " vertices and " << loops_star << " boundaries; the limit is "
+                << options.maximum_growth << "x + " << options.growth_allowance << "): the link paths "
+                << (source_variant ? "through the source point " : "")
+                << "cross ever more edges between the earlier ones on this mesh"
+                << (source_variant ? "; the bifurcation variant does not" : "");
+        throw std::runtime_error(message.str());
+      }
       // The target loop merged into the base loop (a slit from an interior s leaves it as the base).
       if(base == npos)
         base = target_loop;
