@@ -34,6 +34,7 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -106,6 +107,14 @@ struct Cut_graph_builder_options
   typename GT::halfedge_descriptor outer_boundary = GT::null_halfedge();
   /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
   double snap_tolerance = 0.05;
+  /// Growth guard: `build()` stops with std::runtime_error once the disk has more than
+  /// `maximum_growth` times the vertices of M* plus `growth_allowance` vertices. Cutting along the
+  /// link paths copies their vertices and splits the faces they cross, so the disk normally stays
+  /// within a few times M* (elephant-with-holes through a source point, 109 boundaries: 6x); link
+  /// paths that must squeeze between earlier ones can double it every few links instead (cheese.off
+  /// through a source point, 266 boundaries), and the guard turns that into a clear error.
+  double maximum_growth = 16.;
+  std::size_t growth_allowance = 200000;
 };
 
 /// Figures of one run of the builder.
@@ -347,6 +356,10 @@ private:
 /// starts to any other boundary through interior vertices and edges only, and counted in
 /// `Cut_graph_statistics::edge_path_fallbacks`.
 ///
+/// Through a source point, only s and the copies that the link cuts make of it are link starts,
+/// not the partner copy of s across a meridian through s: every link then leaves a corner of the
+/// word at s, and the schema keeps 3b̄ - 2 sides (3b̄ for an interior s).
+///
 /// A closed M* (b̄ = 0, a sphere) is cut along one slit, the paper's schema γ₁γ₁⁻¹: the shortest
 /// edge path (Dijkstra, 3D edge lengths) from a vertex a to the vertex b farthest from it, where
 /// a is the source point if one is given, otherwise the vertex farthest from the first vertex
@@ -509,6 +522,7 @@ struct Link_state
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::pair<std::size_t, std::size_t> > >::type Stamp_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<bool> >::type Flag_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<bool> >::type Vertex_flag_map;
 
   TriangleMesh& tm;
   LabelMap labels;
@@ -516,6 +530,7 @@ struct Link_state
   Id_map uncut;      // the point of the uncut surface the vertex stands for
   Stamp_map stamp;   // (step + 1, position along the link path of that step)
   Flag_map labelled; // border halfedge with a label
+  Vertex_flag_map is_source; // the source vertex s and the copies the link cuts make of it
   std::size_t next_uncut_id = 0;
   bool uv_valid = false;
 
@@ -524,7 +539,8 @@ struct Link_state
       uv(get(CGAL::dynamic_vertex_property_t<Uv>(), m)),
       uncut(get(CGAL::dynamic_vertex_property_t<std::size_t>(), m)),
       stamp(get(CGAL::dynamic_vertex_property_t<std::pair<std::size_t, std::size_t> >(), m)),
-      labelled(get(CGAL::dynamic_halfedge_property_t<bool>(), m))
+      labelled(get(CGAL::dynamic_halfedge_property_t<bool>(), m)),
+      is_source(get(CGAL::dynamic_vertex_property_t<bool>(), m))
   {}
 };
 
@@ -543,6 +559,7 @@ struct Link_visitor : public Surgery_visitor_base<TriangleMesh>
     put(state.uv, v, Uv{(1. - t) * ua[0] + t * ub[0], (1. - t) * ua[1] + t * ub[1]});
     put(state.uncut, v, state.next_uncut_id++);
     put(state.stamp, v, std::make_pair(std::size_t(0), std::size_t(0)));
+    put(state.is_source, v, false);
     // A split border edge (not expected: link ends are snapped to vertices): both halves keep
     // the label of the old edge.
     for(halfedge_descriptor h : halfedges_around_target(v, state.tm))
@@ -558,6 +575,7 @@ struct Link_visitor : public Surgery_visitor_base<TriangleMesh>
     put(state.uv, copy, get(state.uv, original));
     put(state.uncut, copy, get(state.uncut, original));
     put(state.stamp, copy, get(state.stamp, original));
+    put(state.is_source, copy, get(state.is_source, original));
   }
 };
 
@@ -659,16 +677,19 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     }
   }
   const vertex_descriptor s = (source_index != npos) ? disk_vertex[source_index] : GT::null_vertex();
-  const std::size_t s_uncut = (source_index != npos) ? m_gluing[source_index] : npos;
+  // Only s itself and the copies that the link cuts make of it are link starts. A meridian through
+  // s leaves a second copy of the same surface point on the partner side of the meridian; a link
+  // from there would split that side (one extra side: eight.off had 11 instead of 3b̄ - 2 = 10).
+  for(vertex_descriptor v : vertices(disk)) put(state.is_source, v, v == s);
   auto vpm = get(CGAL::vertex_point, disk);
   auto point_of = [&](vertex_descriptor v) {
     const auto& p = get(vpm, v);
     return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   };
-  auto distance3 = [&](vertex_descriptor a, vertex_descriptor b) {
-    const std::array<double, 3> x = point_of(a), y = point_of(b);
+  auto length3 = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
     return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
   };
+  auto distance3 = [&](vertex_descriptor a, vertex_descriptor b) { return length3(point_of(a), point_of(b)); };
 
   Link_visitor<TriangleMesh, State> visitor(state);
   internal::Surgery_options surgery_options;
@@ -783,6 +804,15 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     const bool s_interior = source_variant && m_indexed.loop_of_vertex[source_index] == npos;
     if(s_interior) base = npos;
     bool uv_fresh = false; // the uv map is a solve of the current surface (no surgery since)
+    // The cost of one face crossed by a routed source link (`shortest_source_route`): twice the
+    // mean edge length of M*, so that running along k edges of free surface is cheaper than
+    // crossing about k/2 faces next to an earlier link.
+    double crossing_penalty = 0.;
+    if(source_variant)
+    {
+      for(edge_descriptor e : edges(disk)) crossing_penalty += distance3(source(halfedge(e, disk), disk), target(halfedge(e, disk), disk));
+      crossing_penalty *= 2. / double((std::max)(std::size_t(1), std::size_t(num_edges(disk))));
+    }
 
     auto embed = [&](std::size_t outer_loop_representative_index) {
       const Clock::time_point t0 = Clock::now();
@@ -885,12 +915,15 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       if(way_out == none)
       {
         const std::size_t id = get(state.uncut, vp);
-        // Copies of vp are border vertices with the same uncut id and the same uv.
+        // Copies of vp are border vertices with the same uncut id and the same uv; for the source
+        // point, copies of s itself, not of its partner across a meridian (see `is_source`).
+        const bool is_source_copy = get(state.is_source, vp);
         for(std::size_t r = 0; r < loops.size() && way_out == none; ++r)
           for(halfedge_descriptor b : halfedges_around_face(loops[r], disk))
           {
             const vertex_descriptor c = target(b, disk);
             if(c == vp || get(state.uncut, c) != id || get(state.uv, c) != P) continue;
+            if(get(state.is_source, c) != is_source_copy) continue;
             way_out = leave_vertex(c, corner);
             if(way_out != none) { v = c; break; }
           }
@@ -951,16 +984,25 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     // than `base`, through interior vertices and interior edges only, so that the path is a simple
     // chord of the surface like a traced segment. Fills `curve` (vertex points), its ends and the
     // loop reached. O(n log n).
-    auto shortest_interior_edge_path = [&](const std::vector<vertex_descriptor>& starts, Surface_curve<TriangleMesh>& curve,
+    // With `leave_through_faces`, a start may also leave through the middle of the edge opposite
+    // to it in one of its faces, to the far corner of the face beyond: a start whose only face is
+    // an ear (both neighbours on the boundary; e.g. the copies of s after several links through a
+    // source point) has no interior edge, but that step still is a chord. It splits two faces.
+    auto shortest_interior_edge_path = [&](const std::vector<vertex_descriptor>& starts, bool leave_through_faces,
+                                           Surface_curve<TriangleMesh>& curve,
                                            vertex_descriptor& vp, vertex_descriptor& vq, std::size_t& reached_loop) {
       auto loop_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), disk);
       auto dist = get(CGAL::dynamic_vertex_property_t<double>(), disk);
       auto pred = get(CGAL::dynamic_vertex_property_t<halfedge_descriptor>(), disk);
+      // For a vertex reached from a start through a face: the edge crossed (from the start's face,
+      // so its source and target are the two other corners of that face); null otherwise.
+      auto crossed = get(CGAL::dynamic_vertex_property_t<halfedge_descriptor>(), disk);
       for(vertex_descriptor v : vertices(disk))
       {
         put(loop_of, v, npos);
         put(dist, v, std::numeric_limits<double>::infinity());
         put(pred, v, GT::null_halfedge());
+        put(crossed, v, GT::null_halfedge());
       }
       for(std::size_t r = 0; r < loops.size(); ++r)
         for(halfedge_descriptor b : halfedges_around_face(loops[r], disk)) put(loop_of, target(b, disk), r);
@@ -982,23 +1024,222 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
           if(is_border(h, disk) || is_border(opposite(h, disk), disk)) continue; // a boundary edge
           const vertex_descriptor w = target(h, disk);
           const double d = it.first + distance3(it.second, w);
-          if(d < get(dist, w)) { put(dist, w, d); put(pred, w, h); queue.push(Item(d, w)); }
+          if(d < get(dist, w)) { put(dist, w, d); put(pred, w, h); put(crossed, w, GT::null_halfedge()); queue.push(Item(d, w)); }
+        }
+        if(!leave_through_faces || get(pred, it.second) != GT::null_halfedge()) continue;
+        // A start: through the midpoint of the opposite edge x -> y of each of its faces (h runs
+        // start -> x) to the corner z of the face beyond, if z is interior or on another loop.
+        for(halfedge_descriptor h : halfedges_around_source(it.second, disk))
+        {
+          if(is_border(h, disk)) continue;
+          const halfedge_descriptor xy = next(h, disk);
+          if(is_border(opposite(xy, disk), disk)) continue;
+          const vertex_descriptor z = target(next(opposite(xy, disk), disk), disk);
+          if(is_border(z, disk) && (get(loop_of, z) == npos || get(loop_of, z) == base)) continue;
+          if(z == it.second) continue;
+          const std::array<double, 3> x = point_of(source(xy, disk)), y = point_of(target(xy, disk));
+          const std::array<double, 3> m{0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1]), 0.5 * (x[2] + y[2])};
+          const double d = it.first + length3(point_of(it.second), m) + length3(m, point_of(z));
+          if(d < get(dist, z))
+          {
+            put(dist, z, d);
+            put(pred, z, h); // only its source (the start) is read back
+            put(crossed, z, xy);
+            queue.push(Item(d, z));
+          }
         }
       }
       if(reached == GT::null_vertex()) return false;
-      std::vector<halfedge_descriptor> chain;
+      // The vertices from the goal back to the start; a step reached through a face is the only
+      // one whose halfedge does not point at its vertex (see `crossed`).
+      std::vector<vertex_descriptor> chain;
       for(vertex_descriptor v = reached; get(pred, v) != GT::null_halfedge(); v = source(get(pred, v), disk))
-        chain.push_back(get(pred, v));
+        chain.push_back(v);
       std::reverse(chain.begin(), chain.end());
       curve.points.clear();
       curve.is_closed = false;
       Edge_point<TriangleMesh> ep;
       ep.t = 1.;
-      ep.halfedge = opposite(chain.front(), disk); // target: the start vertex
+      ep.halfedge = opposite(get(pred, chain.front()), disk); // target: the start vertex
       curve.points.push_back(ep);
-      for(halfedge_descriptor h : chain) { ep.halfedge = h; curve.points.push_back(ep); }
-      vp = source(chain.front(), disk);
+      for(vertex_descriptor v : chain)
+      {
+        if(get(crossed, v) != GT::null_halfedge())
+        {
+          ep.halfedge = get(crossed, v);
+          ep.t = 0.5;
+          curve.points.push_back(ep);
+          ep.halfedge = next(opposite(get(crossed, v), disk), disk); // target: v, in the face beyond
+          ep.t = 1.;
+          curve.points.push_back(ep);
+          continue;
+        }
+        ep.halfedge = get(pred, v);
+        curve.points.push_back(ep);
+      }
+      vp = source(get(pred, chain.front()), disk);
       vq = reached;
+      reached_loop = get(loop_of, reached);
+      return true;
+    };
+
+    // The source variant's link when the straight segment from s cannot be traced in the current
+    // embedding (it meets a linked hole, which still is a hole of the plane domain). A fresh
+    // embedding would put the copies of s at the ends of the earlier link paths, and the next
+    // segment would run alongside them, crossing every edge their insertion made: the mesh then
+    // doubles every few links (elephant-with-holes, b̄ = 109: 2942 vertices of M* to 680k; cheese,
+    // b̄ = 266: millions). Instead, a multi-source Dijkstra from the copies of s whose nodes are
+    // the vertices and the edge midpoints of the disk, to the nearest vertex of another loop, with
+    // 3D lengths plus `crossing_penalty` for each face crossed (each crossing adds a vertex and
+    // splits two faces). The path follows interior edges where the surface is free, and crosses
+    // faces only where earlier links leave no interior vertex, near s; no path gains by squeezing
+    // along an earlier one, so each link adds O(its crossings) vertices.
+    // Steps inside a face (u, v, w): vertex v to w along an interior edge; v to the midpoint of
+    // the opposite edge; a midpoint into the face beyond its edge, to the far corner or to the
+    // midpoint of one of the two other edges. Border vertices are entered only as goals.
+    // Fills `curve` and its ends; false if no goal can be reached. O(n log n).
+    auto shortest_source_route = [&](const std::vector<vertex_descriptor>& starts, Surface_curve<TriangleMesh>& curve_out,
+                                     vertex_descriptor& vp_out, vertex_descriptor& vq_out, std::size_t& reached_loop) {
+      const double infinity = std::numeric_limits<double>::infinity();
+      // How a node was reached: from a vertex (`from_vertex`) or from the midpoint of the edge of
+      // `from_edge`; `face_side` is the halfedge of that edge in the face the step crossed (null
+      // for a step along an edge).
+      struct Step
+      {
+        vertex_descriptor from_vertex = GT::null_vertex();
+        halfedge_descriptor from_edge = GT::null_halfedge();
+        halfedge_descriptor face_side = GT::null_halfedge();
+      };
+      auto loop_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), disk);
+      auto vertex_distance = get(CGAL::dynamic_vertex_property_t<double>(), disk);
+      auto edge_distance = get(CGAL::dynamic_edge_property_t<double>(), disk);
+      auto vertex_step = get(CGAL::dynamic_vertex_property_t<Step>(), disk);
+      auto is_start = get(CGAL::dynamic_vertex_property_t<bool>(), disk);
+      auto edge_step = get(CGAL::dynamic_edge_property_t<Step>(), disk);
+      for(vertex_descriptor v : vertices(disk))
+      {
+        put(loop_of, v, npos);
+        put(vertex_distance, v, infinity);
+        put(is_start, v, false);
+      }
+      for(edge_descriptor e : edges(disk)) put(edge_distance, e, infinity);
+      for(std::size_t r = 0; r < loops.size(); ++r)
+        for(halfedge_descriptor b : halfedges_around_face(loops[r], disk)) put(loop_of, target(b, disk), r);
+      auto is_goal = [&](vertex_descriptor v) { return get(loop_of, v) != npos && get(loop_of, v) != base; };
+      auto is_interior_edge = [&](halfedge_descriptor h) {
+        return !is_border(h, disk) && !is_border(opposite(h, disk), disk);
+      };
+      auto midpoint = [&](halfedge_descriptor h) {
+        const std::array<double, 3> a = point_of(source(h, disk)), b = point_of(target(h, disk));
+        return std::array<double, 3>{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+      };
+      // Nodes in the queue: a vertex, or an edge (its midpoint) given by one of its halfedges.
+      struct Item { double d; vertex_descriptor v; halfedge_descriptor e; };
+      auto greater = [](const Item& x, const Item& y) { return x.d > y.d; };
+      std::priority_queue<Item, std::vector<Item>, decltype(greater)> queue(greater);
+      auto relax_vertex = [&](vertex_descriptor w, double d, const Step& step_in) {
+        if(is_border(w, disk) && !is_goal(w)) return;
+        if(d >= get(vertex_distance, w)) return;
+        put(vertex_distance, w, d);
+        put(vertex_step, w, step_in);
+        queue.push(Item{d, w, GT::null_halfedge()});
+      };
+      auto relax_edge = [&](halfedge_descriptor g, double d, const Step& step_in) {
+        if(!is_interior_edge(g) || d >= get(edge_distance, edge(g, disk))) return;
+        put(edge_distance, edge(g, disk), d);
+        put(edge_step, edge(g, disk), step_in);
+        queue.push(Item{d, GT::null_vertex(), g});
+      };
+      for(vertex_descriptor v : starts)
+      {
+        put(vertex_distance, v, 0.);
+        put(vertex_step, v, Step());
+        put(is_start, v, true);
+        queue.push(Item{0., v, GT::null_halfedge()});
+      }
+      vertex_descriptor reached = GT::null_vertex();
+      while(!queue.empty() && reached == GT::null_vertex())
+      {
+        const Item it = queue.top();
+        queue.pop();
+        if(it.v != GT::null_vertex())
+        {
+          const vertex_descriptor v = it.v;
+          if(it.d > get(vertex_distance, v)) continue;
+          if(is_goal(v)) { reached = v; break; }
+          const std::array<double, 3> pv = point_of(v);
+          for(halfedge_descriptor h : halfedges_around_target(v, disk))
+          {
+            if(is_border(h, disk)) continue;
+            const halfedge_descriptor vw = next(h, disk), wu = next(vw, disk);
+            Step along;
+            along.from_vertex = v;
+            if(is_interior_edge(vw)) relax_vertex(target(vw, disk), it.d + length3(pv, point_of(target(vw, disk))), along);
+            Step across = along;
+            across.face_side = wu;
+            relax_edge(wu, it.d + length3(pv, midpoint(wu)) + crossing_penalty, across);
+          }
+          continue;
+        }
+        const halfedge_descriptor e = it.e;
+        if(it.d > get(edge_distance, edge(e, disk))) continue;
+        // Into the face beyond the edge: the side of the edge not in the face it was entered from.
+        const halfedge_descriptor entered = get(edge_step, edge(e, disk)).face_side;
+        const halfedge_descriptor g = opposite(entered, disk); // x -> y in the face beyond
+        if(is_border(g, disk)) continue;
+        const std::array<double, 3> pm = midpoint(g);
+        Step across;
+        across.from_edge = g;
+        across.face_side = g;
+        const halfedge_descriptor yz = next(g, disk), zx = next(yz, disk);
+        relax_vertex(target(yz, disk), it.d + length3(pm, point_of(target(yz, disk))), across);
+        Step to_yz = across, to_zx = across;
+        to_yz.face_side = yz;
+        to_zx.face_side = zx;
+        relax_edge(yz, it.d + length3(pm, midpoint(yz)) + crossing_penalty, to_yz);
+        relax_edge(zx, it.d + length3(pm, midpoint(zx)) + crossing_penalty, to_zx);
+      }
+      if(reached == GT::null_vertex()) return false;
+      // Walk back from the goal to a start; every crossing step names its face, and a face
+      // crossed twice would make the curve touch itself there.
+      std::vector<Edge_point<TriangleMesh> > points;
+      std::vector<face_descriptor> crossed_faces;
+      Edge_point<TriangleMesh> ep;
+      ep.halfedge = halfedge(reached, disk);
+      ep.t = 1.;
+      points.push_back(ep);
+      Step step_back = get(vertex_step, reached);
+      vertex_descriptor start = GT::null_vertex();
+      for(std::size_t guard = 0; guard <= num_vertices(disk) + num_edges(disk); ++guard)
+      {
+        if(step_back.face_side != GT::null_halfedge()) crossed_faces.push_back(face(step_back.face_side, disk));
+        if(step_back.from_vertex != GT::null_vertex())
+        {
+          const vertex_descriptor u = step_back.from_vertex;
+          ep.halfedge = halfedge(u, disk);
+          ep.t = 1.;
+          points.push_back(ep);
+          if(get(is_start, u)) { start = u; break; }
+          step_back = get(vertex_step, u);
+        }
+        else if(step_back.from_edge != GT::null_halfedge())
+        {
+          ep.halfedge = step_back.from_edge;
+          ep.t = 0.5;
+          points.push_back(ep);
+          step_back = get(edge_step, edge(step_back.from_edge, disk));
+        }
+        else
+          return false;
+      }
+      if(start == GT::null_vertex()) return false;
+      std::sort(crossed_faces.begin(), crossed_faces.end());
+      if(std::adjacent_find(crossed_faces.begin(), crossed_faces.end()) != crossed_faces.end()) return false;
+      std::reverse(points.begin(), points.end());
+      curve_out.points = points;
+      curve_out.is_closed = false;
+      vp_out = start;
+      vq_out = reached;
       reached_loop = get(loop_of, reached);
       return true;
     };
@@ -1063,7 +1304,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
             const vertex_descriptor x = source(b, disk), y = target(b, disk);
             if(source_variant)
             {
-              if(get(state.uncut, y) == s_uncut) a_points.emplace_back(get(state.uv, y), y);
+              if(get(state.is_source, y)) a_points.emplace_back(get(state.uv, y), y);
               continue;
             }
             if(options.variant == Link_variant::no_bifurcations)
@@ -1136,6 +1377,13 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
           traced = trace(vp_other, vq, curve);
           if(traced) vp = vp_other;
         }
+        // Through s, a segment that meets a linked hole is replaced by a routed path in the same
+        // surface, not by a fresh embedding (see `shortest_source_route`).
+        if(!traced && source_variant)
+        {
+          traced = shortest_source_route(allowed_starts, curve, vp, vq, target_loop);
+          if(traced) ++stats.edge_path_fallbacks;
+        }
         stats.linking_ms += ms_since(t0);
       }
       if(!traced)
@@ -1143,7 +1391,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         // The straight segment could not be traced (see `Cut_graph_statistics::edge_path_fallbacks`):
         // link instead along a shortest edge path (3D lengths) through interior vertices and edges,
         // from an allowed start to a vertex of another boundary.
-        traced = shortest_interior_edge_path(allowed_starts, curve, vp, vq, target_loop);
+        traced = shortest_interior_edge_path(allowed_starts, false, curve, vp, vq, target_loop);
+        if(!traced) traced = shortest_interior_edge_path(allowed_starts, true, curve, vp, vq, target_loop);
         if(!traced)
           throw std::runtime_error("Cut_graph_builder: link path " + std::to_string(step) +
                                    ": no segment can be traced and no interior edge path joins the allowed "
@@ -1162,6 +1411,17 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       if(options.schedule == Embedding_schedule::paper) state.uv_valid = false;
       cut_and_label(paths[0]);
       stats.surgery_ms += ms_since(t1);
+      if(double(num_vertices(disk)) > options.maximum_growth * double(n_star) + double(options.growth_allowance))
+      {
+        std::ostringstream message;
+        message << "Cut_graph_builder: the disk grew to " << num_vertices(disk) << " vertices after " << step
+                << " link paths (M* has " << n_star << " vertices and " << loops_star << " boundaries; the limit is "
+                << options.maximum_growth << "x + " << options.growth_allowance << "): the link paths "
+                << (source_variant ? "through the source point " : "")
+                << "cross ever more edges between the earlier ones on this mesh"
+                << (source_variant ? "; the bifurcation variant does not" : "");
+        throw std::runtime_error(message.str());
+      }
       // The target loop merged into the base loop (a slit from an interior s leaves it as the base).
       if(base == npos)
         base = target_loop;
