@@ -598,6 +598,12 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
 
   out.statistics = Cut_graph_statistics();
   Cut_graph_statistics& stats = out.statistics;
+  // Release the previous label map before the mesh it lives in is cleared: clearing a Surface_mesh
+  // frees all its property arrays, and the old map's deleter would later remove the array it
+  // remembers by address, which may by then be a new array of the same address (the labels of
+  // this build): a use after free when a Cut_graph is built into twice (seen as an intermittent
+  // double free in GrowthGuardGivesAClearError).
+  out.labels = typename Cut_graph<TriangleMesh, Point>::Label_map();
   clear(out.disk);
   clear(out.refined_mesh);
   out.seam_edges.clear();
