@@ -444,15 +444,34 @@ auto labels_and_gluing(const Cutter& cutter)
   return std::make_pair(labels, gluing);
 }
 
+// The input cut open along its meridians (height field, Reeb graph, handle cuts): M*, which the
+// builder's tests link. The members are built in order and refer to each other.
+template <class TM>
+struct Genus_zero_stage
+{
+  typedef typename boost::property_map<TM, CGAL::dynamic_vertex_property_t<double> >::const_type Field;
+  Field f;
+  SMCG::Reeb_graph_2_manifold<TM, Field> reeb_graph;
+  SMCG::Handle_cutter<TM, Field> cutter;
+
+  explicit Genus_zero_stage(const TM& input)
+    : f(height_field(input)), reeb_graph(input, f), cutter(reeb_graph)
+  {}
+
+  static Field height_field(const TM& input)
+  {
+    Field f = get(CGAL::dynamic_vertex_property_t<double>(), input);
+    SMCG::height_function(input, f);
+    return f;
+  }
+};
+
 template <class TM>
 void check_chain(const TM& input, int genus, int boundaries, const std::string& what)
 {
   typedef boost::graph_traits<TM> GT;
-  auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
-  SMCG::height_function(input, f);
-  typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
-  Reeb_graph reeb_graph(input, f);
-  SMCG::Handle_cutter<TM, decltype(f)> cutter(reeb_graph);
+  const Genus_zero_stage<TM> stage(input);
+  const auto& cutter = stage.cutter;
   const TM& m_star = cutter.mesh();
   const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
   ASSERT_EQ(star.genus, 0) << what;
@@ -522,11 +541,8 @@ template <class TM>
 void check_chain_with_collapsed_embedding(const TM& input, int genus, const std::vector<Case>& cases,
                                           const std::string& what)
 {
-  auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
-  SMCG::height_function(input, f);
-  typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
-  Reeb_graph reeb_graph(input, f);
-  SMCG::Handle_cutter<TM, decltype(f)> cutter(reeb_graph);
+  const Genus_zero_stage<TM> stage(input);
+  const auto& cutter = stage.cutter;
   const TM& m_star = cutter.mesh();
   const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
   ASSERT_EQ(star.genus, 0) << what;
@@ -589,11 +605,8 @@ template <class TM>
 void check_source_on_a_meridian(const TM& input, int genus, const std::string& what)
 {
   typedef boost::graph_traits<TM> GT;
-  auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
-  SMCG::height_function(input, f);
-  typedef SMCG::Reeb_graph_2_manifold<TM, decltype(f)> Reeb_graph;
-  Reeb_graph reeb_graph(input, f);
-  SMCG::Handle_cutter<TM, decltype(f)> cutter(reeb_graph);
+  const Genus_zero_stage<TM> stage(input);
+  const auto& cutter = stage.cutter;
   const TM& m_star = cutter.mesh();
   const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
   ASSERT_EQ(star.genus, 0) << what;
