@@ -11,10 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <set>
 #include <type_traits>
 #include <sstream>
@@ -481,6 +483,73 @@ TYPED_TEST(Scalar_functions_typed, GeodesicFieldSharesFactorizationAcrossSources
     ASSERT_NEAR(from_both[i], exact, 0.05) << "vertex " << i;
   }
   EXPECT_NEAR(from_north[south], CGAL_PI, 0.05 * CGAL_PI);
+}
+
+// compute_each solves blocks of single-source fields at once (several right-hand sides per
+// back-solve); each field must be the one compute() gives for its source alone, to round-off.
+TYPED_TEST(Scalar_functions_typed, ComputeEachMatchesOneSourceAtATime)
+{
+  TypeParam& tm = sphere<TypeParam>(3);
+  typedef typename boost::graph_traits<TypeParam>::vertex_descriptor vertex_descriptor;
+  const auto by_index = SMCG::internal::vertices_by_index(tm, CGAL::get_initialized_vertex_index_map(tm));
+  std::vector<vertex_descriptor> sources;
+  for(std::size_t i = 0; i < 19; ++i) sources.push_back(by_index[(i * 37) % by_index.size()]); // more than one block
+  ASSERT_LT(SMCG::Geodesic_distance_field<TypeParam>::fields_per_block(by_index.size()), sources.size());
+  SMCG::Geodesic_distance_field<TypeParam> field(tm);
+  std::vector<std::size_t> visited;
+  field.compute_each(sources, [&](std::size_t k, const auto& dmap) {
+    visited.push_back(k);
+    Vertex_field<TypeParam> alone(tm);
+    field.compute(sources[k], alone.map);
+    const auto expected = alone.values();
+    EXPECT_EQ(get(dmap, sources[k]), 0.0);
+    for(std::size_t i = 0; i < by_index.size(); ++i)
+      ASSERT_NEAR(get(dmap, by_index[i]), expected[i], 1e-10 * (1 + expected[i])) << "source " << k << ", vertex " << i;
+  });
+  std::vector<std::size_t> order(sources.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  EXPECT_EQ(visited, order);
+}
+
+// Where the package's heat is not positive, compute_each falls back to CGAL's intrinsic Delaunay
+// mode for that source, as compute() does.
+TEST(Scalar_functions, ComputeEachFallsBackAsComputeDoes)
+{
+  Surface_mesh tm;
+  ASSERT_TRUE(Surface_mesh_cut_graph_test::read_mesh(Surface_mesh_cut_graph_test::cgal_data_path("mech-holes-shark.off"), tm));
+  const std::vector<Surface_mesh::Vertex_index> sources = {*tm.vertices().begin(), Surface_mesh::Vertex_index(100)};
+  SMCG::Geodesic_distance_field<Surface_mesh> field(tm);
+  std::vector<SMCG::Geodesic_distance_method> methods;
+  field.compute_each(sources, [&](std::size_t k, const auto& dmap) {
+    methods.push_back(field.method());
+    auto alone = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+    field.compute(sources[k], alone);
+    for(auto v : tm.vertices()) ASSERT_NEAR(get(dmap, v), get(alone, v), 1e-10 * (1 + get(alone, v))) << "source " << k;
+  });
+  ASSERT_EQ(methods.size(), 2u);
+  EXPECT_EQ(methods[0], SMCG::Geodesic_distance_method::cgal_intrinsic_delaunay); // see the test above
+}
+
+// Farthest-point sampling: distinct samples, each the farthest vertex (edge-graph distance) from
+// the ones before it, checked against full Dijkstra runs.
+TYPED_TEST(Scalar_functions_typed, FarthestPointSamplingPicksTheFarthestVertexEachTime)
+{
+  TypeParam& tm = sphere<TypeParam>(3);
+  const auto vpm = get(CGAL::vertex_point, tm);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  const std::vector<std::size_t> samples = SMCG::internal::farthest_point_sampling(tm, vpm, vim, 10);
+  ASSERT_EQ(samples.size(), 10u);
+  EXPECT_EQ(std::set<std::size_t>(samples.begin(), samples.end()).size(), 10u);
+  EXPECT_EQ(samples[0], SMCG::internal::index_of_maximum(SMCG::internal::edge_graph_distances(tm, vpm, vim, {0})));
+  for(std::size_t k = 1; k < samples.size(); ++k)
+  {
+    const std::vector<double> d =
+      SMCG::internal::edge_graph_distances(tm, vpm, vim, std::vector<std::size_t>(samples.begin(), samples.begin() + long(k)));
+    EXPECT_EQ(d[samples[k]], *std::max_element(d.begin(), d.end())) << "sample " << k;
+  }
+  // fewer vertices than asked: every vertex once
+  const std::vector<std::size_t> all = SMCG::internal::farthest_point_sampling(tm, vpm, vim, 100000);
+  EXPECT_EQ(std::set<std::size_t>(all.begin(), all.end()).size(), std::size_t(num_vertices(tm)));
 }
 
 // The two threads of the package's method (analysis beside the operators, the two simplicial

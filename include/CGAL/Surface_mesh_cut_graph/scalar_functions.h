@@ -137,6 +137,70 @@ inline std::size_t index_of_maximum(const std::vector<double>& values)
   return best;
 }
 
+/// Farthest-point sampling on the edge graph (Euclidean edge lengths): the first sample is the
+/// vertex farthest from vertex 0, each next one the vertex farthest from the samples chosen so far
+/// (ties: the smallest index; a vertex of a component without a sample counts as infinitely far,
+/// so every component gets a sample before any gets a second). Returns min(count, n) distinct vertex
+/// indices. Cost: one Dijkstra from vertex 0, then one per sample that only goes on where it brings
+/// a vertex closer to the samples (the new sample's region of nearest vertices and its rim), so
+/// about n log(count) vertex visits in all after the first two, on a compressed adjacency built once.
+template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
+std::vector<std::size_t> farthest_point_sampling(const TriangleMesh& tm, const VertexPointMap& vpm,
+                                                 const VertexIndexMap& vim, std::size_t count)
+{
+  const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> by_index = vertices_by_index(tm, vim);
+  const std::size_t n = by_index.size();
+  // compressed adjacency: the neighbours of vertex i are neighbour[offset[i] .. offset[i + 1])
+  std::vector<std::size_t> offset(n + 1, 0), neighbour;
+  std::vector<double> length;
+  neighbour.reserve(2 * std::size_t(num_edges(tm)));
+  length.reserve(2 * std::size_t(num_edges(tm)));
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const Vector3d p = to_vector3d(get(vpm, by_index[i]));
+    if(halfedge(by_index[i], tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
+      for(auto h : CGAL::halfedges_around_target(halfedge(by_index[i], tm), tm))
+      {
+        neighbour.push_back(static_cast<std::size_t>(get(vim, source(h, tm))));
+        length.push_back(norm3(sub3(to_vector3d(get(vpm, source(h, tm))), p)));
+      }
+    offset[i + 1] = neighbour.size();
+  }
+  const double infinity = std::numeric_limits<double>::infinity();
+  typedef std::pair<double, std::size_t> Entry; // (distance, index): ties broken by index
+  // Dijkstra from `start` that lowers `distance` where it can and stops where it cannot
+  auto lower_from = [&](std::size_t start, std::vector<double>& distance) {
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    distance[start] = 0;
+    queue.emplace(0., start);
+    while(!queue.empty())
+    {
+      const Entry top = queue.top();
+      queue.pop();
+      if(top.first > distance[top.second]) continue;
+      for(std::size_t e = offset[top.second]; e < offset[top.second + 1]; ++e)
+      {
+        const double d = top.first + length[e];
+        if(d < distance[neighbour[e]]) { distance[neighbour[e]] = d; queue.emplace(d, neighbour[e]); }
+      }
+    }
+  };
+  std::vector<double> nearest(n, infinity);
+  lower_from(0, nearest);
+  std::vector<std::size_t> samples;
+  std::size_t next = index_of_maximum(nearest);
+  std::fill(nearest.begin(), nearest.end(), infinity);
+  while(samples.size() < (std::min)(count, n))
+  {
+    samples.push_back(next);
+    lower_from(next, nearest);
+    nearest[next] = -1; // never chosen twice, even with zero-length edges
+    next = 0;
+    for(std::size_t i = 1; i < n; ++i) if(nearest[i] > nearest[next]) next = i; // infinity first
+  }
+  return samples;
+}
+
 /// Two far-apart vertices by a double sweep of Dijkstra on the edge graph: a is the farthest from
 /// vertex 0, b the farthest from a. Cost: two Dijkstra runs.
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
@@ -413,6 +477,62 @@ public:
     compute(std::vector<vertex_descriptor>(1, source), dmap);
   }
 
+  /// Distances from each of `sources` on its own (a range of vertex descriptors; one field per
+  /// source vertex), handed in order to `visit(k, dmap)`: k the position of the source in `sources`,
+  /// `dmap` a readable vertex property map of that field, valid during the call only. Same values as
+  /// `compute(sources[k], ...)` for each k, computed faster by the package's method: it solves for
+  /// up to `fields_per_block(n)` sources at once (one traversal of each factor for the whole block,
+  /// see `internal::Heat_method::distances`). CGAL's modes compute one field after the other.
+  template <class VertexRange, class Visitor>
+  void compute_each(const VertexRange& sources, const Visitor& visit)
+  {
+    const std::vector<vertex_descriptor> all(std::begin(sources), std::end(sources));
+    if(!m_own)
+    {
+      std::vector<double> field(m_by_index.empty() ? std::size_t(num_vertices(m_tm)) : m_by_index.size());
+      const auto dmap = boost::make_iterator_property_map(field.begin(), m_vim);
+      for(std::size_t k = 0; k < all.size(); ++k) { compute(all[k], dmap); visit(k, dmap); }
+      return;
+    }
+    internal::Serial_openmp_scope serial;
+    const std::size_t block = fields_per_block(m_own->number_of_vertices());
+    for(std::size_t first = 0; first < all.size(); first += block)
+    {
+      std::vector<std::vector<std::size_t> > sets;
+      for(std::size_t k = first; k < (std::min)(all.size(), first + block); ++k)
+        sets.push_back(std::vector<std::size_t>(1, static_cast<std::size_t>(get(m_vim, all[k]))));
+      std::vector<std::size_t> negative_heat;
+      Eigen::MatrixXd fields = m_own->distances(sets, negative_heat);
+      for(std::size_t j = 0; j < sets.size(); ++j)
+      {
+        m_method = Geodesic_distance_method::heat_method;
+        if(m_is_automatic && negative_heat[j] > 0)
+        {
+          // as compute() does: this source's field by CGAL's intrinsic Delaunay mode, if it succeeds
+          std::vector<double> field(m_own->number_of_vertices());
+          const auto dmap = boost::make_iterator_property_map(field.begin(), m_vim);
+          try
+          {
+            if(!m_intrinsic_delaunay) m_intrinsic_delaunay.reset(new Cgal_intrinsic_delaunay(m_tm, m_vpm));
+            compute_with_cgal(*m_intrinsic_delaunay, std::vector<vertex_descriptor>(1, all[first + j]), dmap);
+            m_method = Geodesic_distance_method::cgal_intrinsic_delaunay;
+            visit(first + j, dmap);
+            continue;
+          }
+          catch(const std::exception&) {} // CGAL failed too: keep ours
+        }
+        visit(first + j, boost::make_iterator_property_map(fields.col(Eigen::Index(j)).data(), m_vim));
+      }
+    }
+  }
+
+  /// How many single-source fields `compute_each` solves at once on a mesh of n vertices: up to 16,
+  /// and at most 4 million values per dense block (three such blocks are alive at once: 96 MB).
+  static std::size_t fields_per_block(std::size_t n)
+  {
+    return (std::max)(std::size_t(1), (std::min)(std::size_t(16), std::size_t(4000000) / (std::max)(n, std::size_t(1))));
+  }
+
   /// The method that computed the last field (never `automatic`: for it, `heat_method` or
   /// `cgal_intrinsic_delaunay`); before any `compute`, the one the constructor prepared.
   Geodesic_distance_method method() const { return m_method; }
@@ -523,11 +643,14 @@ struct Integral_geodesic_distance_options
 };
 
 /// Integral geodesic distance mu(v) = sum_b g(v, b) over base vertices b spread by farthest-point
-/// sampling (the first base is the vertex farthest from vertex 0; each next one maximises the distance
-/// to the bases chosen so far), then normalised to [0, 1] by (mu - min) / (max - min) (0 everywhere if
+/// sampling (`internal::farthest_point_sampling` on the edge graph: the first base is the vertex
+/// farthest from vertex 0, each next one maximises the edge-graph distance to the bases chosen so
+/// far, as in Hilaga et al.), then normalised to [0, 1] by (mu - min) / (max - min) (0 everywhere if
 /// mu is constant). Writes the field into `fmap`; returns the indices of the base vertices.
-/// Cost: one heat-method precomputation (package method: one symbolic analysis + two numerical
-/// factorizations) + 2 (number_of_base_vertices + 1) back-solves + O(n) per base.
+/// Cost: the sampling (about log(number_of_base_vertices) Dijkstra runs' worth, on a second thread
+/// beside the rest with `options.geodesic.parallel` and TBB) + one heat-method precomputation (package method: one symbolic analysis + two numerical factorizations) + two
+/// back-solves with up to 16 right-hand sides per 16 bases (`Geodesic_distance_field::compute_each`)
+/// + O(n) per base.
 /// Throws std::invalid_argument if number_of_base_vertices is 0 or the mesh is not a triangle mesh.
 /// Precondition: a connected mesh (otherwise distances across components are meaningless).
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
@@ -541,28 +664,19 @@ integral_geodesic_distance_function(const TriangleMesh& tm, FunctionMap fmap,
     throw std::invalid_argument("integral_geodesic_distance_function: number_of_base_vertices must be at least 1");
   const internal::Scalar_function_maps<TriangleMesh, NamedParameters> maps(tm, np);
   const auto by_index = internal::vertices_by_index(tm, maps.vim);
-  const std::size_t n = by_index.size();
-  const std::size_t count = (std::min)(options.number_of_base_vertices, n);
-
-  std::vector<double> distance(n), nearest(n, std::numeric_limits<double>::infinity());
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(Eigen::Index(n));
-  auto dmap = boost::make_iterator_property_map(distance.begin(), maps.vim);
+  // the sampling (Dijkstra, no BLAS) beside the field's precomputation
   std::vector<std::size_t> bases;
-  internal::with_geodesic_field(tm, maps.vpm, options.geodesic, [&](auto& field) {
-    field.compute(by_index[0], dmap);
-    std::size_t next = internal::index_of_maximum(distance);
-    for(std::size_t k = 0; k < count; ++k)
-    {
-      bases.push_back(next);
-      field.compute(by_index[next], dmap);
-      for(std::size_t i = 0; i < n; ++i)
-      {
-        sum[Eigen::Index(i)] += distance[i];
-        nearest[i] = (std::min)(nearest[i], distance[i]);
-      }
-      nearest[next] = -1; // never pick a base twice, even when the heat method is slightly off at it
-      next = internal::index_of_maximum(nearest);
-    }
+  std::unique_ptr<Geodesic_distance_field<TriangleMesh, typename decltype(maps)::Vertex_point_map> > field;
+  internal::run_together(options.geodesic.parallel,
+                         [&] { bases = internal::farthest_point_sampling(tm, maps.vpm, maps.vim, options.number_of_base_vertices); },
+                         [&] { field.reset(new Geodesic_distance_field<TriangleMesh, typename decltype(maps)::Vertex_point_map>(
+                                 tm, maps.vpm, options.geodesic)); });
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> base_vertices;
+  for(std::size_t b : bases) base_vertices.push_back(by_index[b]);
+
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(Eigen::Index(by_index.size()));
+  field->compute_each(base_vertices, [&](std::size_t, const auto& dmap) {
+    for(std::size_t i = 0; i < by_index.size(); ++i) sum[Eigen::Index(i)] += get(dmap, by_index[i]);
   });
   const double lo = sum.minCoeff(), hi = sum.maxCoeff();
   if(!std::isfinite(lo) || !std::isfinite(hi))

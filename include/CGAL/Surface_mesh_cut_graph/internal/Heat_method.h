@@ -44,6 +44,23 @@ namespace CGAL {
 namespace Surface_mesh_cut_graph {
 namespace internal {
 
+/// Runs `first` and `second`, at once on two threads if `in_parallel` (and TBB), else one after the
+/// other; an exception of either is rethrown. The two must not write the same data.
+template <class First, class Second>
+void run_together(bool in_parallel, const First& first, const Second& second)
+{
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB
+  if(in_parallel)
+  {
+    tbb::parallel_invoke(first, second);
+    return;
+  }
+#endif
+  (void)in_parallel;
+  first();
+  second();
+}
+
 /// Sparse Cholesky factorizations of several matrices with one sparsity pattern: the symbolic
 /// analysis (fill-reducing ordering, supernodes) is done once by `analyze_pattern` and copied into
 /// the others by `share_analysis`; each then keeps its own numerical factor.
@@ -117,11 +134,13 @@ public:
 #endif
   }
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const
+  /// Solves for every column of `B` at once (with CHOLMOD one traversal of the factor for all of
+  /// them, dense kernels on blocks of columns).
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const
   {
     if(!m_factored) throw Linear_solver_error("heat method: solve() before factorize()");
     Serial_openmp_scope serial;
-    Eigen::VectorXd x = m_solver->solve(b);
+    Eigen::MatrixXd x = m_solver->solve(B);
     if(m_solver->info() != Eigen::Success)
       throw Linear_solver_error(std::string("heat method: solve failed: ") + eigen_info_message(m_solver->info()));
     return x;
@@ -278,21 +297,53 @@ public:
   Eigen::VectorXd distances(const std::vector<std::size_t>& sources,
                             std::size_t* number_of_negative_heat_values = nullptr) const
   {
-    if(!m_factored) throw Linear_solver_error("heat method: distances() before factorize()");
-    if(sources.empty()) throw std::invalid_argument("geodesic distance: no source vertex given");
-    const std::size_t n = number_of_vertices();
-    Eigen::VectorXd delta = Eigen::VectorXd::Zero(Eigen::Index(n));
-    for(std::size_t s : sources)
-    {
-      if(s >= n) throw std::invalid_argument("geodesic distance: source index " + std::to_string(s) + " out of range");
-      delta[Eigen::Index(s)] = m_source_heat;
-    }
-    const Eigen::VectorXd u = m_heat_solver.solve(delta); // step I
-    if(number_of_negative_heat_values != nullptr)
-      *number_of_negative_heat_values = std::size_t((u.array() < 0).count());
+    std::vector<std::size_t> negative;
+    const Eigen::MatrixXd d = distances(std::vector<std::vector<std::size_t> >(1, sources), negative);
+    if(number_of_negative_heat_values != nullptr) *number_of_negative_heat_values = negative.front();
+    return d.col(0);
+  }
 
-    // steps II and the right-hand side of III, face by face
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(Eigen::Index(n));
+  /// One field per set of sources, as the columns of the result (column k: the distances from the
+  /// nearest of `source_sets[k]`, as `distances(source_sets[k])`); `number_of_negative_heat_values[k]`
+  /// receives that field's count. Cost: two back-solves with as many right-hand sides as sets (one
+  /// traversal of each factor: on the benchmark's 100k plate, 16 fields took 4-5 times the time of
+  /// one instead of 16 times) + O(n) per set. Memory: three dense n x (number of sets) matrices.
+  Eigen::MatrixXd distances(const std::vector<std::vector<std::size_t> >& source_sets,
+                            std::vector<std::size_t>& number_of_negative_heat_values) const
+  {
+    if(!m_factored) throw Linear_solver_error("heat method: distances() before factorize()");
+    const std::size_t n = number_of_vertices();
+    const Eigen::Index columns = Eigen::Index(source_sets.size());
+    Eigen::MatrixXd delta = Eigen::MatrixXd::Zero(Eigen::Index(n), columns);
+    for(Eigen::Index k = 0; k < columns; ++k)
+    {
+      if(source_sets[std::size_t(k)].empty()) throw std::invalid_argument("geodesic distance: no source vertex given");
+      for(std::size_t s : source_sets[std::size_t(k)])
+      {
+        if(s >= n) throw std::invalid_argument("geodesic distance: source index " + std::to_string(s) + " out of range");
+        delta(Eigen::Index(s), k) = m_source_heat;
+      }
+    }
+    const Eigen::MatrixXd u = m_heat_solver.solve(delta); // step I
+    number_of_negative_heat_values.resize(source_sets.size());
+    Eigen::MatrixXd b(Eigen::Index(n), columns);
+    for(Eigen::Index k = 0; k < columns; ++k)
+    {
+      number_of_negative_heat_values[std::size_t(k)] = std::size_t((u.col(k).array() < 0).count());
+      poisson_right_hand_side(u.col(k), b.col(k)); // step II
+    }
+    Eigen::MatrixXd phi = m_poisson_solver.solve(b); // step III
+    for(Eigen::Index k = 0; k < columns; ++k) shift_to_sources(source_sets[std::size_t(k)], phi.col(k));
+    return phi;
+  }
+
+private:
+  // Step II and the right-hand side of step III, face by face: X = -grad u / |grad u| and
+  // b_i = sum_f X_f . r_i (b is overwritten).
+  template <class Heat, class RightHandSide>
+  void poisson_right_hand_side(const Heat& u, RightHandSide&& b) const
+  {
+    b.setZero();
     const std::size_t number_of_faces = m_face_vertices.size() / 3;
     for(std::size_t f = 0; f < number_of_faces; ++f)
     {
@@ -309,10 +360,14 @@ public:
       for(double& c : g) c *= inverse_norm; // X = -grad u / |grad u|
       for(int k = 0; k < 3; ++k) b[id[k]] += g[0] * r[3 * k] + g[1] * r[3 * k + 1] + g[2] * r[3 * k + 2];
     }
-    Eigen::VectorXd phi = m_poisson_solver.solve(b); // step III
+  }
 
-    // each component's constant is free: shift it so that its smallest source value is 0 (or, with
-    // no source in it, its smallest value)
+  // Each component's constant is free: shifts it so that its smallest source value is 0 (or, with
+  // no source in it, its smallest value); clamps below 0 and sets the sources to 0.
+  template <class Distances>
+  void shift_to_sources(const std::vector<std::size_t>& sources, Distances&& phi) const
+  {
+    const std::size_t n = number_of_vertices();
     const double infinity = std::numeric_limits<double>::infinity();
     std::vector<double> offset(m_number_of_components, infinity);
     std::vector<bool> has_source(m_number_of_components, false);
@@ -326,25 +381,6 @@ public:
       if(!has_source[m_component[i]]) offset[m_component[i]] = (std::min)(offset[m_component[i]], phi[Eigen::Index(i)]);
     for(std::size_t i = 0; i < n; ++i) phi[Eigen::Index(i)] = (std::max)(0., phi[Eigen::Index(i)] - offset[m_component[i]]);
     for(std::size_t s : sources) phi[Eigen::Index(s)] = 0; // the other sources of a component are off by O(h)
-    return phi;
-  }
-
-private:
-  // Runs `first` and `second`, at once on two threads if `in_parallel` (and TBB); an exception of
-  // either is rethrown.
-  template <class First, class Second>
-  static void run_together(bool in_parallel, const First& first, const Second& second)
-  {
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB
-    if(in_parallel)
-    {
-      tbb::parallel_invoke(first, second);
-      return;
-    }
-#endif
-    (void)in_parallel;
-    first();
-    second();
   }
 
   // The masses and the per-face operators of step II.
