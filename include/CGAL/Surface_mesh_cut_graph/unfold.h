@@ -31,9 +31,9 @@
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
-#include <CGAL/Weights/tangent_weights.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
 
 #include <Eigen/SparseLU>
@@ -284,6 +284,37 @@ struct Seam_vertex_uv_map
   friend void put(const Seam_vertex_uv_map& m, const key_type& v, const value_type& p) { put(m.map, v.hd.tmhd, p); }
 };
 
+// A vertex property map of a Seam_mesh stored in a flat array: a seam-mesh vertex is represented
+// by one halfedge of the underlying mesh (the same one for every descriptor of that vertex), and
+// the value lives at that halfedge's index. SMP's parameterize() otherwise makes its vertex index
+// and "parameterized" maps dynamic properties, which a Seam_mesh keeps in hash maps.
+template <class SeamMesh, class Value>
+struct Seam_vertex_array_map
+{
+  typedef typename boost::graph_traits<SeamMesh>::vertex_descriptor key_type;
+  typedef Value value_type;
+  typedef Value reference;
+  typedef boost::read_write_property_map_tag category;
+  typedef typename CGAL::GetInitializedHalfedgeIndexMap<typename SeamMesh::Triangle_mesh>::const_type Halfedge_index_map;
+
+  Halfedge_index_map halfedge_index;
+  std::shared_ptr<std::vector<Value> > values;
+
+  Seam_vertex_array_map(const SeamMesh& mesh, const Value& initial)
+    : halfedge_index(CGAL::get_initialized_halfedge_index_map(mesh.mesh())),
+      values(std::make_shared<std::vector<Value> >(std::size_t(num_halfedges(mesh.mesh())), initial))
+  {}
+
+  friend Value get(const Seam_vertex_array_map& m, const key_type& v)
+  {
+    return (*m.values)[std::size_t(get(m.halfedge_index, v.hd.tmhd))];
+  }
+  friend void put(const Seam_vertex_array_map& m, const key_type& v, const Value& value)
+  {
+    (*m.values)[std::size_t(get(m.halfedge_index, v.hd.tmhd))] = value;
+  }
+};
+
 inline std::string smp_error_message(int code)
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -517,34 +548,46 @@ protected:
     --v_k;
     ++v_l;
     const Point_map points = get(CGAL::vertex_point, mesh);
-    const Point_3& p_i = get(points, v_i);
-    const Point_3& p_j = get(points, *v_j);
-    const Point_3& p_k = get(points, *v_k);
-    const Point_3& p_l = get(points, *v_l);
-    const NT at_i = CGAL::Weights::tangent_weight(p_k, p_j, p_l, p_i);
-    const NT at_j = CGAL::Weights::tangent_weight(p_l, p_i, p_k, p_j);
-    return (at_i + at_j) / NT(4); // SMP's mean-value weight is tangent_weight / 2
+    const Vector3d p_i = to_vector3d(get(points, v_i)), p_j = to_vector3d(get(points, *v_j));
+    const Vector3d p_k = to_vector3d(get(points, *v_k)), p_l = to_vector3d(get(points, *v_l));
+    const Vector3d ij = sub3(p_j, p_i), ji = sub3(p_i, p_j);
+    const double length = norm3(ij);
+    // Floater's weight at each end: the tangents of the half angles the edge makes with the two
+    // neighbouring edges at that end, over the edge's length (SMP's mean-value weight, computed
+    // without trigonometry)
+    const double at_i = tan_half_angle(ij, sub3(p_k, p_i)) + tan_half_angle(ij, sub3(p_l, p_i));
+    const double at_j = tan_half_angle(ji, sub3(p_k, p_j)) + tan_half_angle(ji, sub3(p_l, p_j));
+    return NT((at_i + at_j) / (2 * length));
   }
 };
 
+// Runs a fixed-border parameterizer of SMP's family on the seam mesh, one connected disk (which
+// unfold() checks first): what SMP::parameterize(mesh, parameterizer, bhd, uv) does, with the vertex
+// index and "parameterized" maps in flat arrays (Seam_vertex_array_map) instead of hash maps, and
+// the indices numbered over all vertices instead of by a traversal of the component.
 template <class SeamMesh, class UVMap, class BorderParameterizer>
 int run_fixed_border(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::halfedge_descriptor bhd,
                      UVMap uv, Parameterization_method method, BorderParameterizer border)
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
   typedef Factor_once_solver_traits Solver;
+  Seam_vertex_array_map<SeamMesh, int> index(mesh, -1);
+  Seam_vertex_array_map<SeamMesh, bool> parameterized(mesh, false);
+  int count = 0;
+  for(auto v : vertices(mesh)) put(index, v, count++);
+  auto run = [&](auto parameterizer) { return parameterizer.parameterize(mesh, bhd, uv, index, parameterized); };
   switch(method)
   {
   case Parameterization_method::mean_value:
-    return SMP::parameterize(mesh, SMP::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+    return run(SMP::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border));
   case Parameterization_method::symmetric_mean_value:
-    return SMP::parameterize(mesh, Symmetric_mean_value_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+    return run(Symmetric_mean_value_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border));
   case Parameterization_method::tutte_barycentric:
-    return SMP::parameterize(mesh, SMP::Barycentric_mapping_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+    return run(SMP::Barycentric_mapping_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border));
   case Parameterization_method::discrete_conformal:
-    return SMP::parameterize(mesh, SMP::Discrete_conformal_map_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+    return run(SMP::Discrete_conformal_map_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border));
   case Parameterization_method::discrete_authalic:
-    return SMP::parameterize(mesh, SMP::Discrete_authalic_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border), bhd, uv);
+    return run(SMP::Discrete_authalic_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border));
   default:
     return SMP::ERROR_WRONG_PARAMETER;
   }

@@ -51,6 +51,18 @@ inline Vector3d cross3(const Vector3d& a, const Vector3d& b)
 }
 inline double norm3(const Vector3d& a) { return std::sqrt(dot3(a, a)); }
 
+/// tan(theta / 2) of the angle theta between a and b, |a x b| / (|a| |b| + a . b), without
+/// trigonometry (Floater's mean-value weights); 0 if a or b is 0, and 1e6 for theta within about
+/// 1e-6 of pi, where the quotient would blow up.
+inline double tan_half_angle(const Vector3d& a, const Vector3d& b)
+{
+  const double scale = norm3(a) * norm3(b);
+  const double denominator = scale + dot3(a, b);
+  if(!(scale > 0.)) return 0.;
+  if(denominator <= 1e-12 * scale) return 1e6;
+  return norm3(cross3(a, b)) / denominator;
+}
+
 template <class Point>
 Vector3d to_vector3d(const Point& p)
 {

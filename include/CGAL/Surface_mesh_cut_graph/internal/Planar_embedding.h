@@ -11,6 +11,7 @@
 #ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_PLANAR_EMBEDDING_H
 #define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_PLANAR_EMBEDDING_H
 
+#include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -203,19 +204,7 @@ inline double cross_length(const Vec3& a, const Vec3& b)
 // Angle between two vectors, robust near 0 and pi (atan2 of |cross| and dot).
 inline double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(cross_length(a, b), dot(a, b)); }
 
-// tan(theta / 2) of the angle between a and b: |a x b| / (|a||b| + a.b), written to stay finite
-// and positive for theta in (0, pi); theta very close to pi is clamped.
-inline double tan_half_angle(const Vec3& a, const Vec3& b)
-{
-  const double c = cross_length(a, b);
-  const double den = length(a) * length(b) + dot(a, b);
-  const double scale = length(a) * length(b);
-  if(!(scale > 0.))
-    return 0.;
-  if(den <= 1e-12 * scale)
-    return 1e6; // theta ~ pi: tan(pi/2 - 1e-6)
-  return c / den;
-}
+using internal::tan_half_angle;
 
 struct Triplet_list
 {
