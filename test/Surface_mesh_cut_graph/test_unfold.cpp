@@ -350,6 +350,21 @@ TYPED_TEST(Unfold, planar_disk_on_the_unit_circle)
 
 // Symmetric mean-value weights: SMP's system is symmetric (so the solver traits take the Cholesky
 // path, where mean-value's goes to LU), and the map onto the circle is one-to-one.
+// SMP's generic fixed-border scheme with the symmetric mean-value weights (the parameterizer's
+// compute_w_ij): the reference for the package's own parameterize().
+template <class Mesh, class Border, class Solver>
+struct Generic_symmetric_mean_value : SMCG::internal::Symmetric_mean_value_parameterizer_3<Mesh, Border, Solver>
+{
+  typedef SMCG::internal::Symmetric_mean_value_parameterizer_3<Mesh, Border, Solver> Symmetric;
+  typedef CGAL::Surface_mesh_parameterization::Fixed_border_parameterizer_3<Mesh, Border, Solver> Fixed_border;
+  using Symmetric::Symmetric;
+  template <class... Arguments>
+  CGAL::Surface_mesh_parameterization::Error_code parameterize(Arguments&&... arguments)
+  {
+    return this->Fixed_border::parameterize(std::forward<Arguments>(arguments)...);
+  }
+};
+
 TYPED_TEST(Unfold, symmetric_mean_value_is_symmetric_and_one_to_one)
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -357,16 +372,30 @@ TYPED_TEST(Unfold, symmetric_mean_value_is_symmetric_and_one_to_one)
   typedef SMCG::internal::Factor_once_solver_traits Solver;
   Grid<TypeParam> grid = make_flat_patch<TypeParam>(12); // SMP's parameterize() takes the mesh by non-const reference
   const auto border_halfedge = CGAL::Polygon_mesh_processing::longest_border(grid.mesh).first;
-  for(bool symmetric : {true, false})
+  typedef SMCG::internal::Symmetric_mean_value_parameterizer_3<TypeParam, Border, Solver> Symmetric;
+  typedef Generic_symmetric_mean_value<TypeParam, Border, Solver> Generic;
+  std::vector<std::vector<CGAL::Epick::Point_2> > results;
+  for(int kind = 0; kind < 3; ++kind) // the package's, SMP's generic with the same weights, mean-value
   {
     auto uv = get(CGAL::dynamic_vertex_property_t<CGAL::Epick::Point_2>(), grid.mesh);
     Solver solver; // copies share its factorization, so this one sees what SMP's copy did
-    const int code = symmetric
-      ? SMP::parameterize(grid.mesh, SMCG::internal::Symmetric_mean_value_parameterizer_3<TypeParam, Border, Solver>(Border(), solver), border_halfedge, uv)
-      : SMP::parameterize(grid.mesh, SMP::Mean_value_coordinates_parameterizer_3<TypeParam, Border, Solver>(Border(), solver), border_halfedge, uv);
-    ASSERT_EQ(code, SMP::OK) << symmetric;
-    EXPECT_EQ(solver.used_cholesky(), symmetric);
+    const int code = kind == 0 ? SMP::parameterize(grid.mesh, Symmetric(Border(), solver), border_halfedge, uv)
+                   : kind == 1 ? SMP::parameterize(grid.mesh, Generic(Border(), solver), border_halfedge, uv)
+                   : SMP::parameterize(grid.mesh, SMP::Mean_value_coordinates_parameterizer_3<TypeParam, Border, Solver>(Border(), solver),
+                                       border_halfedge, uv);
+    ASSERT_EQ(code, SMP::OK) << kind;
+    if(kind > 0) EXPECT_EQ(solver.used_cholesky(), kind == 1) << kind; // symmetric weights: Cholesky; mean-value: LU
+    results.emplace_back();
+    for(auto v : vertices(grid.mesh)) results.back().push_back(get(uv, v));
   }
+  double largest_difference = 0, mean_value_difference = 0;
+  for(std::size_t i = 0; i < results[0].size(); ++i)
+  {
+    largest_difference = std::max(largest_difference, std::sqrt(CGAL::squared_distance(results[0][i], results[1][i])));
+    mean_value_difference = std::max(mean_value_difference, std::sqrt(CGAL::squared_distance(results[0][i], results[2][i])));
+  }
+  EXPECT_LT(largest_difference, 1e-10);
+  EXPECT_GT(mean_value_difference, 1e-6); // a different map: the test sees which weights ran
   const Unfolding_result r = SMCG::unfold(grid.mesh, no_seam(grid.mesh), corner_uv_map(grid.mesh),
                                           with_method(Parameterization_method::symmetric_mean_value));
   ASSERT_TRUE(r.ok()) << r.message;

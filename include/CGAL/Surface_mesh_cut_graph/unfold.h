@@ -518,10 +518,21 @@ private:
 /// Mean-value weights made symmetric: w_ij = (mv_ij + mv_ji) / 2, mv_ij Floater's weight of the edge
 /// ij at vertex i (the tangents of the half angles at i over the edge's length). Every weight is
 /// positive, so the map onto a convex border is one-to-one (Tutte-Floater), and the system is
-/// symmetric and definite, so Factor_once_solver_traits factors it by Cholesky instead of LU: 2-4x
-/// faster on large meshes, at the price of shape preservation a little below mean-value's (the
-/// weights average the two ends' views of each edge). The package's addition to SMP's family, for
+/// symmetric and definite, so it is factored by Cholesky instead of LU: 2-4x faster on large
+/// meshes, at the price of shape preservation a little below mean-value's (the weights average the
+/// two ends' views of each edge). The package's addition to SMP's family, for
 /// `Parameterization_method::symmetric_mean_value`.
+///
+/// `parameterize()` is SMP's fixed-border scheme (the border parameterizer, then one linear system
+/// for the inner vertices) written for these weights: each edge's weight once, the inner vertices'
+/// system assembled directly (the border's UVs moved to the right-hand side) and solved by
+/// `Symmetric_sparse_solver` for both coordinates at once, on flat arrays. SMP's generic
+/// `Fixed_border_parameterizer_3::parameterize()` (still available through the base class, and
+/// used by the tests as the reference) traverses the component into hash sets, asks for every
+/// weight twice and goes through the solver traits; on the 1M-vertex genus-10 disk it spent 3.5 s
+/// besides the factorization. `SolverTraits` is only used by the base class's version.
+/// Precondition of `parameterize()`: the mesh is one connected component, with `bhd` on its only
+/// border cycle (what `unfold()` checks before it runs a parameterizer).
 template <class SeamMesh, class BorderParameterizer, class SolverTraits>
 class Symmetric_mean_value_parameterizer_3
   : public CGAL::Surface_mesh_parameterization::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits>
@@ -533,10 +544,85 @@ class Symmetric_mean_value_parameterizer_3
   typedef typename CGAL::Kernel_traits<Point_3>::Kernel::FT NT;
 
 public:
+  typedef typename boost::graph_traits<SeamMesh>::halfedge_descriptor halfedge_descriptor;
+
   explicit Symmetric_mean_value_parameterizer_3(BorderParameterizer border = BorderParameterizer(),
                                                 SolverTraits solver = SolverTraits())
     : Base(border, solver)
   {}
+
+  /// See the class comment. Returns SMP's error codes: the border parameterizer's, or
+  /// ERROR_CANNOT_SOLVE_LINEAR_SYSTEM if the factorization or the solve fails.
+  template <class VertexUVMap, class VertexIndexMap, class VertexParameterizedMap>
+  CGAL::Surface_mesh_parameterization::Error_code
+  parameterize(SeamMesh& mesh, halfedge_descriptor bhd, VertexUVMap uvmap, VertexIndexMap vimap,
+               VertexParameterizedMap vpmap)
+  {
+    namespace SMP = CGAL::Surface_mesh_parameterization;
+    typedef typename boost::property_traits<VertexUVMap>::value_type Point_2;
+    const SMP::Error_code status = this->get_border_parameterizer().parameterize(mesh, bhd, uvmap, vimap, vpmap);
+    if(status != SMP::OK) return status;
+
+    // inner vertices (not parameterized by the border parameterizer), numbered 0..m-1
+    const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
+    std::vector<Eigen::Index> inner(n, -1);
+    std::vector<vertex_descriptor> inner_vertices;
+    for(vertex_descriptor v : vertices(mesh))
+      if(!get(vpmap, v))
+      {
+        inner[static_cast<std::size_t>(get(vimap, v))] = Eigen::Index(inner_vertices.size());
+        inner_vertices.push_back(v);
+      }
+    const Eigen::Index m = Eigen::Index(inner_vertices.size());
+    if(m == 0) return SMP::OK;
+
+    // one weight per edge with an inner end (such an edge has two faces: it is not on the border)
+    const Point_map points = get(CGAL::vertex_point, mesh);
+    std::vector<Eigen::Triplet<double> > entries;
+    entries.reserve(std::size_t(7 * m));
+    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(m);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
+    for(auto e : edges(mesh))
+    {
+      const halfedge_descriptor h = halfedge(e, mesh);
+      const vertex_descriptor v_i = source(h, mesh), v_j = target(h, mesh);
+      const Eigen::Index i = inner[static_cast<std::size_t>(get(vimap, v_i))];
+      const Eigen::Index j = inner[static_cast<std::size_t>(get(vimap, v_j))];
+      if(i < 0 && j < 0) continue;
+      if(is_border(h, mesh) || is_border(opposite(h, mesh), mesh)) return SMP::ERROR_NO_TOPOLOGICAL_DISC;
+      const double w = weight(get(points, v_i), get(points, v_j), get(points, target(next(h, mesh), mesh)),
+                              get(points, target(next(opposite(h, mesh), mesh), mesh)));
+      // row a of the system gets w (x_a - x_b): -w at column b, or w u_b on the right if b is fixed
+      auto add = [&](Eigen::Index a, Eigen::Index b, vertex_descriptor v_b) {
+        if(a < 0) return;
+        diagonal[a] += w;
+        if(b >= 0) { entries.emplace_back(int(a), int(b), -w); return; }
+        const Point_2 q = get(uvmap, v_b);
+        rhs(a, 0) += w * CGAL::to_double(q.x());
+        rhs(a, 1) += w * CGAL::to_double(q.y());
+      };
+      add(i, j, v_j);
+      add(j, i, v_i);
+    }
+    for(Eigen::Index i = 0; i < m; ++i) entries.emplace_back(int(i), int(i), diagonal[i]);
+    internal::Sparse_matrix A(m, m);
+    A.setFromTriplets(entries.begin(), entries.end());
+    Eigen::MatrixXd x;
+    try
+    {
+      internal::Symmetric_sparse_solver solver;
+      solver.compute(A);
+      x = solver.solve(rhs);
+    }
+    catch(const internal::Linear_solver_error&) { return SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM; }
+    if(!x.allFinite()) return SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    for(Eigen::Index i = 0; i < m; ++i)
+    {
+      put(uvmap, inner_vertices[std::size_t(i)], Point_2(x(i, 0), x(i, 1)));
+      put(vpmap, inner_vertices[std::size_t(i)], true);
+    }
+    return SMP::OK;
+  }
 
 protected:
   NT compute_w_ij(const SeamMesh& mesh, vertex_descriptor v_i,
@@ -548,16 +634,21 @@ protected:
     --v_k;
     ++v_l;
     const Point_map points = get(CGAL::vertex_point, mesh);
-    const Vector3d p_i = to_vector3d(get(points, v_i)), p_j = to_vector3d(get(points, *v_j));
-    const Vector3d p_k = to_vector3d(get(points, *v_k)), p_l = to_vector3d(get(points, *v_l));
+    return NT(weight(get(points, v_i), get(points, *v_j), get(points, *v_k), get(points, *v_l)));
+  }
+
+private:
+  // The weight of the edge ij whose two faces have third vertices k and l: Floater's weight at each
+  // end (the tangents of the half angles the edge makes with the two neighbouring edges at that
+  // end, over the edge's length: SMP's mean-value weight, without trigonometry), averaged.
+  static double weight(const Point_3& point_i, const Point_3& point_j, const Point_3& point_k, const Point_3& point_l)
+  {
+    const Vector3d p_i = to_vector3d(point_i), p_j = to_vector3d(point_j);
+    const Vector3d p_k = to_vector3d(point_k), p_l = to_vector3d(point_l);
     const Vector3d ij = sub3(p_j, p_i), ji = sub3(p_i, p_j);
-    const double length = norm3(ij);
-    // Floater's weight at each end: the tangents of the half angles the edge makes with the two
-    // neighbouring edges at that end, over the edge's length (SMP's mean-value weight, computed
-    // without trigonometry)
     const double at_i = tan_half_angle(ij, sub3(p_k, p_i)) + tan_half_angle(ij, sub3(p_l, p_i));
     const double at_j = tan_half_angle(ji, sub3(p_k, p_j)) + tan_half_angle(ji, sub3(p_l, p_j));
-    return NT((at_i + at_j) / (2 * length));
+    return (at_i + at_j) / (2 * norm3(ij));
   }
 };
 
