@@ -32,6 +32,17 @@ target_link_libraries(Surface_mesh_cut_graph INTERFACE
   CGAL::CGAL Eigen3::Eigen Boost::graph Spectra::Spectra SMCG::SuiteSparse TBB::tbb)
 target_compile_definitions(Surface_mesh_cut_graph INTERFACE
   CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB)
+# CHOLMOD's one-thread OpenMP regions without libgomp's system calls (internal/Serial_openmp_scope.h):
+# compiled into every program that links the package.
+include(GNUInstallDirs)
+if(SMCG_HAS_OPENMP_RUNTIME)
+  target_sources(Surface_mesh_cut_graph INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/Surface_mesh_cut_graph/serial_openmp_regions.cpp>
+    $<INSTALL_INTERFACE:$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/Surface_mesh_cut_graph/serial_openmp_regions.cpp>)
+  target_link_libraries(Surface_mesh_cut_graph INTERFACE ${CMAKE_DL_LIBS})
+  install(FILES src/Surface_mesh_cut_graph/serial_openmp_regions.cpp
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/Surface_mesh_cut_graph)
+endif()
 
 # The bundled default mesh and CGAL's data set (extracted into the build tree for tests).
 set(SMCG_DEFAULT_MESH "${CMAKE_CURRENT_SOURCE_DIR}/data/genus2.off")

@@ -7,6 +7,8 @@
 #ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_SPARSE_LINEAR_SOLVERS_H
 #define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_SPARSE_LINEAR_SOLVERS_H
 
+#include <CGAL/Surface_mesh_cut_graph/internal/Serial_openmp_scope.h>
+
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
@@ -16,10 +18,6 @@
 #else
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
-#endif
-
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_OPENMP_RUNTIME
-#include <omp.h>
 #endif
 
 #include <cstdlib>
@@ -50,41 +48,6 @@ inline const char* eigen_info_message(Eigen::ComputationInfo info)
   }
   return "unknown error";
 }
-
-/// While alive, OpenMP parallel regions opened by the calling thread run on that thread alone
-/// (max-active-levels 0, a per-thread setting: other threads are not affected), and the previous
-/// setting comes back at the end of the scope. Every CHOLMOD call of the package runs inside one:
-/// Debian's CHOLMOD (SuiteSparse 5) opens OpenMP regions of 4 threads around the front assembly
-/// of its supernodal factorization, whatever OMP_NUM_THREADS says, and their wake-ups and
-/// spin-waits cost more than they bring with the serial BLAS the package installs: on the
-/// benchmark's plates (2 cores, 2026-12-12) one supernodal factorization took 1.3x as long at
-/// 100k vertices and 2x at 1M (6.1 s against 3.0 s) with them. Setting the environment variable
-/// SMCG_CHOLMOD_OPENMP (to anything) leaves CHOLMOD's regions as they are. Without an OpenMP
-/// runtime this does nothing.
-class Serial_openmp_scope
-{
-public:
-  Serial_openmp_scope()
-  {
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_OPENMP_RUNTIME
-    static const bool keep_threads = std::getenv("SMCG_CHOLMOD_OPENMP") != nullptr;
-    if(keep_threads) return;
-    m_previous = omp_get_max_active_levels();
-    omp_set_max_active_levels(0);
-#endif
-  }
-  ~Serial_openmp_scope()
-  {
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_OPENMP_RUNTIME
-    if(m_previous >= 0) omp_set_max_active_levels(m_previous);
-#endif
-  }
-  Serial_openmp_scope(const Serial_openmp_scope&) = delete;
-  Serial_openmp_scope& operator=(const Serial_openmp_scope&) = delete;
-
-private:
-  int m_previous = -1;
-};
 
 /// Below this many rows CHOLMOD factors simplicially, above it supernodally: the supernodal kernels
 /// (dense BLAS calls on fronts, with OpenMP regions around them) only pay off on large fronts. On the
