@@ -123,7 +123,8 @@ void check_cut_graph(const TM& m_star, const SMCG::Cut_graph<TM, Point>& out, co
   if(s.link_paths > 0) { EXPECT_GT(s.link_path_length, 0.); }
   // Without meridian gluing, γ is exactly the link paths.
   EXPECT_NEAR(s.cut_length, s.link_path_length, 1e-9 * (1. + s.link_path_length));
-  if(c.schedule == SMCG::Embedding_schedule::paper && input.boundaries > 0)
+  // (Through a source point the link paths are a tree of the dual graph, all inserted at once: no solve.)
+  if(c.schedule == SMCG::Embedding_schedule::paper && input.boundaries > 0 && c.variant != SMCG::Link_variant::source_point)
   {
     EXPECT_GE(s.number_of_embeddings + 1, s.link_paths); // one solve per link (the first may be cached)
   }
@@ -691,9 +692,75 @@ TEST(Cut_graph_builder_regression, GrowthGuardGivesAClearError)
     {
       const std::string message = e.what();
       EXPECT_NE(message.find("the disk grew to"), std::string::npos) << message;
-      EXPECT_NE(message.find("cross ever more edges"), std::string::npos) << message;
+      EXPECT_NE(message.find("link paths"), std::string::npos) << message;
+      EXPECT_NE(message.find("cross"), std::string::npos) << message;
       EXPECT_NE(message.find(std::to_string(num_vertices(m_star)) + " vertices"), std::string::npos) << message;
     }
+  }
+}
+
+// A plate of `n` x `n` unit cells with a hole at every cell of odd row and column (holes two cells
+// apart, away from the rim), reached from below through a channel one cell wide and `length`
+// cells long: every vertex of the channel lies on the outer boundary.
+inline Surface_mesh plate_behind_a_channel(int n, int length)
+{
+  Surface_mesh mesh;
+  std::map<std::pair<int, int>, Surface_mesh::Vertex_index> index;
+  auto vertex = [&](int i, int j) {
+    auto it = index.find(std::make_pair(i, j));
+    if(it != index.end()) return it->second;
+    const auto v = mesh.add_vertex(Surface_mesh::Point(i, j, 0.1 * std::sin(0.7 * i + 0.3 * j)));
+    index.emplace(std::make_pair(i, j), v);
+    return v;
+  };
+  auto add_cell = [&](int i, int j) {
+    mesh.add_face(vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1));
+    mesh.add_face(vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1));
+  };
+  const int channel = n / 2;
+  for(int j = 0; j < length; ++j) add_cell(channel, j);
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+      if(!(i % 2 == 1 && j % 2 == 1 && i <= n - 2 && j <= n - 2)) add_cell(i, length + j);
+  return mesh;
+}
+
+// Through a source point at the mouth of a channel without interior vertices (issue 6, the
+// cheese.off case in small): every link path must cross the channel's faces. One path after the
+// other, each crossed every edge the earlier ones had left across the channel; the tree of paths
+// side by side crosses each face of M* once per path through it.
+TYPED_TEST(Cut_graph_builder_test, SourceInAStripWithoutInteriorVertices)
+{
+  typedef TypeParam TM;
+  typedef boost::graph_traits<TM> GT;
+  const int n = 12, length = 6;
+  const TM m_star = convert<TM>(plate_behind_a_channel(n, length));
+  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
+  ASSERT_EQ(star.genus, 0);
+  ASSERT_EQ(star.boundaries, std::size_t(1 + ((n - 1) / 2) * ((n - 1) / 2)));
+  // s: the lower left corner of the channel, whose neighbours are all on the boundary.
+  typename GT::vertex_descriptor s = GT::null_vertex();
+  const auto vpm = get(CGAL::vertex_point, m_star);
+  for(auto v : vertices(m_star))
+    if(get(vpm, v).y() == 0. && get(vpm, v).x() == double(n / 2)) s = v;
+  ASSERT_NE(s, GT::null_vertex());
+  for(auto h : CGAL::halfedges_around_target(s, m_star)) ASSERT_TRUE(is_border(source(h, m_star), m_star));
+  SMCG::Cut_graph_builder<TM> builder(m_star);
+  for(SMCG::Embedding_schedule schedule : {SMCG::Embedding_schedule::single, SMCG::Embedding_schedule::paper})
+  {
+    const Case c{SMCG::Link_variant::source_point, schedule, Source_kind::on_boundary};
+    SMCG::Cut_graph_builder_options<TM> options;
+    options.variant = c.variant;
+    options.schedule = c.schedule;
+    options.source_point = s;
+    SMCG::Cut_graph<TM> out;
+    ASSERT_NO_THROW(builder.build(options, out)) << case_name(c);
+    check_cut_graph(m_star, out, c, "plate behind a channel");
+    EXPECT_EQ(out.statistics.edge_path_fallbacks, 0u);
+    // Each path crosses at most two faces per cell on its way (up the channel, then across the
+    // plate), and each crossing costs two disk vertices.
+    const std::size_t paths = star.boundaries - 1;
+    EXPECT_LE(num_vertices(out.disk), num_vertices(m_star) + 2 * paths * (2 * (length + 2 * n) + 2)) << case_name(c);
   }
 }
 

@@ -110,10 +110,13 @@ struct Cut_graph_builder_options
   /// Growth guard: `build()` stops with std::runtime_error once the disk has more than
   /// `maximum_growth` times the vertices of M* plus `growth_allowance` vertices. Cutting along the
   /// link paths copies their vertices and splits the faces they cross, so the disk normally stays
-  /// within a few times M* (elephant-with-holes through a source point, 109 boundaries: 6x); link
-  /// paths that must squeeze between earlier ones can double it every few links instead (cheese.off
-  /// through a source point, 266 boundaries), and the guard turns that into a clear error.
-  double maximum_growth = 16.;
+  /// within a few times M*. Through a source point every path leaves s, side by side with the
+  /// others, and each face crossing costs two vertices: 4x on elephant-with-holes (109 boundaries),
+  /// 25x on cheese.off (266 boundaries, an M* made mostly of thin strips between meridians); the
+  /// limit is checked before that surgery, from the number of crossings. Link paths that must
+  /// squeeze between earlier ones (the one-at-a-time fallback) can double the disk every few links
+  /// instead, and the guard turns that into a clear error.
+  double maximum_growth = 32.;
   std::size_t growth_allowance = 200000;
 };
 
@@ -126,7 +129,8 @@ struct Cut_graph_statistics
   std::size_t link_paths = 0;
   /// Link paths that start on an earlier link path (only in the bifurcation variant).
   std::size_t bifurcations = 0;
-  /// Sparse solves of a planar embedding (a cached embedding of M* counts once per builder).
+  /// Sparse solves of a planar embedding (a cached embedding of M* counts once per builder; none
+  /// through a source point, whose link paths follow a tree of the dual graph).
   std::size_t number_of_embeddings = 0;
   /// Steps of the single schedule that needed a fresh embedding because the segment met a slit.
   std::size_t reembeddings = 0;
@@ -356,9 +360,14 @@ private:
 /// starts to any other boundary through interior vertices and edges only, and counted in
 /// `Cut_graph_statistics::edge_path_fallbacks`.
 ///
-/// Through a source point, only s and the copies that the link cuts make of it are link starts,
-/// not the partner copy of s across a meridian through s: every link then leaves a corner of the
-/// word at s, and the schema keeps 3b̄ - 2 sides (3b̄ for an interior s).
+/// Through a source point the planar embedding is not used: all link paths are built at once, as
+/// a shortest-path tree from s in the dual graph of M* whose branches carry their paths side by
+/// side, inserted by one surgery (each path crosses the faces of M* on its way, never those an
+/// earlier path made). Only s itself is a link start, not the partner copy of s across a meridian
+/// through s: every link then leaves a corner of the word at s, and the schema keeps 3b̄ - 2 sides
+/// (3b̄ for an interior s). If some boundary cannot be reached through the dual graph, the links
+/// are made one at a time from s and the copies of s the earlier cuts made, by segments of the
+/// embedding and, where a segment meets a linked hole, by routed paths (`edge_path_fallbacks`).
 ///
 /// A closed M* (b̄ = 0, a sphere) is cut along one slit, the paper's schema γ₁γ₁⁻¹: the shortest
 /// edge path (Dijkstra, 3D edge lengths) from a vertex a to the vertex b farthest from it, where
@@ -443,10 +452,13 @@ public:
   /// Builds the disk M̄ and the cut-graph γ for `options` into `output` (whose meshes are
   /// cleared first). Cost: the embeddings (one sparse factorization each: b̄ - 1 with the paper's
   /// schedule, usually 1 with the single one, none when the cached embedding of M* serves), plus
-  /// O(n) per link for the bookkeeping and O(boundary size * log) for each closest pair.
+  /// O(n) per link for the bookkeeping and O(boundary size * log) for each closest pair. Through a
+  /// source point: no embedding, O(F log F) for the tree of link paths and one surgery, linear in
+  /// the number of faces the paths cross.
   /// \throws std::invalid_argument for a missing or invalid source point or outer boundary, and
   ///         std::runtime_error if a segment cannot be traced even on a fresh embedding and no
-  ///         interior edge path joins the allowed starts to another boundary either.
+  ///         interior edge path joins the allowed starts to another boundary either, or if the disk
+  ///         would outgrow `Cut_graph_builder_options::maximum_growth`.
   template <class Point>
   void build(const Options& options, Cut_graph<TriangleMesh, Point>& output) const;
 
@@ -696,26 +708,38 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
   };
   auto distance3 = [&](vertex_descriptor a, vertex_descriptor b) { return length3(point_of(a), point_of(b)); };
+  auto edge_midpoint = [&](halfedge_descriptor h) {
+    const std::array<double, 3> a = point_of(source(h, disk)), b = point_of(target(h, disk));
+    return std::array<double, 3>{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+  };
 
   Link_visitor<TriangleMesh, State> visitor(state);
   internal::Surgery_options surgery_options;
   surgery_options.snap_tolerance = options.snap_tolerance;
   std::size_t step = 0; // link paths inserted so far
 
-  // Cuts along the chain of halfedges `path` (from its start to its end), then labels the new
-  // border halfedges Γ_step^± by the direction along the path.
-  auto cut_and_label = [&](const std::vector<halfedge_descriptor>& path) {
-    for(std::size_t i = 0; i < path.size(); ++i)
-    {
-      put(state.stamp, source(path[i], disk), std::make_pair(step + 1, i));
-      put(state.stamp, target(path[i], disk), std::make_pair(step + 1, i + 1));
-      stats.link_path_length += distance3(source(path[i], disk), target(path[i], disk));
-    }
+  // Cuts along the chains of halfedges `paths` (each from its start to its end), then labels the
+  // new border halfedges Γ_k^± by the direction along their path, k counting from `step`. Several
+  // paths are cut at once only when they all start at one vertex (the source point) and are
+  // disjoint elsewhere: an edge at a copy of that vertex takes its path from its other end.
+  auto cut_and_label = [&](const std::vector<std::vector<halfedge_descriptor> >& paths) {
+    typedef std::pair<std::size_t, std::size_t> Stamp;
+    const std::size_t first = step + 1, last = step + paths.size(); // stamps of the new paths
+    for(std::size_t k = 0; k < paths.size(); ++k)
+      for(std::size_t i = 0; i < paths[k].size(); ++i)
+      {
+        put(state.stamp, source(paths[k][i], disk), Stamp(first + k, i));
+        put(state.stamp, target(paths[k][i], disk), Stamp(first + k, i + 1));
+        stats.link_path_length += distance3(source(paths[k][i], disk), target(paths[k][i], disk));
+      }
+    const vertex_descriptor start = source(paths.front().front(), disk);
+    const std::size_t shared_start = paths.size() > 1 ? get(state.uncut, start) : std::size_t(npos);
     std::vector<edge_descriptor> cut_edges;
-    for(halfedge_descriptor h : path) cut_edges.push_back(edge(h, disk));
+    std::size_t new_sides = 0;
+    for(const std::vector<halfedge_descriptor>& path : paths)
+      for(halfedge_descriptor h : path) cut_edges.push_back(edge(h, disk));
     internal::cut_along_edges(disk, cut_edges, vpm, visitor);
-    // Every border halfedge at a vertex of the path; the unlabelled ones are the new sides.
-    const vertex_descriptor start = source(path.front(), disk);
+    // Every border halfedge at a vertex of the paths; the unlabelled ones are the new sides.
     halfedge_descriptor b = halfedge(start, disk);
     if(!is_border(b, disk))
       for(halfedge_descriptor h : halfedges_around_target(start, disk))
@@ -725,18 +749,23 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     for(halfedge_descriptor h : halfedges_around_face(b, disk))
     {
       if(get(state.labelled, h)) continue;
-      const auto ps = get(state.stamp, source(h, disk)), pt = get(state.stamp, target(h, disk));
-      if(ps.first != step + 1 || pt.first != step + 1)
-        throw std::runtime_error("Cut_graph_builder: internal error, an unlabelled border edge off the link path");
+      Stamp ps = get(state.stamp, source(h, disk)), pt = get(state.stamp, target(h, disk));
+      if(get(state.uncut, source(h, disk)) == shared_start) ps = Stamp(pt.first, 0);
+      if(get(state.uncut, target(h, disk)) == shared_start) pt = Stamp(ps.first, 0);
+      if(ps.first != pt.first || ps.first < first || ps.first > last)
+        throw std::runtime_error("Cut_graph_builder: internal error, an unlabelled border edge off the link paths");
       Boundary_label label;
       label.kind = Boundary_label::link_path;
-      label.index = step;
+      label.index = ps.first - 1;
       label.is_reversed = pt.second < ps.second;
       put(out.labels, h, label);
       put(state.labelled, h, true);
+      ++new_sides;
     }
-    ++step;
-    ++stats.link_paths;
+    if(new_sides != 2 * cut_edges.size())
+      throw std::runtime_error("Cut_graph_builder: internal error, the link paths do not all lie on one boundary after the cut");
+    step += paths.size();
+    stats.link_paths += paths.size();
   };
 
   if(loops_star == 0)
@@ -797,7 +826,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     }
     stats.linking_ms += ms_since(t0);
     const Clock::time_point t1 = Clock::now();
-    cut_and_label(path);
+    cut_and_label(std::vector<std::vector<halfedge_descriptor> >(1, path));
     stats.surgery_ms += ms_since(t1);
   }
   else
@@ -1043,8 +1072,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
           const vertex_descriptor z = target(next(opposite(xy, disk), disk), disk);
           if(is_border(z, disk) && (get(loop_of, z) == npos || get(loop_of, z) == base)) continue;
           if(z == it.second) continue;
-          const std::array<double, 3> x = point_of(source(xy, disk)), y = point_of(target(xy, disk));
-          const std::array<double, 3> m{0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1]), 0.5 * (x[2] + y[2])};
+          const std::array<double, 3> m = edge_midpoint(xy);
           const double d = it.first + length3(point_of(it.second), m) + length3(m, point_of(z));
           if(d < get(dist, z))
           {
@@ -1135,10 +1163,6 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       auto is_interior_edge = [&](halfedge_descriptor h) {
         return !is_border(h, disk) && !is_border(opposite(h, disk), disk);
       };
-      auto midpoint = [&](halfedge_descriptor h) {
-        const std::array<double, 3> a = point_of(source(h, disk)), b = point_of(target(h, disk));
-        return std::array<double, 3>{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
-      };
       // Nodes in the queue: a vertex, or an edge (its midpoint) given by one of its halfedges.
       struct Item { double d; vertex_descriptor v; halfedge_descriptor e; };
       auto greater = [](const Item& x, const Item& y) { return x.d > y.d; };
@@ -1183,7 +1207,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
             if(is_interior_edge(vw)) relax_vertex(target(vw, disk), it.d + length3(pv, point_of(target(vw, disk))), along);
             Step across = along;
             across.face_side = wu;
-            relax_edge(wu, it.d + length3(pv, midpoint(wu)) + crossing_penalty, across);
+            relax_edge(wu, it.d + length3(pv, edge_midpoint(wu)) + crossing_penalty, across);
           }
           continue;
         }
@@ -1193,7 +1217,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         const halfedge_descriptor entered = get(edge_step, edge(e, disk)).face_side;
         const halfedge_descriptor g = opposite(entered, disk); // x -> y in the face beyond
         if(is_border(g, disk)) continue;
-        const std::array<double, 3> pm = midpoint(g);
+        const std::array<double, 3> pm = edge_midpoint(g);
         Step across;
         across.from_edge = g;
         across.face_side = g;
@@ -1202,8 +1226,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         Step to_yz = across, to_zx = across;
         to_yz.face_side = yz;
         to_zx.face_side = zx;
-        relax_edge(yz, it.d + length3(pm, midpoint(yz)) + crossing_penalty, to_yz);
-        relax_edge(zx, it.d + length3(pm, midpoint(zx)) + crossing_penalty, to_zx);
+        relax_edge(yz, it.d + length3(pm, edge_midpoint(yz)) + crossing_penalty, to_yz);
+        relax_edge(zx, it.d + length3(pm, edge_midpoint(zx)) + crossing_penalty, to_zx);
       }
       if(reached == GT::null_vertex()) return false;
       // Walk back from the goal to a start; every crossing step names its face, and a face
@@ -1250,7 +1274,220 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       return true;
     };
 
-    while(true)
+    // The source variant's link paths, all at once (Fig. 6c), so that no path has to squeeze
+    // between the cuts of earlier ones (issue 6: one path after the other, cheese.off grew to 1.9M
+    // vertices after 115 of its 265 links). They follow a shortest-path tree from s to the nearest
+    // vertex of every boundary but the one through s, in the dual graph: faces joined across
+    // interior edges, a face reached at the midpoint of its entry edge, 3D lengths. The dual graph
+    // needs no interior vertex, so s may lie in a strip of faces without any. The faces around s are
+    // the roots, left by their edge opposite s; a face (x, y, z) entered by x y is left by z x and
+    // y z, and its far corner z may end a path; a neighbour of s on a boundary ends one along their
+    // edge. An entry edge carries one curve per path below it, side by side: in the order from x to
+    // y, the curves that leave by z x, the one that ends at z, those that leave by y z, so that no
+    // two cross in any face, and curve j of n crosses the edge at t = (j + 1) / (n + 1). The curves
+    // meet only at s and each ends on its own boundary: cut open, they give the word
+    // γ₁Γ₁γ₂Γ₁⁻¹Γ₂γ₃Γ₂⁻¹… of 3b̄ - 2 sides (3b̄ for an interior s). Each crossing adds a vertex, so the
+    // disk grows by twice the summed lengths of the paths in faces (cheese.off: M* 100,863
+    // vertices, 1.19M crossings, 2.49M disk vertices; most of its M* are thin strips between
+    // meridians, so edge paths through interior vertices, tried as a minimum-cost flow, saved 0.2%).
+    // Fills `curves` in label order and returns the number of crossings; npos if a boundary cannot
+    // be reached (the one-at-a-time route below then serves). Cost: O(F log F) for the tree, plus
+    // the number of crossings.
+    auto source_tree_curves = [&](std::vector<Surface_curve<TriangleMesh> >& curves) -> std::size_t {
+      curves.clear();
+      const double infinity = std::numeric_limits<double>::infinity();
+      auto loop_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), disk);
+      for(vertex_descriptor v : vertices(disk)) put(loop_of, v, npos);
+      for(std::size_t r = 0; r < loops.size(); ++r)
+        for(halfedge_descriptor b : halfedges_around_face(loops[r], disk)) put(loop_of, target(b, disk), r);
+      auto is_goal = [&](vertex_descriptor v) { return get(loop_of, v) != npos && get(loop_of, v) != base; };
+      // Per face: distance to the midpoint of its entry edge, the entry halfedge (in the face),
+      // whether it is settled (the roots from the start), the curves through it, the label of the
+      // first one, and the boundary whose path ends at its far corner.
+      auto distance = get(CGAL::dynamic_face_property_t<double>(), disk);
+      auto entry = get(CGAL::dynamic_face_property_t<halfedge_descriptor>(), disk);
+      auto settled = get(CGAL::dynamic_face_property_t<bool>(), disk);
+      auto through = get(CGAL::dynamic_face_property_t<std::size_t>(), disk);
+      auto first_curve = get(CGAL::dynamic_face_property_t<std::size_t>(), disk);
+      auto goal_at = get(CGAL::dynamic_face_property_t<std::size_t>(), disk);
+      for(face_descriptor f : faces(disk))
+      {
+        put(distance, f, infinity);
+        put(entry, f, GT::null_halfedge());
+        put(settled, f, false);
+        put(through, f, 0);
+        put(goal_at, f, npos);
+      }
+      // The end of the path to each boundary: its vertex, and the face whose far corner it is (null:
+      // the edge from s).
+      struct Goal { double d; vertex_descriptor z; face_descriptor f; };
+      std::vector<Goal> goals(loops.size(), Goal{infinity, GT::null_vertex(), GT::null_face()});
+      auto offer = [&](vertex_descriptor z, double d, face_descriptor f) {
+        if(is_goal(z) && d < goals[get(loop_of, z)].d) goals[get(loop_of, z)] = Goal{d, z, f};
+      };
+      typedef std::pair<double, face_descriptor> Item;
+      auto greater = [](const Item& x, const Item& y) { return x.first > y.first; };
+      std::priority_queue<Item, std::vector<Item>, decltype(greater)> queue(greater);
+      auto relax = [&](halfedge_descriptor into, double d) { // into: the entry halfedge, in the face beyond
+        if(is_border(into, disk)) return;
+        const face_descriptor f = face(into, disk);
+        if(get(settled, f) || d >= get(distance, f)) return;
+        put(distance, f, d);
+        put(entry, f, into);
+        queue.push(Item(d, f));
+      };
+      const std::array<double, 3> ps = point_of(s);
+      for(halfedge_descriptor h : halfedges_around_target(s, disk))
+        if(!is_border(h, disk)) put(settled, face(h, disk), true); // the roots
+      for(halfedge_descriptor h : halfedges_around_target(s, disk))
+      {
+        offer(source(h, disk), length3(ps, point_of(source(h, disk))), GT::null_face());
+        if(is_border(h, disk)) continue;
+        const halfedge_descriptor opposite_s = next(next(h, disk), disk);
+        relax(opposite(opposite_s, disk), length3(ps, edge_midpoint(opposite_s)));
+      }
+      while(!queue.empty())
+      {
+        const Item it = queue.top();
+        queue.pop();
+        const face_descriptor f = it.second;
+        if(get(settled, f)) continue;
+        put(settled, f, true);
+        const halfedge_descriptor xy = get(entry, f), yz = next(xy, disk), zx = next(yz, disk);
+        const std::array<double, 3> m = edge_midpoint(xy);
+        offer(target(yz, disk), it.first + length3(m, point_of(target(yz, disk))), f);
+        relax(opposite(zx, disk), it.first + length3(m, edge_midpoint(zx)));
+        relax(opposite(yz, disk), it.first + length3(m, edge_midpoint(yz)));
+      }
+      // The parent of a tree face: the face across its entry edge (a root, or a tree face).
+      auto parent = [&](face_descriptor f) { return face(opposite(get(entry, f), disk), disk); };
+      auto is_tree_child = [&](halfedge_descriptor side) { // side: a halfedge of a face, towards the child
+        const halfedge_descriptor into = opposite(side, disk);
+        return !is_border(into, disk) && get(entry, face(into, disk)) == into && get(through, face(into, disk)) > 0;
+      };
+      std::size_t number_of_curves = 0, crossings = 0;
+      for(std::size_t r = 0; r < loops.size(); ++r)
+      {
+        if(r == base) continue;
+        if(goals[r].z == GT::null_vertex()) return npos;
+        ++number_of_curves;
+        if(goals[r].f == GT::null_face()) continue;
+        put(goal_at, goals[r].f, r);
+        for(face_descriptor f = goals[r].f; get(entry, f) != GT::null_halfedge(); f = parent(f))
+        {
+          put(through, f, get(through, f) + 1);
+          ++crossings;
+        }
+      }
+      // Labels, top down: around s, an edge to a boundary takes the next label, and the face beyond
+      // the edge opposite s the next `through` ones; the curves through a face (x, y, z) entered by
+      // x y, from `first_curve` on, are those of the child across z x, the one ending at z, those
+      // of the child across y z.
+      std::vector<std::size_t> loop_of_curve(number_of_curves, npos);
+      std::size_t next_label = 0;
+      std::vector<face_descriptor> stack;
+      for(halfedge_descriptor h : halfedges_around_target(s, disk))
+      {
+        const vertex_descriptor a = source(h, disk);
+        if(is_goal(a) && goals[get(loop_of, a)].z == a && goals[get(loop_of, a)].f == GT::null_face())
+          loop_of_curve[next_label++] = get(loop_of, a);
+        if(is_border(h, disk) || !is_tree_child(next(next(h, disk), disk))) continue;
+        const face_descriptor root_child = face(opposite(next(next(h, disk), disk), disk), disk);
+        put(first_curve, root_child, next_label);
+        next_label += get(through, root_child);
+        stack.assign(1, root_child);
+        while(!stack.empty())
+        {
+          const face_descriptor f = stack.back();
+          stack.pop_back();
+          const halfedge_descriptor xy = get(entry, f), yz = next(xy, disk), zx = next(yz, disk);
+          std::size_t label = get(first_curve, f);
+          if(is_tree_child(zx))
+          {
+            const face_descriptor child = face(opposite(zx, disk), disk);
+            put(first_curve, child, label);
+            label += get(through, child);
+            stack.push_back(child);
+          }
+          if(get(goal_at, f) != npos) loop_of_curve[label++] = get(goal_at, f);
+          if(is_tree_child(yz))
+          {
+            const face_descriptor child = face(opposite(yz, disk), disk);
+            put(first_curve, child, label);
+            stack.push_back(child);
+          }
+        }
+      }
+      if(next_label != number_of_curves)
+        throw std::runtime_error("Cut_graph_builder: internal error, the source tree lost a link path");
+      // Each curve: s, its crossings from the root down, its end.
+      std::vector<face_descriptor> branch;
+      curves.resize(number_of_curves);
+      for(std::size_t k = 0; k < number_of_curves; ++k)
+      {
+        const Goal& goal = goals[loop_of_curve[k]];
+        Surface_curve<TriangleMesh>& curve = curves[k];
+        curve.is_closed = false;
+        Edge_point<TriangleMesh> ep;
+        ep.halfedge = halfedge(s, disk);
+        ep.t = 1.;
+        curve.points.push_back(ep);
+        branch.clear();
+        if(goal.f != GT::null_face())
+          for(face_descriptor f = goal.f; get(entry, f) != GT::null_halfedge(); f = parent(f)) branch.push_back(f);
+        for(std::size_t i = branch.size(); i-- > 0;)
+        {
+          ep.halfedge = get(entry, branch[i]);
+          ep.t = double(k - get(first_curve, branch[i]) + 1) / double(get(through, branch[i]) + 1);
+          curve.points.push_back(ep);
+        }
+        ep.halfedge = halfedge(goal.z, disk);
+        ep.t = 1.;
+        curve.points.push_back(ep);
+      }
+      return crossings;
+    };
+
+    // The growth guard (`Cut_graph_builder_options::maximum_growth`) on a disk of `size` vertices
+    // after `links` link paths; `why` ends the message.
+    auto check_growth = [&](std::size_t size, std::size_t links, const std::string& why) {
+      if(double(size) <= options.maximum_growth * double(n_star) + double(options.growth_allowance))
+        return;
+      std::ostringstream message;
+      message << "Cut_graph_builder: the disk grew to " << size << " vertices after " << links
+              << " link paths (M* has " << n_star << " vertices and " << loops_star << " boundaries; the limit is "
+              << options.maximum_growth << "x + " << options.growth_allowance << "): " << why;
+      throw std::runtime_error(message.str());
+    };
+
+    bool linked_through_tree = false;
+    if(source_variant)
+    {
+      const Clock::time_point t0 = Clock::now();
+      std::vector<Surface_curve<TriangleMesh> > curves;
+      const std::size_t crossings = source_tree_curves(curves);
+      stats.linking_ms += ms_since(t0);
+      linked_through_tree = (crossings != npos);
+      if(linked_through_tree && !curves.empty())
+      {
+        // Known before any surgery: each crossing becomes a vertex and the cut doubles it; s and the
+        // path ends get a copy per path.
+        check_growth(num_vertices(disk) + 2 * crossings + 2 * curves.size(), curves.size(),
+                     "the link paths through the source point, a tree of shortest paths side by side, cross " +
+                         std::to_string(crossings) + " edges of M*");
+        const Clock::time_point t1 = Clock::now();
+        internal::Surgery_options tree_surgery = surgery_options;
+        tree_surgery.open_curves_may_share_ends = true;
+        const std::vector<std::vector<halfedge_descriptor> > paths =
+            internal::insert_curves(disk, curves, vpm, tree_surgery, visitor);
+        for(const std::vector<halfedge_descriptor>& path : paths)
+          if(path.empty()) throw std::runtime_error("Cut_graph_builder: a link path through the source point has no edge");
+        cut_and_label(paths);
+        stats.surgery_ms += ms_since(t1);
+      }
+    }
+
+    while(!linked_through_tree)
     {
       // Current loops: mark each border vertex with its loop.
       const Clock::time_point t_link = Clock::now();
@@ -1415,19 +1652,11 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         throw std::runtime_error("Cut_graph_builder: link path " + std::to_string(step) + " has no edge");
       uv_fresh = false;
       if(options.schedule == Embedding_schedule::paper) state.uv_valid = false;
-      cut_and_label(paths[0]);
+      cut_and_label(paths);
       stats.surgery_ms += ms_since(t1);
-      if(double(num_vertices(disk)) > options.maximum_growth * double(n_star) + double(options.growth_allowance))
-      {
-        std::ostringstream message;
-        message << "Cut_graph_builder: the disk grew to " << num_vertices(disk) << " vertices after " << step
-                << " link paths (M* has " << n_star << " vertices and " << loops_star << " boundaries; the limit is "
-                << options.maximum_growth << "x + " << options.growth_allowance << "): the link paths "
-                << (source_variant ? "through the source point " : "")
-                << "cross ever more edges between the earlier ones on this mesh"
-                << (source_variant ? "; the bifurcation variant does not" : "");
-        throw std::runtime_error(message.str());
-      }
+      check_growth(num_vertices(disk), step, std::string("the link paths ") + (source_variant ? "through the source point " : "") +
+                   "cross ever more edges between the earlier ones on this mesh" +
+                   (source_variant ? "; the bifurcation variant does not" : ""));
       // The target loop merged into the base loop (a slit from an interior s leaves it as the base).
       if(base == npos)
         base = target_loop;

@@ -41,6 +41,10 @@ struct Surgery_options
   /// `t > 1 - snap_tolerance` is moved to the vertex, so that no sliver triangle appears, unless
   /// snapping would make the curves touch themselves or each other or run along an edge.
   double snap_tolerance = 0.05;
+  /// Open curves may share end vertices (the link paths through a source point all start at s):
+  /// such a vertex is an end of every curve that uses it, no crossing snaps to it, and the curves
+  /// must still be disjoint elsewhere. Off: every vertex belongs to one curve.
+  bool open_curves_may_share_ends = false;
 };
 
 /// No-op visitor of the surgery; derive from it and hide the members you need.
@@ -212,7 +216,8 @@ void triangulate_face(typename boost::graph_traits<TM>::halfedge_descriptor h, T
 ///
 /// \returns for each curve the halfedges it now runs along, in curve order: the whole cycle for a
 /// closed curve, from the first to the last point for an open one.
-/// \pre the curves refer to the current `tm`, are pairwise disjoint and simple, every face of `tm`
+/// \pre the curves refer to the current `tm`, are pairwise disjoint (with
+/// `options.open_curves_may_share_ends`: disjoint but for shared end vertices) and simple, every face of `tm`
 /// is a triangle, and two consecutive points of a curve lie on a common face.
 /// Cost: O(m log m + sum over crossed faces of k^3), m the number of curve points, k the number of
 /// corners of a crossed face after the edge splits (small).
@@ -275,18 +280,31 @@ insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >&
         on_edge[items[c][i].e].push_back(std::make_pair(items[c][i].t, std::make_pair(c, i)));
   for(auto& entry : on_edge) std::sort(entry.second.begin(), entry.second.end());
 
-  // Forced vertices may be used by one curve only.
+  // An end point of an open curve, which may be shared with other curves' ends (see the option).
+  auto is_shareable_end = [&](std::size_t c, std::size_t i, std::size_t n) {
+    return options.open_curves_may_share_ends && !curves[c].is_closed && (i == 0 || i + 1 == n);
+  };
+  std::set<vertex_descriptor> shared_ends;
+
+  // Forced vertices may be used by one curve only (shared ends aside).
   std::map<vertex_descriptor, std::size_t> vertex_owner; // vertex -> curve
   for(std::size_t c = 0; c < items.size(); ++c)
-    for(const Item& item : items[c])
-      if(item.forced != null_vertex)
+    for(std::size_t i = 0; i < items[c].size(); ++i)
+      if(items[c][i].forced != null_vertex)
       {
+        const Item& item = items[c][i];
+        if(is_shareable_end(c, i, items[c].size())) { shared_ends.insert(item.forced); continue; }
         auto inserted = vertex_owner.insert(std::make_pair(item.forced, c));
         if(!inserted.second && inserted.first->second != c)
           throw std::invalid_argument("insert_curves: curves " + std::to_string(inserted.first->second) +
                                       " and " + std::to_string(c) + " both pass through vertex " +
                                       surgery_detail::vertex_name(item.forced, tm));
       }
+
+  for(vertex_descriptor v : shared_ends)
+    if(vertex_owner.count(v))
+      throw std::invalid_argument("insert_curves: vertex " + surgery_detail::vertex_name(v, tm) +
+                                  " is the end of some curves and inside curve " + std::to_string(vertex_owner[v]));
 
   auto is_incident = [&](halfedge_descriptor h, vertex_descriptor v) {
     return source(h, tm) == v || target(h, tm) == v;
@@ -348,7 +366,7 @@ insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >&
   //   over no other curve;
   // - a neighbour of the run on an edge incident to the vertex is the first point from the vertex
   //   on that edge: the curve will then run along the piece of edge between them.
-  std::set<vertex_descriptor> taken;
+  std::set<vertex_descriptor> taken(shared_ends.begin(), shared_ends.end());
   for(Run& run : runs)
   {
     const std::vector<Item>& its = items[run.curve];
@@ -440,7 +458,7 @@ insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >&
       const std::vector<Location>& loc = locations[c];
       const std::size_t n = loc.size();
       for(std::size_t i = 0; i < n; ++i)
-        if(loc[i].v != null_vertex)
+        if(loc[i].v != null_vertex && !(is_shareable_end(c, i, n) && shared_ends.count(loc[i].v)))
         {
           auto inserted = used.insert(std::make_pair(loc[i].v, c));
           if(!inserted.second)
