@@ -691,7 +691,9 @@ TEST(Cut_graph_builder_regression, GrowthGuardGivesAClearError)
     catch(const std::runtime_error& e)
     {
       const std::string message = e.what();
-      EXPECT_NE(message.find("the disk grew to"), std::string::npos) << message;
+      // (Through a source point the size is known before the surgery: "would grow to".)
+      EXPECT_NE(message.find(variant == SMCG::Link_variant::source_point ? "the disk would grow to" : "the disk grew to"),
+                std::string::npos) << message;
       EXPECT_NE(message.find("link paths"), std::string::npos) << message;
       EXPECT_NE(message.find("cross"), std::string::npos) << message;
       EXPECT_NE(message.find(std::to_string(num_vertices(m_star)) + " vertices"), std::string::npos) << message;

@@ -363,6 +363,56 @@ TYPED_TEST(Mesh_surgery_test, CutAlongTree)
   EXPECT_EQ(visitor.duplicated, 3u); // degrees 3, 2, 1, 1, 1: (3-1) + (2-1)
 }
 
+// Open curves that share an end vertex (the link paths through a source point): rejected by
+// default, inserted side by side with `open_curves_may_share_ends`, each from v across the edge
+// opposite v in one of its faces to the far corner beyond; cut open, they are one slit through v.
+TYPED_TEST(Mesh_surgery_test, OpenCurvesMayShareAnEnd)
+{
+  typedef boost::graph_traits<TypeParam> GT;
+  TypeParam tm = convert<TypeParam>(generate_surface(2, 0, 4));
+  const SMCG::Mesh_topology before = SMCG::compute_mesh_topology(tm);
+  typename GT::vertex_descriptor v = GT::null_vertex();
+  for(auto u : vertices(tm))
+    if(degree(u, tm) >= 6) { v = u; break; }
+  ASSERT_NE(v, GT::null_vertex());
+  std::vector<typename GT::halfedge_descriptor> corners; // target v, one per face
+  for(auto h : CGAL::halfedges_around_target(v, tm)) corners.push_back(h);
+  std::vector<SMCG::Surface_curve<TypeParam> > curves;
+  std::set<typename GT::vertex_descriptor> ends;
+  for(std::size_t k : {std::size_t(0), std::size_t(3)})
+  {
+    const auto h = corners[k];
+    const auto across = next(next(h, tm), tm); // the edge opposite v
+    SMCG::Surface_curve<TypeParam> curve;
+    curve.points.push_back(SMCG::Edge_point<TypeParam>{h, 1.});
+    curve.points.push_back(SMCG::Edge_point<TypeParam>{across, 0.5});
+    const auto beyond = next(opposite(across, tm), tm); // to the far corner of the face beyond
+    curve.points.push_back(SMCG::Edge_point<TypeParam>{beyond, 1.});
+    ends.insert(target(beyond, tm));
+    curves.push_back(curve);
+  }
+  ASSERT_EQ(ends.size(), 2u);
+  Counting_visitor<TypeParam> visitor;
+  SMCGI::Surgery_options options;
+  EXPECT_THROW(SMCGI::insert_curves(tm, curves, get(CGAL::vertex_point, tm), options, visitor), std::invalid_argument);
+  options.open_curves_may_share_ends = true;
+  const auto chains = SMCGI::insert_curves(tm, curves, get(CGAL::vertex_point, tm), options, visitor);
+  ASSERT_EQ(chains.size(), 2u);
+  std::vector<typename GT::edge_descriptor> slit;
+  for(const auto& chain : chains)
+  {
+    ASSERT_EQ(chain.size(), 2u);
+    EXPECT_EQ(source(chain.front(), tm), v);
+    for(auto h : chain) slit.push_back(edge(h, tm));
+  }
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(tm));
+  SMCGI::cut_along_edges(tm, slit, get(CGAL::vertex_point, tm), visitor);
+  const SMCG::Mesh_topology after = SMCG::compute_mesh_topology(tm);
+  EXPECT_EQ(after.euler_characteristic, before.euler_characteristic - 1);
+  EXPECT_EQ(after.boundaries, before.boundaries + 1);
+  EXPECT_EQ(after.genus, before.genus);
+}
+
 // Bad input is reported, not silently accepted.
 TYPED_TEST(Mesh_surgery_test, TouchingCurvesAreRejected)
 {

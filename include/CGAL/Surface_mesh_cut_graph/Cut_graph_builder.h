@@ -721,7 +721,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
   // Cuts along the chains of halfedges `paths` (each from its start to its end), then labels the
   // new border halfedges Γ_k^± by the direction along their path, k counting from `step`. Several
   // paths are cut at once only when they all start at one vertex (the source point) and are
-  // disjoint elsewhere: an edge at a copy of that vertex takes its path from its other end.
+  // disjoint elsewhere: an edge at a copy of that vertex (`is_source`, not its partner across a
+  // meridian, which may end a path) takes its path from its other end.
   auto cut_and_label = [&](const std::vector<std::vector<halfedge_descriptor> >& paths) {
     typedef std::pair<std::size_t, std::size_t> Stamp;
     const std::size_t first = step + 1, last = step + paths.size(); // stamps of the new paths
@@ -733,7 +734,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         stats.link_path_length += distance3(source(paths[k][i], disk), target(paths[k][i], disk));
       }
     const vertex_descriptor start = source(paths.front().front(), disk);
-    const std::size_t shared_start = paths.size() > 1 ? get(state.uncut, start) : std::size_t(npos);
+    const bool shared_start = paths.size() > 1;
     std::vector<edge_descriptor> cut_edges;
     std::size_t new_sides = 0;
     for(const std::vector<halfedge_descriptor>& path : paths)
@@ -750,8 +751,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     {
       if(get(state.labelled, h)) continue;
       Stamp ps = get(state.stamp, source(h, disk)), pt = get(state.stamp, target(h, disk));
-      if(get(state.uncut, source(h, disk)) == shared_start) ps = Stamp(pt.first, 0);
-      if(get(state.uncut, target(h, disk)) == shared_start) pt = Stamp(ps.first, 0);
+      if(shared_start && get(state.is_source, source(h, disk))) ps = Stamp(pt.first, 0);
+      if(shared_start && get(state.is_source, target(h, disk))) pt = Stamp(ps.first, 0);
       if(ps.first != pt.first || ps.first < first || ps.first > last)
         throw std::runtime_error("Cut_graph_builder: internal error, an unlabelled border edge off the link paths");
       Boundary_label label;
@@ -1449,12 +1450,13 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     };
 
     // The growth guard (`Cut_graph_builder_options::maximum_growth`) on a disk of `size` vertices
-    // after `links` link paths; `why` ends the message.
-    auto check_growth = [&](std::size_t size, std::size_t links, const std::string& why) {
+    // after `links` link paths (`predicted`: before the surgery); `why` ends the message.
+    auto check_growth = [&](std::size_t size, std::size_t links, bool predicted, const std::string& why) {
       if(double(size) <= options.maximum_growth * double(n_star) + double(options.growth_allowance))
         return;
       std::ostringstream message;
-      message << "Cut_graph_builder: the disk grew to " << size << " vertices after " << links
+      message << "Cut_graph_builder: the disk " << (predicted ? "would grow to " : "grew to ") << size
+              << " vertices after " << links
               << " link paths (M* has " << n_star << " vertices and " << loops_star << " boundaries; the limit is "
               << options.maximum_growth << "x + " << options.growth_allowance << "): " << why;
       throw std::runtime_error(message.str());
@@ -1472,7 +1474,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       {
         // Known before any surgery: each crossing becomes a vertex and the cut doubles it; s and the
         // path ends get a copy per path.
-        check_growth(num_vertices(disk) + 2 * crossings + 2 * curves.size(), curves.size(),
+        check_growth(num_vertices(disk) + 2 * crossings + 2 * curves.size(), curves.size(), true,
                      "the link paths through the source point, a tree of shortest paths side by side, cross " +
                          std::to_string(crossings) + " edges of M*");
         const Clock::time_point t1 = Clock::now();
@@ -1654,7 +1656,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       if(options.schedule == Embedding_schedule::paper) state.uv_valid = false;
       cut_and_label(paths);
       stats.surgery_ms += ms_since(t1);
-      check_growth(num_vertices(disk), step, std::string("the link paths ") + (source_variant ? "through the source point " : "") +
+      check_growth(num_vertices(disk), step, false, std::string("the link paths ") + (source_variant ? "through the source point " : "") +
                    "cross ever more edges between the earlier ones on this mesh" +
                    (source_variant ? "; the bifurcation variant does not" : ""));
       // The target loop merged into the base loop (a slit from an interior s leaves it as the base).
