@@ -168,16 +168,6 @@ void check_all_variants(const TriangleMesh& tm, const std::string& name,
   for(SMCG::Link_variant variant : all_variants)
   {
     const std::string key = name + " " + SMCG::link_variant_name(variant);
-    // Known open problem (issue 6 note): through a source point, the 265 link paths of cheese.off
-    // (genus 133) all leave s, which lies in a thin strip of M* without interior vertices, so each
-    // path crosses every edge that the earlier ones left across the strip: 7, 49, 114, ... 20k
-    // crossings per path, 100k vertices to 1.9M after 115 links, where the builder's growth guard
-    // stops it with a clear error (about 20 s). Reported, not run.
-    if(variant == SMCG::Link_variant::source_point && family.input_topology().genus > 50)
-    {
-      std::cout << "NOT RUN (known, too slow) " << key << "\n";
-      continue;
-    }
     std::string summary;
     const Check check = check_member(tm, family, variant, schedule, summary);
     const bool known = known_failures().count(key) > 0;
