@@ -186,8 +186,8 @@ private:
 /// mesh is read in the constructor and not needed afterwards.
 ///
 /// Time step (underflow guard): t = max(h^2, (D / K)^2), h the mean edge length (the paper's
-/// recommended t = m h^2 with m = 1), D the edge-graph eccentricity of a far vertex (double-sweep Dijkstra,
-/// the largest over the connected components) and K = `diameter_steps`. The solution of step I
+/// recommended t = m h^2 with m = 1), D the edge-graph eccentricity of each connected component's
+/// first vertex (one Dijkstra sweep; the largest over the components) and K = `diameter_steps`. The solution of step I
 /// decays like exp(-d / sqrt(t)) at distance d from the sources, so with t = h^2 it falls below the
 /// double range (exp(-708)) about 700 edge rings away, and the gradient there is 0 / 0. Every
 /// distance is at most the diameter, and the diameter at most 2 D (D is an eccentricity), so with
@@ -219,9 +219,9 @@ public:
 
   /// Assembles L (counting its negative weights), the masses, the per-face gradient operator and the
   /// time step, and analyses L's pattern for both factorizations; `factorize()` does the rest.
-  /// Cost: one symbolic analysis + O(n log n) (two Dijkstra sweeps) with a small constant. With
+  /// Cost: one symbolic analysis + O(n log n) (one Dijkstra sweep) with a small constant. With
   /// `in_parallel` (and TBB) the work runs as two pairs of halves on two threads: L beside the face
-  /// operators, then the analysis beside the sweeps (at 100k vertices each pair takes about as
+  /// operators, then the analysis beside the sweep (at 100k vertices each pair takes about as
   /// long as each other); `factorize()` may factor on two threads. Precondition: a
   /// triangle mesh (checked: throws std::invalid_argument), `vim` a bijection onto 0..n-1.
   template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
@@ -255,7 +255,8 @@ public:
   std::size_t number_of_edges() const { return m_number_of_edges; }
   double time_step() const { return m_time_step; }
   double mean_edge_length() const { return m_mean_edge_length; }
-  /// Edge-graph eccentricity of a far vertex, the largest over the components (see the class comment).
+  /// Edge-graph eccentricity of each component's first vertex, the largest over the components (see
+  /// the class comment).
   double diameter_estimate() const { return m_diameter; }
   std::size_t number_of_vertices() const { return std::size_t(m_mass.size()); }
 
@@ -468,24 +469,25 @@ private:
     return farthest;
   }
 
-  // Double sweep in each connected component of the edge graph (which also labels them): from its
-  // first vertex to the farthest one a, then from every such a at once (one per component, so
-  // each a only reaches its own component). Returns the largest eccentricity of an a.
+  // One Dijkstra sweep in each connected component of the edge graph, from its first vertex (which
+  // also labels the components); returns the largest eccentricity found. Any vertex's eccentricity
+  // bounds the component's diameter within a factor 2, which is all the time step needs (see the
+  // class comment); a second sweep from the far end would tighten it at the cost of another run.
   double estimate_diameter()
   {
     const std::size_t n = number_of_vertices();
     const double infinity = std::numeric_limits<double>::infinity();
     m_component.assign(n, 0);
     std::vector<double> distance(n, infinity);
-    std::vector<std::size_t> far_vertices;
+    std::size_t components = 0;
+    double result = 0;
     for(std::size_t i = 0; i < n; ++i)
       if(distance[i] == infinity)
-        far_vertices.push_back(dijkstra({i}, distance, long(far_vertices.size())));
-    m_number_of_components = far_vertices.size();
-    std::fill(distance.begin(), distance.end(), infinity);
-    dijkstra(far_vertices, distance, -1);
-    double result = 0;
-    for(double d : distance) if(std::isfinite(d)) result = (std::max)(result, d);
+      {
+        const std::size_t far = dijkstra({i}, distance, long(components++));
+        result = (std::max)(result, distance[far]);
+      }
+    m_number_of_components = components;
     return result;
   }
 
