@@ -391,8 +391,8 @@ struct Geodesic_distance_options
 /// (`internal::Heat_method`, which documents its time step, boundary conditions and shift) and falls
 /// back to CGAL's intrinsic Delaunay mode for a set of sources whose heat is not positive.
 /// Cost, package method: construction = cotangent Laplacian + one Dijkstra sweep + one symbolic
-/// analysis + two numerical sparse Cholesky factorizations of the Laplacian's pattern (1.5x, about
-/// 2x and 1.7-1.8x one Cholesky of L at 10k, 100k and 1M vertices, see
+/// analysis + two numerical sparse Cholesky factorizations of the Laplacian's pattern (1.4x, 2.0x
+/// and 1.7x one Cholesky of L at 10k, 100k and 1M vertices, see
 /// benchmark/Surface_mesh_cut_graph/README.md); `compute` = two
 /// back-solves + O(n + number of sources). CGAL's modes: construction = two factorizations from
 /// scratch (and, intrinsic Delaunay, edge flips); `compute` = two back-solves + O(n x number of
