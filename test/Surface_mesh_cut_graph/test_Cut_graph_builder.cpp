@@ -19,6 +19,7 @@
 #include <type_traits>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace SMCG = CGAL::Surface_mesh_cut_graph;
@@ -455,8 +456,14 @@ struct Genus_zero_stage
   SMCG::Reeb_graph_2_manifold<TM, Field> reeb_graph;
   SMCG::Handle_cutter<TM, Field> cutter;
 
+  const TM& m_star;
+  SMCG::Mesh_topology star;
+  typedef decltype(labels_and_gluing(std::declval<const SMCG::Handle_cutter<TM, Field>&>())) Labelled;
+  Labelled labelled; // M*'s border labels and the gluing of its vertices
+
   explicit Genus_zero_stage(const TM& input)
-    : f(height_field(input)), reeb_graph(input, f), cutter(reeb_graph)
+    : f(height_field(input)), reeb_graph(input, f), cutter(reeb_graph), m_star(cutter.mesh()),
+      star(SMCG::compute_mesh_topology(m_star)), labelled(labels_and_gluing(cutter))
   {}
 
   static Field height_field(const TM& input)
@@ -473,14 +480,12 @@ void check_chain(const TM& input, int genus, int boundaries, const std::string& 
   typedef boost::graph_traits<TM> GT;
   const Genus_zero_stage<TM> stage(input);
   const auto& cutter = stage.cutter;
-  const TM& m_star = cutter.mesh();
-  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
+  const TM& m_star = stage.m_star;
+  const SMCG::Mesh_topology& star = stage.star;
   ASSERT_EQ(star.genus, 0) << what;
   ASSERT_EQ(star.boundaries, cutter.expected_number_of_boundaries()) << what;
-
-  const auto labelled = labels_and_gluing(cutter);
-  const auto labels = labelled.first;
-  const auto gluing = labelled.second;
+  const auto labels = stage.labelled.first;
+  const auto gluing = stage.labelled.second;
 
   SMCG::Cut_graph_builder<TM> builder(m_star, labels);
   builder.set_vertex_gluing(gluing);
@@ -544,12 +549,11 @@ void check_chain_with_collapsed_embedding(const TM& input, int genus, const std:
 {
   const Genus_zero_stage<TM> stage(input);
   const auto& cutter = stage.cutter;
-  const TM& m_star = cutter.mesh();
-  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
+  const TM& m_star = stage.m_star;
+  const SMCG::Mesh_topology& star = stage.star;
   ASSERT_EQ(star.genus, 0) << what;
-  const auto labelled = labels_and_gluing(cutter);
-  const auto labels = labelled.first;
-  const auto gluing = labelled.second;
+  const auto labels = stage.labelled.first;
+  const auto gluing = stage.labelled.second;
   SMCG::Cut_graph_builder<TM> builder(m_star, labels);
   builder.set_vertex_gluing(gluing);
   for(const Case& c : cases)
@@ -608,13 +612,12 @@ void check_source_on_a_meridian(const TM& input, int genus, const std::string& w
   typedef boost::graph_traits<TM> GT;
   const Genus_zero_stage<TM> stage(input);
   const auto& cutter = stage.cutter;
-  const TM& m_star = cutter.mesh();
-  const SMCG::Mesh_topology star = SMCG::compute_mesh_topology(m_star);
+  const TM& m_star = stage.m_star;
+  const SMCG::Mesh_topology& star = stage.star;
   ASSERT_EQ(star.genus, 0) << what;
   ASSERT_EQ(star.boundaries, std::size_t(2 * genus)) << what << ": every meridian closed";
-  const auto labelled = labels_and_gluing(cutter);
-  const auto labels = labelled.first;
-  const auto gluing = labelled.second;
+  const auto labels = stage.labelled.first;
+  const auto gluing = stage.labelled.second;
   std::map<std::size_t, std::size_t> class_size;
   for(auto v : vertices(m_star)) ++class_size[get(gluing, v)];
   // s: a meridian vertex, so that its partner copy is a vertex of M* too.

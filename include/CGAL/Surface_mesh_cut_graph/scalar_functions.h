@@ -96,6 +96,70 @@ void check_scalar_function_input(const TriangleMesh& tm, const char* what)
                                 "(triangulate it first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces)");
 }
 
+/// The edge graph of a mesh in compressed form, by vertex index: the neighbours of vertex i are
+/// neighbour[offset[i] .. offset[i + 1]), with the Euclidean lengths of the edges. Built once in
+/// O(n) for the Dijkstra runs of the sampling and of the far-apart vertices.
+class Edge_graph
+{
+public:
+  template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
+  Edge_graph(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
+  {
+    const auto by_index = vertices_by_index(tm, vim);
+    const std::size_t n = by_index.size();
+    m_offset.assign(n + 1, 0);
+    m_neighbour.reserve(2 * std::size_t(num_edges(tm)));
+    m_length.reserve(2 * std::size_t(num_edges(tm)));
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const Vector3d p = to_vector3d(get(vpm, by_index[i]));
+      if(halfedge(by_index[i], tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
+        for(auto h : CGAL::halfedges_around_target(halfedge(by_index[i], tm), tm))
+        {
+          m_neighbour.push_back(static_cast<std::size_t>(get(vim, source(h, tm))));
+          m_length.push_back(norm3(sub3(to_vector3d(get(vpm, source(h, tm))), p)));
+        }
+      m_offset[i + 1] = m_neighbour.size();
+    }
+  }
+
+  std::size_t number_of_vertices() const { return m_offset.size() - 1; }
+
+  /// Dijkstra from `starts` that lowers `distance` (by index) where it can and stops where it
+  /// cannot: on an array of infinities, the distances from the nearest start; on the distances from
+  /// earlier starts, the distances from the nearest of all of them, visiting only the vertices that
+  /// get closer (and their rim). Cost O(visited log visited).
+  void lower_distances(const std::vector<std::size_t>& starts, std::vector<double>& distance) const
+  {
+    typedef std::pair<double, std::size_t> Entry; // (distance, index): ties broken by index
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    for(std::size_t s : starts) { distance[s] = 0; queue.emplace(0., s); }
+    while(!queue.empty())
+    {
+      const Entry top = queue.top();
+      queue.pop();
+      if(top.first > distance[top.second]) continue;
+      for(std::size_t e = m_offset[top.second]; e < m_offset[top.second + 1]; ++e)
+      {
+        const double d = top.first + m_length[e];
+        if(d < distance[m_neighbour[e]]) { distance[m_neighbour[e]] = d; queue.emplace(d, m_neighbour[e]); }
+      }
+    }
+  }
+
+  /// The distances (by index) from the nearest of `sources`; infinity where none is reached.
+  std::vector<double> distances(const std::vector<std::size_t>& sources) const
+  {
+    std::vector<double> distance(number_of_vertices(), std::numeric_limits<double>::infinity());
+    lower_distances(sources, distance);
+    return distance;
+  }
+
+private:
+  std::vector<std::size_t> m_offset, m_neighbour;
+  std::vector<double> m_length;
+};
+
 /// Dijkstra over the edge graph with Euclidean edge lengths; returns the distance of every vertex
 /// (by index) from the sources. Cost O(n log n).
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
@@ -103,28 +167,7 @@ std::vector<double> edge_graph_distances(const TriangleMesh& tm, const VertexPoi
                                          const VertexIndexMap& vim,
                                          const std::vector<std::size_t>& sources)
 {
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  const std::vector<vertex_descriptor> by_index = vertices_by_index(tm, vim);
-  std::vector<double> distance(by_index.size(), std::numeric_limits<double>::infinity());
-  typedef std::pair<double, std::size_t> Entry; // (distance, index): ties broken by index
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  for(std::size_t s : sources) { distance[s] = 0; queue.emplace(0., s); }
-  while(!queue.empty())
-  {
-    const Entry top = queue.top();
-    queue.pop();
-    if(top.first > distance[top.second]) continue;
-    const vertex_descriptor v = by_index[top.second];
-    const Vector3d p = to_vector3d(get(vpm, v));
-    for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
-    {
-      const vertex_descriptor w = source(h, tm);
-      const std::size_t j = static_cast<std::size_t>(get(vim, w));
-      const double d = top.first + norm3(sub3(to_vector3d(get(vpm, w)), p));
-      if(d < distance[j]) { distance[j] = d; queue.emplace(d, j); }
-    }
-  }
-  return distance;
+  return Edge_graph(tm, vpm, vim).distances(sources);
 }
 
 /// Index of the largest finite value (first one on ties).
@@ -143,57 +186,20 @@ inline std::size_t index_of_maximum(const std::vector<double>& values)
 /// so every component gets a sample before any gets a second). Returns min(count, n) distinct vertex
 /// indices. Cost: one Dijkstra from vertex 0, then one per sample that only goes on where it brings
 /// a vertex closer to the samples (the new sample's region of nearest vertices and its rim), so
-/// about n log(count) vertex visits in all after the first two, on a compressed adjacency built once.
+/// about n log(count) vertex visits in all after the first two.
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
 std::vector<std::size_t> farthest_point_sampling(const TriangleMesh& tm, const VertexPointMap& vpm,
                                                  const VertexIndexMap& vim, std::size_t count)
 {
-  const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> by_index = vertices_by_index(tm, vim);
-  const std::size_t n = by_index.size();
-  // compressed adjacency: the neighbours of vertex i are neighbour[offset[i] .. offset[i + 1])
-  std::vector<std::size_t> offset(n + 1, 0), neighbour;
-  std::vector<double> length;
-  neighbour.reserve(2 * std::size_t(num_edges(tm)));
-  length.reserve(2 * std::size_t(num_edges(tm)));
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const Vector3d p = to_vector3d(get(vpm, by_index[i]));
-    if(halfedge(by_index[i], tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
-      for(auto h : CGAL::halfedges_around_target(halfedge(by_index[i], tm), tm))
-      {
-        neighbour.push_back(static_cast<std::size_t>(get(vim, source(h, tm))));
-        length.push_back(norm3(sub3(to_vector3d(get(vpm, source(h, tm))), p)));
-      }
-    offset[i + 1] = neighbour.size();
-  }
-  const double infinity = std::numeric_limits<double>::infinity();
-  typedef std::pair<double, std::size_t> Entry; // (distance, index): ties broken by index
-  // Dijkstra from `start` that lowers `distance` where it can and stops where it cannot
-  auto lower_from = [&](std::size_t start, std::vector<double>& distance) {
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-    distance[start] = 0;
-    queue.emplace(0., start);
-    while(!queue.empty())
-    {
-      const Entry top = queue.top();
-      queue.pop();
-      if(top.first > distance[top.second]) continue;
-      for(std::size_t e = offset[top.second]; e < offset[top.second + 1]; ++e)
-      {
-        const double d = top.first + length[e];
-        if(d < distance[neighbour[e]]) { distance[neighbour[e]] = d; queue.emplace(d, neighbour[e]); }
-      }
-    }
-  };
-  std::vector<double> nearest(n, infinity);
-  lower_from(0, nearest);
+  const Edge_graph graph(tm, vpm, vim);
+  const std::size_t n = graph.number_of_vertices();
+  std::size_t next = index_of_maximum(graph.distances({0}));
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
   std::vector<std::size_t> samples;
-  std::size_t next = index_of_maximum(nearest);
-  std::fill(nearest.begin(), nearest.end(), infinity);
   while(samples.size() < (std::min)(count, n))
   {
     samples.push_back(next);
-    lower_from(next, nearest);
+    graph.lower_distances({next}, nearest);
     nearest[next] = -1; // never chosen twice, even with zero-length edges
     next = 0;
     for(std::size_t i = 1; i < n; ++i) if(nearest[i] > nearest[next]) next = i; // infinity first
@@ -207,8 +213,9 @@ template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
 std::pair<std::size_t, std::size_t> far_apart_vertices(const TriangleMesh& tm, const VertexPointMap& vpm,
                                                        const VertexIndexMap& vim)
 {
-  const std::size_t a = index_of_maximum(edge_graph_distances(tm, vpm, vim, {0}));
-  const std::size_t b = index_of_maximum(edge_graph_distances(tm, vpm, vim, {a}));
+  const Edge_graph graph(tm, vpm, vim);
+  const std::size_t a = index_of_maximum(graph.distances({0}));
+  const std::size_t b = index_of_maximum(graph.distances({a}));
   return {a, b};
 }
 

@@ -187,9 +187,10 @@ private:
 ///
 /// Time step (underflow guard): t = max(h^2, (D / K)^2), h the mean edge length (the paper's
 /// recommended t = m h^2 with m = 1), D the edge-graph eccentricity of each connected component's
-/// first vertex (one Dijkstra sweep; the largest over the components) and K = `diameter_steps`. The solution of step I
-/// decays like exp(-d / sqrt(t)) at distance d from the sources, so with t = h^2 it falls below the
-/// double range (exp(-708)) about 700 edge rings away, and the gradient there is 0 / 0. Every
+/// first vertex (one Dijkstra sweep; the largest over the components) and K = `diameter_steps`.
+/// The solution of step I decays like exp(-d / sqrt(t)) at distance d from the sources, so with
+/// t = h^2 it falls below the double range (exp(-708)) about 700 edge rings away, and the gradient
+/// there is 0 / 0. Every
 /// distance is at most the diameter, and the diameter at most 2 D (D is an eccentricity), so with
 /// K = 300 the heat stays above exp(-600) ~ 1e-261, clear of the smallest normal double (2.2e-308)
 /// with room for the kernel's polynomial prefactor; a larger K would sharpen the field but leave no
