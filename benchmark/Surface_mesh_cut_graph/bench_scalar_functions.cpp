@@ -184,12 +184,16 @@ void BM_Harmonic(benchmark::State& state)
   set_counters(state, tm);
 }
 
+// The Fiedler vector with the default block Krylov solver, or with Spectra's Lanczos.
+template <SMCG::Laplacian_eigen_method method>
 void BM_Eigen_2(benchmark::State& state)
 {
   const Surface_mesh& tm = mesh_of_size(state.range(0));
   Field f = field_of(tm);
+  SMCG::Laplacian_eigenfunction_options options;
+  options.solver.method = method;
   double lambda = 0;
-  for(auto _ : state) SMCG_BENCH_TRY(lambda = SMCG::laplacian_eigenfunction(tm, f));
+  for(auto _ : state) SMCG_BENCH_TRY(lambda = SMCG::laplacian_eigenfunction(tm, f, options));
   set_counters(state, tm);
   state.counters["lambda2"] = lambda;
 }
@@ -214,7 +218,8 @@ BENCHMARK(BM_Geodesic_one_more_source)->Apply(sizes);
 BENCHMARK(BM_Integral_geodesic_16)->Apply(sizes);
 BENCHMARK(BM_Curvature_geodesic)->Apply(sizes);
 BENCHMARK(BM_Harmonic)->Apply(sizes);
-BENCHMARK(BM_Eigen_2)->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_Eigen_2, SMCG::Laplacian_eigen_method::block_krylov)->Name("BM_Eigen_2")->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_Eigen_2, SMCG::Laplacian_eigen_method::lanczos)->Name("BM_Eigen_2_lanczos")->Apply(sizes);
 
 // As the cut_graph program does: freed memory stays in the process (internal/Process_memory.h), so
 // a repeated factorization does not pay first-touch page faults again; SMCG_DEFAULT_MALLOC=1 keeps

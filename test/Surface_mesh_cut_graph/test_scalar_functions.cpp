@@ -761,54 +761,139 @@ TYPED_TEST(Scalar_functions_typed, HarmonicFieldOnCylinderIsLinearInHeight)
 // ---------------------------------------------------------------------------------------------
 // Laplacian eigenfunctions
 
+namespace {
+
+const SMCG::Laplacian_eigen_method eigen_methods[] = {SMCG::Laplacian_eigen_method::block_krylov,
+                                                      SMCG::Laplacian_eigen_method::lanczos};
+
+const char* eigen_method_name(SMCG::Laplacian_eigen_method method)
+{
+  return method == SMCG::Laplacian_eigen_method::block_krylov ? "block Krylov" : "Lanczos";
+}
+
+SMCG::Laplacian_eigen_options eigen_options(SMCG::Laplacian_eigen_method method)
+{
+  SMCG::Laplacian_eigen_options options;
+  options.method = method;
+  return options;
+}
+
+// max over a, b of |x_a^T M x_b - delta_ab|
+template <class TriangleMesh>
+double m_orthonormality_error(const TriangleMesh& tm, const SMCG::Laplacian_spectrum& spectrum)
+{
+  const Eigen::VectorXd area = SMCG::internal::lumped_vertex_areas(tm, get(CGAL::vertex_point, tm), CGAL::get_initialized_vertex_index_map(tm));
+  double error = 0;
+  for(std::size_t a = 0; a < spectrum.eigenvectors.size(); ++a)
+    for(std::size_t b = a; b < spectrum.eigenvectors.size(); ++b)
+    {
+      double product = 0;
+      for(std::size_t i = 0; i < std::size_t(area.size()); ++i)
+        product += spectrum.eigenvectors[a][i] * area[Eigen::Index(i)] * spectrum.eigenvectors[b][i];
+      error = std::max(error, std::abs(product - (a == b ? 1.0 : 0.0)));
+    }
+  return error;
+}
+
+} // namespace
+
 TYPED_TEST(Scalar_functions_typed, UnitSphereSpectrumHasMultiplicities_1_3_5)
 {
   TypeParam& tm = sphere<TypeParam>(4); // 2562 vertices
-  const SMCG::Laplacian_spectrum spectrum = SMCG::laplacian_spectrum(tm, 9);
-  ASSERT_EQ(spectrum.eigenvalues.size(), 9u);
-  EXPECT_NEAR(spectrum.eigenvalues[0], 0, 1e-8);
-  for(int k = 1; k < 4; ++k) EXPECT_NEAR(spectrum.eigenvalues[std::size_t(k)], 2, 0.02) << "eigenvalue " << k + 1;
-  for(int k = 4; k < 9; ++k) EXPECT_NEAR(spectrum.eigenvalues[std::size_t(k)], 6, 0.06) << "eigenvalue " << k + 1;
+  for(SMCG::Laplacian_eigen_method method : eigen_methods)
+  {
+    SCOPED_TRACE(eigen_method_name(method));
+    const SMCG::Laplacian_spectrum spectrum = SMCG::laplacian_spectrum(tm, 9, eigen_options(method));
+    ASSERT_EQ(spectrum.eigenvalues.size(), 9u);
+    EXPECT_NEAR(spectrum.eigenvalues[0], 0, 1e-8);
+    for(int k = 1; k < 4; ++k) EXPECT_NEAR(spectrum.eigenvalues[std::size_t(k)], 2, 0.02) << "eigenvalue " << k + 1;
+    for(int k = 4; k < 9; ++k) EXPECT_NEAR(spectrum.eigenvalues[std::size_t(k)], 6, 0.06) << "eigenvalue " << k + 1;
+    EXPECT_LT(m_orthonormality_error(tm, spectrum), 1e-8);
+    // the first eigenvector is constant
+    const auto& first = spectrum.eigenvectors[0];
+    EXPECT_NEAR(*std::max_element(first.begin(), first.end()), *std::min_element(first.begin(), first.end()), 1e-8);
+  }
+}
 
-  // M-orthonormal eigenvectors
-  const Eigen::VectorXd area = SMCG::internal::lumped_vertex_areas(tm, get(CGAL::vertex_point, tm), CGAL::get_initialized_vertex_index_map(tm));
-  for(std::size_t a = 0; a < 9; ++a)
-    for(std::size_t b = a; b < 9; ++b)
-    {
-      double product = 0;
-      for(std::size_t i = 0; i < area.size(); ++i)
-        product += spectrum.eigenvectors[a][i] * area[Eigen::Index(i)] * spectrum.eigenvectors[b][i];
-      EXPECT_NEAR(product, a == b ? 1.0 : 0.0, 1e-8) << "pair " << a << ", " << b;
-    }
-  // the first eigenvector is constant
-  const auto& first = spectrum.eigenvectors[0];
-  EXPECT_NEAR(*std::max_element(first.begin(), first.end()), *std::min_element(first.begin(), first.end()), 1e-8);
+TYPED_TEST(Scalar_functions_typed, BlockKrylovFindsAFiveFoldEigenvalueWithBlocksOfFive)
+{
+  // l = 2 on the icosphere: five-fold up to round-off (an irreducible representation of the
+  // icosahedral group). A block of b vectors spans b directions of an eigenspace from the first
+  // step, so blocks of 5 find the five members of 6 at once, with equal Ritz values.
+  TypeParam& tm = sphere<TypeParam>(4);
+  SMCG::Laplacian_eigen_options options;
+  options.block_size = 5;
+  const SMCG::Laplacian_spectrum spectrum = SMCG::laplacian_spectrum(tm, 9, options);
+  for(int k = 4; k < 9; ++k) EXPECT_NEAR(spectrum.eigenvalues[std::size_t(k)], spectrum.eigenvalues[4], 1e-9) << k + 1;
+  EXPECT_NEAR(spectrum.eigenvalues[4], 6, 0.06);
+  EXPECT_LT(m_orthonormality_error(tm, spectrum), 1e-8);
 }
 
 TYPED_TEST(Scalar_functions_typed, FiedlerVectorOfLongCylinderIsMonotoneAlongAxis)
 {
   TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(make_open_cylinder(10, 24, 61));
-  Vertex_field<TypeParam> f(tm);
-  const double lambda = SMCG::laplacian_eigenfunction(tm, f.map);
-  EXPECT_NEAR(lambda, std::pow(CGAL_PI / 10, 2), 0.02 * std::pow(CGAL_PI / 10, 2)); // Neumann mode cos(pi z / L)
-  const auto values = f.values();
-  const auto p = positions(tm);
-  int sign = 0;
-  for(const auto& e : edge_list(tm))
+  for(SMCG::Laplacian_eigen_method method : eigen_methods)
   {
-    const double dz = p[e.second][2] - p[e.first][2];
-    if(std::abs(dz) < 1e-9) continue;
-    const double df = (values[e.second] - values[e.first]) * (dz > 0 ? 1 : -1);
-    ASSERT_NE(df, 0.0);
-    if(sign == 0) sign = df > 0 ? 1 : -1;
-    ASSERT_GT(sign * df, 0.0) << "Fiedler vector not monotone on edge " << e.first << "-" << e.second;
-  }
-  EXPECT_NE(sign, 0);
+    SCOPED_TRACE(eigen_method_name(method));
+    Vertex_field<TypeParam> f(tm);
+    SMCG::Laplacian_eigenfunction_options eigenfunction;
+    eigenfunction.solver.method = method;
+    const double lambda = SMCG::laplacian_eigenfunction(tm, f.map, eigenfunction);
+    EXPECT_NEAR(lambda, std::pow(CGAL_PI / 10, 2), 0.02 * std::pow(CGAL_PI / 10, 2)); // Neumann mode cos(pi z / L)
+    const auto values = f.values();
+    const auto p = positions(tm);
+    int sign = 0;
+    for(const auto& e : edge_list(tm))
+    {
+      const double dz = p[e.second][2] - p[e.first][2];
+      if(std::abs(dz) < 1e-9) continue;
+      const double df = (values[e.second] - values[e.first]) * (dz > 0 ? 1 : -1);
+      ASSERT_NE(df, 0.0);
+      if(sign == 0) sign = df > 0 ? 1 : -1;
+      ASSERT_GT(sign * df, 0.0) << "Fiedler vector not monotone on edge " << e.first << "-" << e.second;
+    }
+    EXPECT_NE(sign, 0);
 
-  // several k at once, consistent with the one-at-a-time call
-  const SMCG::Laplacian_spectrum spectrum = SMCG::laplacian_spectrum(tm, 3);
-  EXPECT_NEAR(spectrum.eigenvalues[1], lambda, 1e-9 * lambda);
-  EXPECT_NEAR(spectrum.eigenvalues[2], 4 * lambda, 0.05 * 4 * lambda); // cos(2 pi z / L)
+    // several k at once, consistent with the one-at-a-time call
+    const SMCG::Laplacian_spectrum spectrum = SMCG::laplacian_spectrum(tm, 3, eigen_options(method));
+    EXPECT_NEAR(spectrum.eigenvalues[1], lambda, 1e-9 * lambda);
+    EXPECT_NEAR(spectrum.eigenvalues[2], 4 * lambda, 0.05 * 4 * lambda); // cos(2 pi z / L)
+  }
+}
+
+TEST(Scalar_functions, EigenSolversAgreeWithRestartsAndOnSmallMeshes)
+{
+  // genus 2 with two boundaries: no symmetry, simple eigenvalues, so the eigenvectors agree too
+  // (both are signed by their largest entry).
+  Surface_mesh tm = Surface_mesh_cut_graph_test::generate_surface(2, 2, 6);
+  const SMCG::Laplacian_spectrum reference =
+      SMCG::laplacian_spectrum(tm, 4, eigen_options(SMCG::Laplacian_eigen_method::lanczos));
+  SMCG::Laplacian_eigen_options restarted;
+  restarted.krylov_dimension = 4 + 3 * 6; // the smallest basis allowed: a restart every few steps
+  for(const SMCG::Laplacian_eigen_options& options : {SMCG::Laplacian_eigen_options(), restarted})
+  {
+    const SMCG::Laplacian_spectrum spectrum = SMCG::laplacian_spectrum(tm, 4, options);
+    for(std::size_t k = 0; k < 4; ++k)
+    {
+      EXPECT_NEAR(spectrum.eigenvalues[k], reference.eigenvalues[k], 1e-9 * (1 + reference.eigenvalues[k])) << k + 1;
+      if(k == 0) continue;
+      double difference = 0;
+      for(std::size_t i = 0; i < spectrum.eigenvectors[k].size(); ++i)
+        difference = std::max(difference, std::abs(spectrum.eigenvectors[k][i] - reference.eigenvectors[k][i]));
+      EXPECT_LT(difference, 1e-6) << "eigenvector " << k + 1;
+    }
+    EXPECT_LT(m_orthonormality_error(tm, spectrum), 1e-8);
+  }
+  EXPECT_THROW(SMCG::laplacian_spectrum(tm, 4, [] { SMCG::Laplacian_eigen_options o; o.krylov_dimension = 10; return o; }()),
+               std::invalid_argument);
+
+  // 42 vertices: the block solver takes the dense route; the same spectrum as Lanczos.
+  Surface_mesh& small = sphere<Surface_mesh>(1);
+  ASSERT_EQ(num_vertices(small), 42u);
+  const SMCG::Laplacian_spectrum dense = SMCG::laplacian_spectrum(small, 5);
+  const SMCG::Laplacian_spectrum lanczos = SMCG::laplacian_spectrum(small, 5, eigen_options(SMCG::Laplacian_eigen_method::lanczos));
+  for(std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(dense.eigenvalues[k], lanczos.eigenvalues[k], 1e-9) << k + 1;
+  EXPECT_LT(m_orthonormality_error(small, dense), 1e-10);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -8,7 +8,7 @@
 // Conventions of every function here: the mesh comes first, the result is written into a writable
 // vertex property map with a floating-point value type, package options come as an options struct,
 // CGAL's own options (vertex_point_map, vertex_index_map) as a named-parameter pack last. Every
-// function is deterministic (no random numbers; ties broken by vertex index), accepts meshes with
+// function is deterministic (no random seeds: fixed start vectors; ties broken by vertex index), accepts meshes with
 // boundary, and throws std::invalid_argument (bad input) or std::runtime_error (a numerical failure)
 // with a message naming the problem. Vertex indices in options and messages are those of the vertex
 // index map (`CGAL::get_initialized_vertex_index_map`), i.e. the order of `vertices(tm)` for
@@ -919,19 +919,46 @@ void harmonic_function(const TriangleMesh& tm, FunctionMap fmap,
 // 6. Laplacian eigenfunctions (Dong et al. 2006)
 // -------------------------------------------------------------------------------------------------
 
+/// The eigen solvers of `laplacian_spectrum()`. Both work on the shift-inverted pencil: one sparse
+/// Cholesky factorization of L - sigma M, then back-solves.
+enum class Laplacian_eigen_method
+{
+  /// Block Krylov iteration with thick restarts (a block Lanczos process with full
+  /// re-orthogonalization): each step back-solves a block of `block_size` vectors at once, which on
+  /// a supernodal factor costs about two single back-solves for four vectors (the factor is read
+  /// once). A block of b vectors finds every member of an eigenvalue of multiplicity up to b, so no
+  /// verification run is needed. Default. 100k-vertex genus-1 plate, k = 2 (2026-12-13): 10 block
+  /// steps, about 3.5x one factorization + solve; Spectra's Lanczos below: 11x.
+  block_krylov,
+  /// Spectra's shift-invert Lanczos (`SymGEigsShiftSolver`), one vector per back-solve, with
+  /// `extra_eigenpairs` and a deflated verification run for repeated eigenvalues. The issue's
+  /// reference method.
+  lanczos
+};
+
 /// Options of the Laplacian eigen solvers.
 struct Laplacian_eigen_options
 {
-  /// Eigenpairs computed beyond those asked for: Lanczos can miss members of a repeated eigenvalue
-  /// when it stops at exactly the requested number.
+  Laplacian_eigen_method method = Laplacian_eigen_method::block_krylov;
+  /// Block Krylov: vectors per block; 0: the number of pairs asked for + 2, within [4, 8]. It bounds
+  /// the multiplicity of an eigenvalue that is surely found in full (the unit sphere's l-th
+  /// eigenvalue has multiplicity 2l + 1). Wider blocks cost more per step than they save in steps:
+  /// on the 10k plate, 9 pairs took 60 ms with blocks of 4, 99 ms with 8, 147 ms with 12.
+  std::size_t block_size = 0;
+  /// Lanczos: eigenpairs computed beyond those asked for (Lanczos can miss members of a repeated
+  /// eigenvalue when it stops at exactly the requested number).
   std::size_t extra_eigenpairs = 3;
-  /// Lanczos basis size; 0: max(2 nev + 1, nev + 16), nev = requested + extra, capped by n.
+  /// Basis size before a restart. Lanczos: 0 means max(2 nev + 1, nev + 16), nev = requested +
+  /// extra. Block Krylov: 0 means 12 blocks (at least 48 vectors). Capped by the number of vertices.
   std::size_t krylov_dimension = 0;
+  /// Lanczos restarts, or block Krylov steps (one block back-solve each).
   std::size_t maximum_iterations = 1000;
+  /// A pair (lambda, x) has converged when |(L - sigma M)^{-1} M x - nu x|_M <= tolerance * nu,
+  /// nu = 1 / (lambda - sigma): the residual of the shift-inverted problem, as Spectra measures it.
   double tolerance = 1e-10;
-  /// After the first Lanczos run, deflate the pairs found and run again to catch members of repeated
-  /// eigenvalues it missed (repeated until nothing new is found). Costs one more short run (about
-  /// extra_eigenpairs + 17 back-solves); turn off only when the spectrum is known to be simple.
+  /// Lanczos: after the first run, deflate the pairs found and run again to catch members of
+  /// repeated eigenvalues it missed (repeated until nothing new is found). Costs one more short run
+  /// (about extra_eigenpairs + 17 back-solves); turn off only when the spectrum is known to be simple.
   bool verify_multiplicities = true;
 };
 
@@ -1011,41 +1038,177 @@ lanczos_run(Shift_invert_operator& op, const Sparse_matrix& M, double sigma, Eig
   return {solver.eigenvalues(), vectors};
 }
 
-} // namespace internal
-
-/// The `number_of_eigenpairs` smallest eigenpairs of L x = lambda M x (see `Laplacian_spectrum`), with
-/// Spectra's shift-invert Lanczos (shift sigma slightly negative, so that L - sigma M is positive
-/// definite) over one sparse Cholesky factorization (CHOLMOD where available).
-/// Cost: one factorization + one back-solve per Lanczos step (about krylov_dimension per restart),
-/// plus a deflated verification run (see `Laplacian_eigen_options::verify_multiplicities`).
-/// Throws std::invalid_argument for 0 pairs, too many pairs for the mesh, or a vertex of zero area;
-/// std::runtime_error if Lanczos does not converge.
-template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
-Laplacian_spectrum laplacian_spectrum(const TriangleMesh& tm, std::size_t number_of_eigenpairs,
-                                      const Laplacian_eigen_options& options = Laplacian_eigen_options(),
-                                      const NamedParameters& np = parameters::default_values())
+/// A fixed pseudo-random value in [-1, 1) for entry (i, j) of a start block (splitmix64 of the
+/// position): deterministic on every platform, unlike the standard distributions.
+inline double start_block_entry(std::uint64_t i, std::uint64_t j)
 {
-  internal::check_scalar_function_input(tm, "laplacian_spectrum");
-  const internal::Scalar_function_maps<TriangleMesh, NamedParameters> maps(tm, np);
-  const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
-  if(number_of_eigenpairs == 0)
-    throw std::invalid_argument("laplacian_spectrum: ask for at least one eigenpair");
-  if(number_of_eigenpairs + 1 > n)
-    throw std::invalid_argument("laplacian_spectrum: " + std::to_string(number_of_eigenpairs) +
-                                " eigenpairs asked for a mesh of " + std::to_string(n) + " vertices");
-  (void)internal::vertices_by_index(tm, maps.vim); // checks the index map
-  const internal::Sparse_matrix L = internal::cotangent_stiffness_matrix(tm, maps.vpm, maps.vim);
-  const Eigen::VectorXd area = internal::lumped_vertex_areas(tm, maps.vpm, maps.vim);
-  for(Eigen::Index i = 0; i < area.size(); ++i)
-    if(!(area[i] > 0))
-      throw std::invalid_argument("laplacian_spectrum: vertex " + std::to_string(i) +
-                                  " has zero area (isolated, or only in degenerate faces)");
-  const internal::Sparse_matrix M = internal::diagonal_matrix(area);
+  std::uint64_t z = i * 0x9E3779B97F4A7C15ull + (j + 1) * 0xD1B54A32D192ED03ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return double(z >> 11) * (2. / 9007199254740992.) - 1.;
+}
 
-  // sigma: a millionth of the typical diagonal ratio L_ii / M_ii (~ 1 / h^2), scale-free; it keeps
-  // L - sigma M well conditioned (~1e6 * n) while staying far below lambda_2 for moderate meshes.
-  const double sigma = -1e-6 * L.diagonal().sum() / area.sum();
-  const Eigen::Index nev = Eigen::Index((std::min)(number_of_eigenpairs + options.extra_eigenpairs, n - 1));
+/// M-orthonormalizes the columns of W (M = diag(mass)) against the basis columns Q and among
+/// themselves: W_in = Q C + W_out R with R upper triangular. Classical Gram-Schmidt against Q with
+/// a second pass when a column loses most of its norm (the "twice is enough" rule), modified
+/// Gram-Schmidt within the block. A column that falls into the span (an invariant subspace was
+/// found) is replaced by a fresh start column, with R(c, c) = 0, so the block keeps its width.
+inline void block_orthonormalize(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::VectorXd& mass,
+                                 Eigen::MatrixXd& W, Eigen::MatrixXd& C, Eigen::MatrixXd& R,
+                                 std::uint64_t& fresh_columns)
+{
+  const Eigen::Index b = W.cols();
+  auto m_norm = [&](const Eigen::VectorXd& x) { return std::sqrt(x.dot(mass.cwiseProduct(x))); };
+  Eigen::VectorXd before(b);
+  for(Eigen::Index c = 0; c < b; ++c) before[c] = m_norm(W.col(c));
+  C = Eigen::MatrixXd::Zero(Q.cols(), b);
+  R = Eigen::MatrixXd::Zero(b, b);
+  for(int pass = 0; pass < 2 && Q.cols() > 0; ++pass)
+  {
+    const Eigen::MatrixXd coefficients = Q.transpose() * (W.array().colwise() * mass.array()).matrix();
+    W.noalias() -= Q * coefficients;
+    C += coefficients;
+    bool lost = false;
+    for(Eigen::Index c = 0; c < b; ++c) lost = lost || m_norm(W.col(c)) < 0.7 * before[c];
+    if(!lost) break;
+    for(Eigen::Index c = 0; c < b; ++c) before[c] = m_norm(W.col(c));
+  }
+  for(Eigen::Index c = 0; c < b; ++c)
+  {
+    bool fresh = false;
+    for(int attempt = 0; attempt < 4; ++attempt)
+    {
+      const double start = m_norm(W.col(c));
+      for(int pass = 0; pass < 2; ++pass)
+        for(Eigen::Index d = 0; d < c; ++d)
+        {
+          const double r = W.col(d).dot(mass.cwiseProduct(W.col(c)));
+          W.col(c) -= r * W.col(d);
+          if(!fresh) R(d, c) += r;
+        }
+      const double norm = m_norm(W.col(c));
+      if(norm > 1e-10 * start && norm > 0)
+      {
+        if(!fresh) R(c, c) = norm;
+        W.col(c) /= norm;
+        break;
+      }
+      // In the span: a fresh column, orthogonalized against Q and the block (twice).
+      fresh = true;
+      for(Eigen::Index i = 0; i < W.rows(); ++i) W(i, c) = start_block_entry(std::uint64_t(i), fresh_columns);
+      ++fresh_columns;
+      for(int pass = 0; pass < 2 && Q.cols() > 0; ++pass)
+        W.col(c) -= Q * (Q.transpose() * mass.cwiseProduct(W.col(c)));
+      if(attempt == 3) throw std::runtime_error("laplacian_spectrum: the block Krylov basis cannot be extended");
+    }
+  }
+}
+
+/// The `wanted` eigenpairs of L x = lambda M x nearest above sigma (M = diag(mass), L - sigma M
+/// positive definite), by block Krylov iteration on T = (L - sigma M)^{-1} M with thick restarts.
+/// T is self-adjoint for the M inner product, so with an M-orthonormal basis Q the block Arnoldi
+/// relation T Q_k = Q_k H_k + Q_new E reduces to a symmetric H_k; its Ritz pairs (nu, y) give
+/// x = Q_k y, lambda = sigma + 1/nu, and the residual |T x - nu x|_M = |E y| without a solve. A
+/// restart keeps the best Ritz vectors and the newest block (a Krylov-Schur restart: the relation
+/// holds with the Ritz values on the diagonal). Eigenvalues ascending, eigenvectors M-orthonormal.
+inline std::pair<Eigen::VectorXd, Eigen::MatrixXd>
+block_krylov_eigenpairs(const Sparse_matrix& L, const Eigen::VectorXd& mass, double sigma, Eigen::Index wanted,
+                        const Laplacian_eigen_options& options)
+{
+  const Eigen::Index n = L.rows();
+  const Eigen::Index b = options.block_size > 0 ? Eigen::Index(options.block_size)
+                                                : (std::min)(Eigen::Index(8), (std::max)(Eigen::Index(4), wanted + 2));
+  Eigen::Index max_columns = options.krylov_dimension > 0 ? Eigen::Index(options.krylov_dimension)
+                                                          : (std::max)(Eigen::Index(48), 12 * b);
+  if(max_columns < wanted + 3 * b)
+    throw std::invalid_argument("laplacian_spectrum: krylov_dimension must be at least the pairs asked for + 3 blocks");
+  if(n <= max_columns + b)
+  {
+    // Small meshes: the dense problem, M^{-1/2} L M^{-1/2} z = lambda z, x = M^{-1/2} z.
+    const Eigen::VectorXd scale = mass.cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd S = scale.asDiagonal() * Eigen::MatrixXd(L) * scale.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense(0.5 * (S + S.transpose()));
+    if(dense.info() != Eigen::Success) throw std::runtime_error("laplacian_spectrum: the dense eigen solver failed");
+    return {dense.eigenvalues().head(wanted), scale.asDiagonal() * dense.eigenvectors().leftCols(wanted)};
+  }
+
+  Symmetric_sparse_solver solver;
+  solver.compute(L - sigma * diagonal_matrix(mass));
+
+  Eigen::MatrixXd Q(n, max_columns);
+  // H(:, 0:k) is the projection of T onto the first k basis columns, plus the rows of the block
+  // that follows them (k + b rows).
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(max_columns + b, max_columns);
+  std::uint64_t fresh_columns = std::uint64_t(b);
+  Eigen::MatrixXd block(n, b), C, R;
+  for(Eigen::Index j = 0; j < b; ++j)
+    for(Eigen::Index i = 0; i < n; ++i) block(i, j) = start_block_entry(std::uint64_t(i), std::uint64_t(j));
+  block_orthonormalize(Q.leftCols(0), mass, block, C, R, fresh_columns);
+  Q.leftCols(b) = block;
+  Eigen::Index columns = b; // the last block, Q(:, columns - b : columns), has no image yet
+
+  for(std::size_t step = 0; step < options.maximum_iterations; ++step)
+  {
+    const Eigen::Index last = columns - b;
+    Eigen::MatrixXd image = solver.solve(Eigen::MatrixXd(Q.middleCols(last, b).array().colwise() * mass.array()));
+    block_orthonormalize(Q.leftCols(columns), mass, image, C, R, fresh_columns);
+    H.block(0, last, columns, b) = C;
+    H.block(columns, last, b, b) = R;
+
+    const Eigen::Index k = columns;
+    if(k < wanted)
+    {
+      Q.middleCols(k, b) = image;
+      columns = k + b;
+      continue;
+    }
+    const Eigen::MatrixXd projection = H.topLeftCorner(k, k);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(0.5 * (projection + projection.transpose()));
+    if(ritz.info() != Eigen::Success) throw std::runtime_error("laplacian_spectrum: the Ritz eigenproblem failed");
+    // nu = 1 / (lambda - sigma) > 0: the wanted pairs have the largest nu, i.e. the last columns.
+    const Eigen::VectorXd nu = ritz.eigenvalues().reverse();
+    const Eigen::MatrixXd Y = ritz.eigenvectors().rowwise().reverse();
+    const Eigen::MatrixXd residuals = H.block(k, 0, b, k) * Y.leftCols(wanted);
+    Eigen::Index converged = 0;
+    while(converged < wanted && nu[converged] > 0 &&
+          residuals.col(converged).norm() <= options.tolerance * nu[converged])
+      ++converged;
+    if(converged == wanted)
+    {
+      Eigen::VectorXd lambda(wanted);
+      for(Eigen::Index i = 0; i < wanted; ++i) lambda[i] = sigma + 1. / nu[i];
+      return {lambda, Q.leftCols(k) * Y.leftCols(wanted)};
+    }
+    if(k + b <= max_columns)
+    {
+      Q.middleCols(k, b) = image;
+      columns = k + b;
+      continue;
+    }
+    // Thick restart: keep the p best Ritz vectors and the newest block.
+    const Eigen::Index p = (std::min)(k - b, (std::max)(wanted + b, k / 2));
+    const Eigen::MatrixXd kept = Q.leftCols(k) * Y.leftCols(p);
+    const Eigen::MatrixXd coupling = H.block(k, 0, b, k) * Y.leftCols(p);
+    Q.leftCols(p) = kept;
+    Q.middleCols(p, b) = image;
+    H.setZero();
+    for(Eigen::Index i = 0; i < p; ++i) H(i, i) = nu[i];
+    H.block(p, 0, b, p) = coupling;
+    columns = p + b;
+  }
+  throw std::runtime_error("laplacian_spectrum: the block Krylov iteration did not converge in " +
+                           std::to_string(options.maximum_iterations) + " steps; raise maximum_iterations or krylov_dimension");
+}
+
+/// Spectra's shift-invert Lanczos for the `wanted` smallest pairs, with the multiplicity
+/// verification rounds of `Laplacian_eigen_options::verify_multiplicities`; ascending, M-normalised.
+inline std::vector<std::pair<double, Eigen::VectorXd> >
+lanczos_eigenpairs(const Sparse_matrix& L, const Sparse_matrix& M, double sigma, std::size_t wanted,
+                   const Laplacian_eigen_options& options)
+{
+  const std::size_t n = std::size_t(L.rows());
+  const Eigen::Index nev = Eigen::Index((std::min)(wanted + options.extra_eigenpairs, n - 1));
   Eigen::Index ncv = options.krylov_dimension > 0 ? Eigen::Index(options.krylov_dimension)
                                                   : (std::max)(2 * nev + 1, nev + 16);
   ncv = (std::min)(ncv, Eigen::Index(n));
@@ -1060,7 +1223,6 @@ Laplacian_spectrum laplacian_spectrum(const TriangleMesh& tm, std::size_t number
   // Lanczos from one start vector may miss members of a repeated eigenvalue (exactly repeated ones on
   // symmetric meshes). Deflate what was found and look again below the largest wanted eigenvalue,
   // until nothing new turns up; each round finds at least one missing pair.
-  const std::size_t wanted = number_of_eigenpairs;
   for(std::size_t round = 0; options.verify_multiplicities && round <= wanted; ++round)
   {
     const std::size_t kept = (std::min)(wanted, pairs.size());
@@ -1088,6 +1250,54 @@ Laplacian_spectrum laplacian_spectrum(const TriangleMesh& tm, std::size_t number
                      [](const std::pair<double, Eigen::VectorXd>& a, const std::pair<double, Eigen::VectorXd>& b) { return a.first < b.first; });
     pairs.swap(merged);
   }
+  return pairs;
+}
+
+} // namespace internal
+
+/// The `number_of_eigenpairs` smallest eigenpairs of L x = lambda M x (see `Laplacian_spectrum`), by
+/// shift-invert (shift sigma slightly negative, so that L - sigma M is positive definite) over one
+/// sparse Cholesky factorization (CHOLMOD where available): block Krylov iteration by default,
+/// Spectra's Lanczos on request (`Laplacian_eigen_options::method`).
+/// Cost: one factorization, then for block Krylov one block back-solve per step (about 10 steps for
+/// k = 2 at tolerance 1e-10 on the benchmark's plates, whatever their size), for Lanczos one
+/// back-solve per Lanczos step plus a deflated verification run.
+/// Throws std::invalid_argument for 0 pairs, too many pairs for the mesh, or a vertex of zero area;
+/// std::runtime_error if the iteration does not converge.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Laplacian_spectrum laplacian_spectrum(const TriangleMesh& tm, std::size_t number_of_eigenpairs,
+                                      const Laplacian_eigen_options& options = Laplacian_eigen_options(),
+                                      const NamedParameters& np = parameters::default_values())
+{
+  internal::check_scalar_function_input(tm, "laplacian_spectrum");
+  const internal::Scalar_function_maps<TriangleMesh, NamedParameters> maps(tm, np);
+  const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
+  if(number_of_eigenpairs == 0)
+    throw std::invalid_argument("laplacian_spectrum: ask for at least one eigenpair");
+  if(number_of_eigenpairs + 1 > n)
+    throw std::invalid_argument("laplacian_spectrum: " + std::to_string(number_of_eigenpairs) +
+                                " eigenpairs asked for a mesh of " + std::to_string(n) + " vertices");
+  (void)internal::vertices_by_index(tm, maps.vim); // checks the index map
+  const internal::Sparse_matrix L = internal::cotangent_stiffness_matrix(tm, maps.vpm, maps.vim);
+  const Eigen::VectorXd area = internal::lumped_vertex_areas(tm, maps.vpm, maps.vim);
+  for(Eigen::Index i = 0; i < area.size(); ++i)
+    if(!(area[i] > 0))
+      throw std::invalid_argument("laplacian_spectrum: vertex " + std::to_string(i) +
+                                  " has zero area (isolated, or only in degenerate faces)");
+  const internal::Sparse_matrix M = internal::diagonal_matrix(area);
+
+  // sigma: a millionth of the typical diagonal ratio L_ii / M_ii (~ 1 / h^2), scale-free; it keeps
+  // L - sigma M well conditioned (~1e6 * n) while staying far below lambda_2 for moderate meshes.
+  const double sigma = -1e-6 * L.diagonal().sum() / area.sum();
+  std::vector<std::pair<double, Eigen::VectorXd> > pairs;
+  if(options.method == Laplacian_eigen_method::block_krylov)
+  {
+    const std::pair<Eigen::VectorXd, Eigen::MatrixXd> found =
+        internal::block_krylov_eigenpairs(L, area, sigma, Eigen::Index(number_of_eigenpairs), options);
+    for(Eigen::Index k = 0; k < found.first.size(); ++k) pairs.emplace_back(found.first[k], found.second.col(k));
+  }
+  else
+    pairs = internal::lanczos_eigenpairs(L, M, sigma, number_of_eigenpairs, options);
   if(pairs.size() < number_of_eigenpairs)
     throw std::runtime_error("laplacian_spectrum: fewer eigenpairs converged than asked for");
 
