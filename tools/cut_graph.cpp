@@ -33,6 +33,7 @@ void print_usage(std::ostream& out)
 int main(int argc, char** argv)
 {
   using namespace cut_graph_tool;
+  CGAL::Surface_mesh_cut_graph::internal::restart_with_huge_pages(argv);
   CGAL::Surface_mesh_cut_graph::internal::keep_freed_memory_for_reuse();
   std::vector<std::string> arguments(argv + 1, argv + argc);
   if(arguments.empty())

@@ -221,11 +221,12 @@ BENCHMARK(BM_Harmonic)->Apply(sizes);
 BENCHMARK_TEMPLATE(BM_Eigen_2, SMCG::Laplacian_eigen_method::block_krylov)->Name("BM_Eigen_2")->Apply(sizes);
 BENCHMARK_TEMPLATE(BM_Eigen_2, SMCG::Laplacian_eigen_method::lanczos)->Name("BM_Eigen_2_lanczos")->Apply(sizes);
 
-// As the cut_graph program does: freed memory stays in the process (internal/Process_memory.h), so
-// a repeated factorization does not pay first-touch page faults again; SMCG_DEFAULT_MALLOC=1 keeps
-// glibc's defaults.
+// As the cut_graph program does: transparent huge pages, and freed memory stays in the process
+// (internal/Process_memory.h), so a repeated factorization does not pay first-touch page faults
+// again; SMCG_DEFAULT_MALLOC=1 keeps glibc's defaults.
 int main(int argc, char** argv)
 {
+  SMCG::internal::restart_with_huge_pages(argv);
   if(!std::getenv("SMCG_DEFAULT_MALLOC")) SMCG::internal::keep_freed_memory_for_reuse();
   benchmark::Initialize(&argc, argv);
   if(benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -93,6 +93,7 @@ void run(const Entry& entry, const std::vector<Member>& members)
 
 int main(int argc, char** argv)
 {
+  SMCG::internal::restart_with_huge_pages(argv); // as the cut_graph program does
   bool quick = false;
   bool data_set = true;
   bool scaling = false;
