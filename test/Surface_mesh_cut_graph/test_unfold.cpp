@@ -365,7 +365,7 @@ struct Generic_symmetric_mean_value : SMCG::internal::Symmetric_mean_value_param
   }
 };
 
-TYPED_TEST(Unfold, symmetric_mean_value_is_symmetric_and_one_to_one)
+TYPED_TEST(Unfold, mean_value_schemes_match_SMP_and_symmetric_one_is_one_to_one)
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
   typedef SMP::Circular_border_arc_length_parameterizer_3<TypeParam> Border;
@@ -374,28 +374,33 @@ TYPED_TEST(Unfold, symmetric_mean_value_is_symmetric_and_one_to_one)
   const auto border_halfedge = CGAL::Polygon_mesh_processing::longest_border(grid.mesh).first;
   typedef SMCG::internal::Symmetric_mean_value_parameterizer_3<TypeParam, Border, Solver> Symmetric;
   typedef Generic_symmetric_mean_value<TypeParam, Border, Solver> Generic;
+  typedef SMCG::internal::Mean_value_parameterizer_3<TypeParam, Border, Solver> Mean_value;
   std::vector<std::vector<CGAL::Epick::Point_2> > results;
-  for(int kind = 0; kind < 3; ++kind) // the package's, SMP's generic with the same weights, mean-value
+  // the package's symmetric one, SMP's generic scheme with the same weights, SMP's mean-value, the
+  // package's mean-value
+  for(int kind = 0; kind < 4; ++kind)
   {
     auto uv = get(CGAL::dynamic_vertex_property_t<CGAL::Epick::Point_2>(), grid.mesh);
     Solver solver; // copies share its factorization, so this one sees what SMP's copy did
     const int code = kind == 0 ? SMP::parameterize(grid.mesh, Symmetric(Border(), solver), border_halfedge, uv)
                    : kind == 1 ? SMP::parameterize(grid.mesh, Generic(Border(), solver), border_halfedge, uv)
-                   : SMP::parameterize(grid.mesh, SMP::Mean_value_coordinates_parameterizer_3<TypeParam, Border, Solver>(Border(), solver),
-                                       border_halfedge, uv);
+                   : kind == 2 ? SMP::parameterize(grid.mesh, SMP::Mean_value_coordinates_parameterizer_3<TypeParam, Border, Solver>(Border(), solver),
+                                                   border_halfedge, uv)
+                   : SMP::parameterize(grid.mesh, Mean_value(Border(), solver), border_halfedge, uv);
     ASSERT_EQ(code, SMP::OK) << kind;
-    if(kind > 0) EXPECT_EQ(solver.used_cholesky(), kind == 1) << kind; // symmetric weights: Cholesky; mean-value: LU
+    if(kind == 1 || kind == 2) EXPECT_EQ(solver.used_cholesky(), kind == 1) << kind; // symmetric weights: Cholesky; mean-value: LU
     results.emplace_back();
     for(auto v : vertices(grid.mesh)) results.back().push_back(get(uv, v));
   }
-  double largest_difference = 0, mean_value_difference = 0;
-  for(std::size_t i = 0; i < results[0].size(); ++i)
-  {
-    largest_difference = std::max(largest_difference, std::sqrt(CGAL::squared_distance(results[0][i], results[1][i])));
-    mean_value_difference = std::max(mean_value_difference, std::sqrt(CGAL::squared_distance(results[0][i], results[2][i])));
-  }
-  EXPECT_LT(largest_difference, 1e-10);
-  EXPECT_GT(mean_value_difference, 1e-6); // a different map: the test sees which weights ran
+  auto largest_difference = [&](std::size_t a, std::size_t b) {
+    double largest = 0;
+    for(std::size_t i = 0; i < results[a].size(); ++i)
+      largest = std::max(largest, std::sqrt(CGAL::squared_distance(results[a][i], results[b][i])));
+    return largest;
+  };
+  EXPECT_LT(largest_difference(0, 1), 1e-10);
+  EXPECT_LT(largest_difference(2, 3), 1e-10); // the package's mean-value scheme is SMP's
+  EXPECT_GT(largest_difference(0, 2), 1e-6);  // a different map: the test sees which weights ran
   const Unfolding_result r = SMCG::unfold(grid.mesh, no_seam(grid.mesh), corner_uv_map(grid.mesh),
                                           with_method(Parameterization_method::symmetric_mean_value));
   ASSERT_TRUE(r.ok()) << r.message;

@@ -515,6 +515,152 @@ private:
   std::shared_ptr<State> m_state;
 };
 
+// Floater's mean-value weight of the edge ij at its end i, and at its end j, for the faces (k, j, i)
+// and (i, j, l): the tangents of the half angles the edge makes with the two neighbouring edges at
+// that end, over the edge's length (SMP's mean-value weight, without trigonometry).
+template <class Point_3>
+std::pair<double, double> mean_value_edge_weights(const Point_3& point_i, const Point_3& point_j,
+                                                  const Point_3& point_k, const Point_3& point_l)
+{
+  const Vector3d p_i = to_vector3d(point_i), p_j = to_vector3d(point_j);
+  const Vector3d p_k = to_vector3d(point_k), p_l = to_vector3d(point_l);
+  const Vector3d ij = sub3(p_j, p_i), ji = sub3(p_i, p_j);
+  const double length = norm3(ij);
+  return {(tan_half_angle(ij, sub3(p_k, p_i)) + tan_half_angle(ij, sub3(p_l, p_i))) / length,
+          (tan_half_angle(ji, sub3(p_k, p_j)) + tan_half_angle(ji, sub3(p_l, p_j))) / length};
+}
+
+// SMP's fixed-border scheme after the border parameterizer has run: the inner vertices' system
+// sum_j w_ij (u_i - u_j) = 0, assembled directly from one pass over the edges (`weights(i, j, k, l)`
+// gives the weight in row i and in row j, for the faces (k, j, i) and (i, j, l)), the border's UVs
+// moved to the right-hand side, and solved for both coordinates at once: by
+// `Symmetric_sparse_solver` if `symmetric` (the weights of both rows are equal), by
+// `General_sparse_solver` otherwise. SMP's generic `Fixed_border_parameterizer_3::parameterize()`
+// traverses the component into hash sets, asks for every weight twice (with a circulator per
+// vertex) and goes through the solver traits; on the 1M-vertex genus-10 disk it spent 3.5 s besides
+// the factorization. Returns ERROR_NO_TOPOLOGICAL_DISC for an edge with an inner end on a border,
+// ERROR_CANNOT_SOLVE_LINEAR_SYSTEM if the factorization or the solve fails.
+template <class SeamMesh, class VertexUVMap, class VertexIndexMap, class VertexParameterizedMap, class EdgeWeights>
+CGAL::Surface_mesh_parameterization::Error_code
+solve_inner_vertices(SeamMesh& mesh, VertexUVMap uvmap, VertexIndexMap vimap, VertexParameterizedMap vpmap,
+                     const EdgeWeights& weights, bool symmetric)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef typename boost::graph_traits<SeamMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<SeamMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::property_traits<VertexUVMap>::value_type Point_2;
+
+  // inner vertices (not parameterized by the border parameterizer), numbered 0..m-1
+  const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
+  std::vector<Eigen::Index> inner(n, -1);
+  std::vector<vertex_descriptor> inner_vertices;
+  for(vertex_descriptor v : vertices(mesh))
+    if(!get(vpmap, v))
+    {
+      inner[static_cast<std::size_t>(get(vimap, v))] = Eigen::Index(inner_vertices.size());
+      inner_vertices.push_back(v);
+    }
+  const Eigen::Index m = Eigen::Index(inner_vertices.size());
+  if(m == 0) return SMP::OK;
+
+  // one visit per edge with an inner end (such an edge has two faces: it is not on the border)
+  const auto points = get(CGAL::vertex_point, mesh);
+  std::vector<Eigen::Triplet<double> > entries;
+  entries.reserve(std::size_t(7 * m));
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(m);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
+  for(auto e : edges(mesh))
+  {
+    const halfedge_descriptor h = halfedge(e, mesh);
+    const vertex_descriptor v_i = source(h, mesh), v_j = target(h, mesh);
+    const Eigen::Index i = inner[static_cast<std::size_t>(get(vimap, v_i))];
+    const Eigen::Index j = inner[static_cast<std::size_t>(get(vimap, v_j))];
+    if(i < 0 && j < 0) continue;
+    if(is_border(h, mesh) || is_border(opposite(h, mesh), mesh)) return SMP::ERROR_NO_TOPOLOGICAL_DISC;
+    // h runs i -> j, so next(h) ends at the third vertex of face (i, j, l)
+    const std::pair<double, double> w = weights(get(points, v_i), get(points, v_j),
+                                                get(points, target(next(opposite(h, mesh), mesh), mesh)),
+                                                get(points, target(next(h, mesh), mesh)));
+    // row a gets w_a (u_a - u_b): -w_a at column b, or w_a u_b on the right if b is fixed
+    auto add = [&](Eigen::Index a, double w_a, Eigen::Index b, vertex_descriptor v_b) {
+      if(a < 0) return;
+      diagonal[a] += w_a;
+      if(b >= 0) { entries.emplace_back(int(a), int(b), -w_a); return; }
+      const Point_2 q = get(uvmap, v_b);
+      rhs(a, 0) += w_a * CGAL::to_double(q.x());
+      rhs(a, 1) += w_a * CGAL::to_double(q.y());
+    };
+    add(i, w.first, j, v_j);
+    add(j, w.second, i, v_i);
+  }
+  for(Eigen::Index i = 0; i < m; ++i) entries.emplace_back(int(i), int(i), diagonal[i]);
+  internal::Sparse_matrix A(m, m);
+  A.setFromTriplets(entries.begin(), entries.end());
+  Eigen::MatrixXd x;
+  try
+  {
+    if(symmetric)
+    {
+      internal::Symmetric_sparse_solver solver;
+      solver.compute(A);
+      x = solver.solve(rhs);
+    }
+    else
+    {
+      internal::General_sparse_solver solver;
+      solver.compute(A);
+      x = solver.solve(rhs);
+    }
+  }
+  catch(const internal::Linear_solver_error&) { return SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM; }
+  if(!x.allFinite()) return SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  for(Eigen::Index i = 0; i < m; ++i)
+  {
+    put(uvmap, inner_vertices[std::size_t(i)], Point_2(x(i, 0), x(i, 1)));
+    put(vpmap, inner_vertices[std::size_t(i)], true);
+  }
+  return SMP::OK;
+}
+
+/// SMP's mean-value coordinates parameterizer (Floater 2003) with the package's `parameterize()`:
+/// the same weights and the same system as SMP's generic fixed-border scheme (which the base class
+/// still offers and the tests use as the reference), assembled in one pass over the edges and
+/// solved by one LU for both coordinates (`solve_inner_vertices`). Mean-value weights are not
+/// symmetric (each end of an edge sees its own angles), so the system needs an LU. On the benchmark's
+/// 10k-vertex genus-1 disk the whole unfolding took 41 ms through SMP's generic scheme.
+/// Precondition of `parameterize()`: the mesh is one connected component, with `bhd` on its only
+/// border cycle (what `unfold()` checks before it runs a parameterizer).
+template <class SeamMesh, class BorderParameterizer, class SolverTraits>
+class Mean_value_parameterizer_3
+  : public CGAL::Surface_mesh_parameterization::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits>
+{
+  typedef CGAL::Surface_mesh_parameterization::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits> Base;
+
+public:
+  typedef typename boost::graph_traits<SeamMesh>::halfedge_descriptor halfedge_descriptor;
+
+  explicit Mean_value_parameterizer_3(BorderParameterizer border = BorderParameterizer(),
+                                      SolverTraits solver = SolverTraits())
+    : Base(border, solver)
+  {}
+
+  /// See the class comment. Returns SMP's error codes: the border parameterizer's, or those of
+  /// `solve_inner_vertices`.
+  template <class VertexUVMap, class VertexIndexMap, class VertexParameterizedMap>
+  CGAL::Surface_mesh_parameterization::Error_code
+  parameterize(SeamMesh& mesh, halfedge_descriptor bhd, VertexUVMap uvmap, VertexIndexMap vimap,
+               VertexParameterizedMap vpmap)
+  {
+    const CGAL::Surface_mesh_parameterization::Error_code status =
+        this->get_border_parameterizer().parameterize(mesh, bhd, uvmap, vimap, vpmap);
+    if(status != CGAL::Surface_mesh_parameterization::OK) return status;
+    auto weights = [](const auto& p_i, const auto& p_j, const auto& p_k, const auto& p_l) {
+      return mean_value_edge_weights(p_i, p_j, p_k, p_l);
+    };
+    return solve_inner_vertices(mesh, uvmap, vimap, vpmap, weights, false);
+  }
+};
+
 /// Mean-value weights made symmetric: w_ij = (mv_ij + mv_ji) / 2, mv_ij Floater's weight of the edge
 /// ij at vertex i (the tangents of the half angles at i over the edge's length). Every weight is
 /// positive, so the map onto a convex border is one-to-one (Tutte-Floater), and the system is
@@ -523,14 +669,10 @@ private:
 /// two ends' views of each edge). The package's addition to SMP's family, for
 /// `Parameterization_method::symmetric_mean_value`.
 ///
-/// `parameterize()` is SMP's fixed-border scheme (the border parameterizer, then one linear system
-/// for the inner vertices) written for these weights: each edge's weight once, the inner vertices'
-/// system assembled directly (the border's UVs moved to the right-hand side) and solved by
-/// `Symmetric_sparse_solver` for both coordinates at once, on flat arrays. SMP's generic
-/// `Fixed_border_parameterizer_3::parameterize()` (still available through the base class, and
-/// used by the tests as the reference) traverses the component into hash sets, asks for every
-/// weight twice and goes through the solver traits; on the 1M-vertex genus-10 disk it spent 3.5 s
-/// besides the factorization. `SolverTraits` is only used by the base class's version.
+/// `parameterize()` is SMP's fixed-border scheme for these weights by `solve_inner_vertices`
+/// (Cholesky); SMP's generic `Fixed_border_parameterizer_3::parameterize()`, with the weights of
+/// `compute_w_ij`, is still available through the base class and used by the tests as the
+/// reference. `SolverTraits` is only used by the base class's version.
 /// Precondition of `parameterize()`: the mesh is one connected component, with `bhd` on its only
 /// border cycle (what `unfold()` checks before it runs a parameterizer).
 template <class SeamMesh, class BorderParameterizer, class SolverTraits>
@@ -551,77 +693,21 @@ public:
     : Base(border, solver)
   {}
 
-  /// See the class comment. Returns SMP's error codes: the border parameterizer's, or
-  /// ERROR_CANNOT_SOLVE_LINEAR_SYSTEM if the factorization or the solve fails.
+  /// See the class comment. Returns SMP's error codes: the border parameterizer's, or those of
+  /// `solve_inner_vertices`.
   template <class VertexUVMap, class VertexIndexMap, class VertexParameterizedMap>
   CGAL::Surface_mesh_parameterization::Error_code
   parameterize(SeamMesh& mesh, halfedge_descriptor bhd, VertexUVMap uvmap, VertexIndexMap vimap,
                VertexParameterizedMap vpmap)
   {
-    namespace SMP = CGAL::Surface_mesh_parameterization;
-    typedef typename boost::property_traits<VertexUVMap>::value_type Point_2;
-    const SMP::Error_code status = this->get_border_parameterizer().parameterize(mesh, bhd, uvmap, vimap, vpmap);
-    if(status != SMP::OK) return status;
-
-    // inner vertices (not parameterized by the border parameterizer), numbered 0..m-1
-    const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
-    std::vector<Eigen::Index> inner(n, -1);
-    std::vector<vertex_descriptor> inner_vertices;
-    for(vertex_descriptor v : vertices(mesh))
-      if(!get(vpmap, v))
-      {
-        inner[static_cast<std::size_t>(get(vimap, v))] = Eigen::Index(inner_vertices.size());
-        inner_vertices.push_back(v);
-      }
-    const Eigen::Index m = Eigen::Index(inner_vertices.size());
-    if(m == 0) return SMP::OK;
-
-    // one weight per edge with an inner end (such an edge has two faces: it is not on the border)
-    const Point_map points = get(CGAL::vertex_point, mesh);
-    std::vector<Eigen::Triplet<double> > entries;
-    entries.reserve(std::size_t(7 * m));
-    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(m);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
-    for(auto e : edges(mesh))
-    {
-      const halfedge_descriptor h = halfedge(e, mesh);
-      const vertex_descriptor v_i = source(h, mesh), v_j = target(h, mesh);
-      const Eigen::Index i = inner[static_cast<std::size_t>(get(vimap, v_i))];
-      const Eigen::Index j = inner[static_cast<std::size_t>(get(vimap, v_j))];
-      if(i < 0 && j < 0) continue;
-      if(is_border(h, mesh) || is_border(opposite(h, mesh), mesh)) return SMP::ERROR_NO_TOPOLOGICAL_DISC;
-      const double w = weight(get(points, v_i), get(points, v_j), get(points, target(next(h, mesh), mesh)),
-                              get(points, target(next(opposite(h, mesh), mesh), mesh)));
-      // row a of the system gets w (x_a - x_b): -w at column b, or w u_b on the right if b is fixed
-      auto add = [&](Eigen::Index a, Eigen::Index b, vertex_descriptor v_b) {
-        if(a < 0) return;
-        diagonal[a] += w;
-        if(b >= 0) { entries.emplace_back(int(a), int(b), -w); return; }
-        const Point_2 q = get(uvmap, v_b);
-        rhs(a, 0) += w * CGAL::to_double(q.x());
-        rhs(a, 1) += w * CGAL::to_double(q.y());
-      };
-      add(i, j, v_j);
-      add(j, i, v_i);
-    }
-    for(Eigen::Index i = 0; i < m; ++i) entries.emplace_back(int(i), int(i), diagonal[i]);
-    internal::Sparse_matrix A(m, m);
-    A.setFromTriplets(entries.begin(), entries.end());
-    Eigen::MatrixXd x;
-    try
-    {
-      internal::Symmetric_sparse_solver solver;
-      solver.compute(A);
-      x = solver.solve(rhs);
-    }
-    catch(const internal::Linear_solver_error&) { return SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM; }
-    if(!x.allFinite()) return SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-    for(Eigen::Index i = 0; i < m; ++i)
-    {
-      put(uvmap, inner_vertices[std::size_t(i)], Point_2(x(i, 0), x(i, 1)));
-      put(vpmap, inner_vertices[std::size_t(i)], true);
-    }
-    return SMP::OK;
+    const CGAL::Surface_mesh_parameterization::Error_code status =
+        this->get_border_parameterizer().parameterize(mesh, bhd, uvmap, vimap, vpmap);
+    if(status != CGAL::Surface_mesh_parameterization::OK) return status;
+    auto weights = [](const Point_3& p_i, const Point_3& p_j, const Point_3& p_k, const Point_3& p_l) {
+      const double w = weight(p_i, p_j, p_k, p_l);
+      return std::make_pair(w, w);
+    };
+    return solve_inner_vertices(mesh, uvmap, vimap, vpmap, weights, true);
   }
 
 protected:
@@ -638,17 +724,11 @@ protected:
   }
 
 private:
-  // The weight of the edge ij whose two faces have third vertices k and l: Floater's weight at each
-  // end (the tangents of the half angles the edge makes with the two neighbouring edges at that
-  // end, over the edge's length: SMP's mean-value weight, without trigonometry), averaged.
+  // The mean-value weights of the edge ij at its two ends, averaged.
   static double weight(const Point_3& point_i, const Point_3& point_j, const Point_3& point_k, const Point_3& point_l)
   {
-    const Vector3d p_i = to_vector3d(point_i), p_j = to_vector3d(point_j);
-    const Vector3d p_k = to_vector3d(point_k), p_l = to_vector3d(point_l);
-    const Vector3d ij = sub3(p_j, p_i), ji = sub3(p_i, p_j);
-    const double at_i = tan_half_angle(ij, sub3(p_k, p_i)) + tan_half_angle(ij, sub3(p_l, p_i));
-    const double at_j = tan_half_angle(ji, sub3(p_k, p_j)) + tan_half_angle(ji, sub3(p_l, p_j));
-    return (at_i + at_j) / (2 * norm3(ij));
+    const std::pair<double, double> w = mean_value_edge_weights(point_i, point_j, point_k, point_l);
+    return (w.first + w.second) / 2;
   }
 };
 
@@ -670,7 +750,7 @@ int run_fixed_border(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::hal
   switch(method)
   {
   case Parameterization_method::mean_value:
-    return run(SMP::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border));
+    return run(Mean_value_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border));
   case Parameterization_method::symmetric_mean_value:
     return run(Symmetric_mean_value_parameterizer_3<SeamMesh, BorderParameterizer, Solver>(border));
   case Parameterization_method::tutte_barycentric:
