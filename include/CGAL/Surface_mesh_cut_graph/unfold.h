@@ -622,61 +622,27 @@ solve_inner_vertices(SeamMesh& mesh, VertexUVMap uvmap, VertexIndexMap vimap, Ve
   return SMP::OK;
 }
 
-/// SMP's mean-value coordinates parameterizer (Floater 2003) with the package's `parameterize()`:
-/// the same weights and the same system as SMP's generic fixed-border scheme (which the base class
-/// still offers and the tests use as the reference), assembled in one pass over the edges and
-/// solved by one LU for both coordinates (`solve_inner_vertices`). Mean-value weights are not
-/// symmetric (each end of an edge sees its own angles), so the system needs an LU. On the benchmark's
-/// 10k-vertex genus-1 disk the whole unfolding took 41 ms through SMP's generic scheme.
-/// Precondition of `parameterize()`: the mesh is one connected component, with `bhd` on its only
-/// border cycle (what `unfold()` checks before it runs a parameterizer).
-template <class SeamMesh, class BorderParameterizer, class SolverTraits>
-class Mean_value_parameterizer_3
-  : public CGAL::Surface_mesh_parameterization::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits>
-{
-  typedef CGAL::Surface_mesh_parameterization::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits> Base;
-
-public:
-  typedef typename boost::graph_traits<SeamMesh>::halfedge_descriptor halfedge_descriptor;
-
-  explicit Mean_value_parameterizer_3(BorderParameterizer border = BorderParameterizer(),
-                                      SolverTraits solver = SolverTraits())
-    : Base(border, solver)
-  {}
-
-  /// See the class comment. Returns SMP's error codes: the border parameterizer's, or those of
-  /// `solve_inner_vertices`.
-  template <class VertexUVMap, class VertexIndexMap, class VertexParameterizedMap>
-  CGAL::Surface_mesh_parameterization::Error_code
-  parameterize(SeamMesh& mesh, halfedge_descriptor bhd, VertexUVMap uvmap, VertexIndexMap vimap,
-               VertexParameterizedMap vpmap)
-  {
-    const CGAL::Surface_mesh_parameterization::Error_code status =
-        this->get_border_parameterizer().parameterize(mesh, bhd, uvmap, vimap, vpmap);
-    if(status != CGAL::Surface_mesh_parameterization::OK) return status;
-    auto weights = [](const auto& p_i, const auto& p_j, const auto& p_k, const auto& p_l) {
-      return mean_value_edge_weights(p_i, p_j, p_k, p_l);
-    };
-    return solve_inner_vertices(mesh, uvmap, vimap, vpmap, weights, false);
-  }
-};
-
-/// Mean-value weights made symmetric: w_ij = (mv_ij + mv_ji) / 2, mv_ij Floater's weight of the edge
-/// ij at vertex i (the tangents of the half angles at i over the edge's length). Every weight is
-/// positive, so the map onto a convex border is one-to-one (Tutte-Floater), and the system is
-/// symmetric and definite, so it is factored by Cholesky instead of LU: 2-4x faster on large
-/// meshes, at the price of shape preservation a little below mean-value's (the weights average the
-/// two ends' views of each edge). The package's addition to SMP's family, for
-/// `Parameterization_method::symmetric_mean_value`.
+/// SMP's mean-value coordinates parameterizer (Floater 2003), or its symmetric variant, with the
+/// package's `parameterize()` (`solve_inner_vertices`).
 ///
-/// `parameterize()` is SMP's fixed-border scheme for these weights by `solve_inner_vertices`
-/// (Cholesky); SMP's generic `Fixed_border_parameterizer_3::parameterize()`, with the weights of
-/// `compute_w_ij`, is still available through the base class and used by the tests as the
-/// reference. `SolverTraits` is only used by the base class's version.
-/// Precondition of `parameterize()`: the mesh is one connected component, with `bhd` on its only
-/// border cycle (what `unfold()` checks before it runs a parameterizer).
-template <class SeamMesh, class BorderParameterizer, class SolverTraits>
-class Symmetric_mean_value_parameterizer_3
+/// - Mean-value weights (`symmetric_weights` false, `Mean_value_parameterizer_3`): the same weights
+///   and the same system as SMP's generic fixed-border scheme, which the base class still offers and
+///   the tests use as the reference. Each end of an edge sees its own angles, so the system is not
+///   symmetric and is factored by LU. On the benchmark's 10k-vertex genus-1 disk the unfolding took
+///   41 ms through SMP's generic scheme, 27 ms through this one.
+/// - Symmetric mean-value weights (`Symmetric_mean_value_parameterizer_3`): w_ij = (mv_ij + mv_ji) / 2,
+///   mv_ij the mean-value weight of the edge ij at vertex i. Every weight is positive, so the map onto
+///   a convex border is one-to-one (Tutte-Floater), and the system is symmetric and definite, so it is
+///   factored by Cholesky instead of LU: 2-4x faster on large meshes, at the price of shape
+///   preservation a little below mean-value's (the weights average the two ends' views of each edge).
+///   The package's addition to SMP's family, for `Parameterization_method::symmetric_mean_value`;
+///   `compute_w_ij` gives these weights to SMP's generic scheme too.
+///
+/// `SolverTraits` is only used by the base class's generic scheme. Precondition of `parameterize()`:
+/// the mesh is one connected component, with `bhd` on its only border cycle (what `unfold()` checks
+/// before it runs a parameterizer).
+template <class SeamMesh, class BorderParameterizer, class SolverTraits, bool symmetric_weights>
+class Mean_value_family_parameterizer_3
   : public CGAL::Surface_mesh_parameterization::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits>
 {
   typedef CGAL::Surface_mesh_parameterization::Mean_value_coordinates_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits> Base;
@@ -688,8 +654,8 @@ class Symmetric_mean_value_parameterizer_3
 public:
   typedef typename boost::graph_traits<SeamMesh>::halfedge_descriptor halfedge_descriptor;
 
-  explicit Symmetric_mean_value_parameterizer_3(BorderParameterizer border = BorderParameterizer(),
-                                                SolverTraits solver = SolverTraits())
+  explicit Mean_value_family_parameterizer_3(BorderParameterizer border = BorderParameterizer(),
+                                             SolverTraits solver = SolverTraits())
     : Base(border, solver)
   {}
 
@@ -703,34 +669,39 @@ public:
     const CGAL::Surface_mesh_parameterization::Error_code status =
         this->get_border_parameterizer().parameterize(mesh, bhd, uvmap, vimap, vpmap);
     if(status != CGAL::Surface_mesh_parameterization::OK) return status;
-    auto weights = [](const Point_3& p_i, const Point_3& p_j, const Point_3& p_k, const Point_3& p_l) {
-      const double w = weight(p_i, p_j, p_k, p_l);
-      return std::make_pair(w, w);
-    };
-    return solve_inner_vertices(mesh, uvmap, vimap, vpmap, weights, true);
+    return solve_inner_vertices(mesh, uvmap, vimap, vpmap, &Mean_value_family_parameterizer_3::weights, symmetric_weights);
   }
 
 protected:
   NT compute_w_ij(const SeamMesh& mesh, vertex_descriptor v_i,
                   CGAL::Vertex_around_target_circulator<SeamMesh> v_j) const override
   {
+    if(!symmetric_weights) return Base::compute_w_ij(mesh, v_i, v_j);
     // the two faces of the edge ij are (k, j, i) and (i, j, l), k and l the neighbours of i before
     // and after j; the weight at j sees the same two faces
     CGAL::Vertex_around_target_circulator<SeamMesh> v_k = v_j, v_l = v_j;
     --v_k;
     ++v_l;
     const Point_map points = get(CGAL::vertex_point, mesh);
-    return NT(weight(get(points, v_i), get(points, *v_j), get(points, *v_k), get(points, *v_l)));
+    return NT(weights(get(points, v_i), get(points, *v_j), get(points, *v_k), get(points, *v_l)).first);
   }
 
 private:
-  // The mean-value weights of the edge ij at its two ends, averaged.
-  static double weight(const Point_3& point_i, const Point_3& point_j, const Point_3& point_k, const Point_3& point_l)
+  // The weights of the edge ij in row i and in row j, for the faces (k, j, i) and (i, j, l).
+  static std::pair<double, double> weights(const Point_3& p_i, const Point_3& p_j, const Point_3& p_k, const Point_3& p_l)
   {
-    const std::pair<double, double> w = mean_value_edge_weights(point_i, point_j, point_k, point_l);
-    return (w.first + w.second) / 2;
+    const std::pair<double, double> w = mean_value_edge_weights(p_i, p_j, p_k, p_l);
+    if(!symmetric_weights) return w;
+    const double average = (w.first + w.second) / 2;
+    return {average, average};
   }
 };
+
+template <class SeamMesh, class BorderParameterizer, class SolverTraits>
+using Mean_value_parameterizer_3 = Mean_value_family_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits, false>;
+
+template <class SeamMesh, class BorderParameterizer, class SolverTraits>
+using Symmetric_mean_value_parameterizer_3 = Mean_value_family_parameterizer_3<SeamMesh, BorderParameterizer, SolverTraits, true>;
 
 // Runs a fixed-border parameterizer of SMP's family on the seam mesh, one connected disk (which
 // unfold() checks first): what SMP::parameterize(mesh, parameterizer, bhd, uv) does, with the vertex
