@@ -31,6 +31,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <map>
 #include <queue>
@@ -72,7 +73,11 @@ enum class Embedding_schedule
   /// interpolated, so later segments see earlier link paths as slits. Valid for the bifurcation
   /// variant by the closest-pair argument (METHOD_NOTES "One embedding can serve several links").
   /// For the other variants a segment may have to cross a slit: the builder then re-embeds for that
-  /// step (counted in `Cut_graph_statistics::number_of_embeddings`).
+  /// step (counted in `Cut_graph_statistics::number_of_embeddings`). The argument needs an embedding
+  /// that double precision resolves everywhere, so with bifurcations and no outer boundary given the
+  /// circle holds a central boundary of M* rather than the longest one when the longest lies much
+  /// farther from some other boundary (see `Cut_graph_builder`); a surface too long for any single
+  /// embedding still re-embeds where a segment cannot be traced.
   single
 };
 
@@ -102,7 +107,8 @@ struct Cut_graph_builder_options
   Embedding_weights weights = Embedding_weights::mean_value;
   /// The source vertex s of M* for `Link_variant::source_point` (required there, ignored otherwise).
   typename GT::vertex_descriptor source_point = GT::null_vertex();
-  /// A border halfedge of M* on the boundary put on the unit circle; null: the longest boundary.
+  /// A border halfedge of M* on the boundary put on the unit circle; null: the longest boundary
+  /// (with the single schedule and bifurcations, a central one if the longest is far off centre).
   /// With a source point on a boundary, that boundary is used instead.
   typename GT::halfedge_descriptor outer_boundary = GT::null_halfedge();
   /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
@@ -348,6 +354,15 @@ private:
 /// section 3) would replace the segment search and tracing of `build()` and reuse the rest
 /// (surgery, labels, outputs).
 ///
+/// The single schedule's one embedding must resolve every hole. A barycentric embedding shrinks
+/// the surface exponentially with its distance from the circle along tube-like parts, so with the
+/// circle at one end of a long M* the far holes collapse below double precision, where closest
+/// pairs are decided by round-off and segments cannot be traced (the genus-10 plate from its
+/// longest boundary: ten holes within 1e-13 of one uv point). With bifurcations and no outer
+/// boundary given, that schedule therefore puts on the circle the most central boundary of M*
+/// (smallest largest edge-path distance to the other boundaries), unless the longest one is about
+/// as central (`central_border_loop`, three Dijkstra sweeps).
+///
 /// Link ends are put on vertices of the boundaries (the closest points are snapped to the nearer
 /// end of their boundary edge), so that no boundary edge of M* is split: two sides of a meridian
 /// stay vertex-to-vertex compatible and the schema's corners are vertices of M*.
@@ -508,6 +523,94 @@ private:
     return it->second;
   }
 
+  // The boundary put on the circle for the single schedule (see `Embedding_schedule::single`):
+  // the longest one, as in the paper, unless another boundary is much more central. A barycentric
+  // embedding shrinks the surface exponentially with its distance from the circle along tube-like
+  // parts (about tenfold per unit of length along the 1 x 1 bars of the generated plates), so on a
+  // long M* the holes far from the circle collapse below double precision: on the genus-10 plate at
+  // 100k vertices, the longest boundary lies near one end, the ten holes at the other end share one
+  // uv point within 1e-13 (1496 flipped triangles), one closest pair there is decided by round-off
+  // and the next cannot be traced, and the builder must re-embed (a second factorization, 4 s at
+  // 1M vertices). The paper's schedule re-embeds anyway, from an outer boundary that grows along the
+  // surface. Centrality: the largest 3D edge-path distance to another boundary, estimated by a
+  // double sweep (multi-source Dijkstra from the longest boundary, from the boundary farthest from
+  // it, a, and from the boundary farthest from a, b: the eccentricity of a boundary is about the
+  // larger of its distances from a and from b). The longest boundary stays unless the most central
+  // one's eccentricity is below 3/4 of its own, so that the embedding of M* is still shared with
+  // the paper's schedule where the choice hardly matters. Computed once: O(n log n).
+  std::size_t central_border_loop() const
+  {
+    if(m_central_loop != Indexed::npos) return m_central_loop;
+    const std::size_t loops = m_indexed.border_loops.size();
+    const std::size_t longest = internal::longest_border_loop(m_indexed);
+    m_central_loop = longest;
+    if(loops < 3) return m_central_loop; // with two boundaries, either is as central as the other
+    // The edge graph of M* (by vertex index, 3D lengths): each triangle gives its three edges in
+    // its own direction, and the border edges, which lie in one triangle only, their other one.
+    const std::size_t n = m_indexed.vertices.size();
+    std::vector<std::size_t> offset(n + 1, 0), neighbour;
+    std::vector<double> length;
+    auto for_each_arc = [&](auto&& arc) {
+      for(const std::array<std::size_t, 3>& t : m_indexed.triangles)
+        for(int c = 0; c < 3; ++c) arc(t[c], t[(c + 1) % 3]);
+      for(const std::vector<std::size_t>& loop : m_indexed.border_loops)
+        for(std::size_t l = 0; l < loop.size(); ++l) arc(loop[l], loop[(l + 1) % loop.size()]);
+    };
+    for_each_arc([&](std::size_t x, std::size_t) { ++offset[x + 1]; });
+    for(std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
+    neighbour.resize(offset[n]);
+    length.resize(offset[n]);
+    {
+      std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+      for_each_arc([&](std::size_t x, std::size_t y) {
+        const std::array<double, 3>& px = m_indexed.points[x];
+        const std::array<double, 3>& py = m_indexed.points[y];
+        neighbour[fill[x]] = y;
+        length[fill[x]++] = std::sqrt((px[0] - py[0]) * (px[0] - py[0]) + (px[1] - py[1]) * (px[1] - py[1]) +
+                                      (px[2] - py[2]) * (px[2] - py[2]));
+      });
+    }
+    // Distance of every boundary from boundary `from`: the smallest over its vertices.
+    auto loop_distances = [&](std::size_t from) {
+      std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+      typedef std::pair<double, std::size_t> Entry;
+      std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+      for(std::size_t i : m_indexed.border_loops[from]) { distance[i] = 0.; queue.emplace(0., i); }
+      while(!queue.empty())
+      {
+        const Entry top = queue.top();
+        queue.pop();
+        if(top.first > distance[top.second]) continue;
+        for(std::size_t e = offset[top.second]; e < offset[top.second + 1]; ++e)
+        {
+          const double d = top.first + length[e];
+          if(d < distance[neighbour[e]]) { distance[neighbour[e]] = d; queue.emplace(d, neighbour[e]); }
+        }
+      }
+      std::vector<double> result(loops, std::numeric_limits<double>::infinity());
+      for(std::size_t k = 0; k < loops; ++k)
+        for(std::size_t i : m_indexed.border_loops[k]) result[k] = (std::min)(result[k], distance[i]);
+      return result;
+    };
+    auto farthest = [](const std::vector<double>& d) {
+      return std::size_t(std::max_element(d.begin(), d.end()) - d.begin());
+    };
+    const std::vector<double> from_longest = loop_distances(longest);
+    const std::size_t a = farthest(from_longest);
+    const std::vector<double> from_a = loop_distances(a);
+    const std::vector<double> from_b = loop_distances(farthest(from_a));
+    std::size_t best = longest;
+    double best_eccentricity = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k < loops; ++k)
+    {
+      const double eccentricity = (std::max)(from_a[k], from_b[k]);
+      if(eccentricity < best_eccentricity) { best_eccentricity = eccentricity; best = k; }
+    }
+    const double longest_eccentricity = from_longest[a];
+    if(best_eccentricity < 0.75 * longest_eccentricity) m_central_loop = best;
+    return m_central_loop;
+  }
+
   const TriangleMesh& m_mesh;
   VertexPointMap m_vpm;
   typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type m_vim;
@@ -515,6 +618,7 @@ private:
   std::vector<std::vector<Boundary_label> > m_border_labels;
   std::vector<std::size_t> m_gluing;
   mutable std::map<std::pair<std::size_t, int>, internal::Flat_planar_embedding> m_embeddings;
+  mutable std::size_t m_central_loop = Indexed::npos; // see `central_border_loop`
 };
 
 namespace internal {
@@ -649,6 +753,8 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
         throw std::invalid_argument("Cut_graph_builder: the outer boundary halfedge is not a border halfedge of M*");
       outer_star = m_indexed.loop_of_vertex[index_of_vertex(source(options.outer_boundary, m_mesh))];
     }
+    else if(options.schedule == Embedding_schedule::single && options.variant == Link_variant::bifurcations)
+      outer_star = central_border_loop(); // one embedding must resolve every hole
     else
       outer_star = internal::longest_border_loop(m_indexed);
   }
