@@ -602,6 +602,66 @@ TEST(Cut_graph_builder_regression, GenusNinePlateWithAnInteriorSource)
   check_chain_with_collapsed_embedding(generate_surface(9, 0, 4), 9, cases, "generate_surface(9, 0, 4)");
 }
 
+// The genus-9 plate (generate_surface(9, 0, 4), 2800 vertices): its M* is a long strip of bars
+// with 18 boundaries, and the longest one lies near an end. The single schedule used to embed M*
+// from it: the barycentric embedding shrinks about tenfold per unit of length along the bars, the
+// holes at the far end collapsed (38 flipped triangles with mean-value weights, 162 with the
+// symmetric ones), a segment there could not be traced and the builder re-embedded
+// (`reembeddings == 1`, two factorizations). The same happened on the genus-10 plate at 100k and
+// 1M vertices. The single schedule now puts a central boundary on the circle: one flip-free
+// embedding serves every link, as the closest-pair argument says.
+TEST(Cut_graph_builder_regression, GenusNinePlateNeedsOneEmbeddingWithTheSingleSchedule)
+{
+  typedef Surface_mesh TM;
+  const TM input = generate_surface(9, 0, 4);
+  const Genus_zero_stage<TM> stage(input);
+  const TM& m_star = stage.m_star;
+  ASSERT_EQ(stage.star.genus, 0);
+  ASSERT_EQ(stage.star.boundaries, 18u);
+  const Case c{SMCG::Link_variant::bifurcations, SMCG::Embedding_schedule::single, Source_kind::none};
+  for(SMCG::Embedding_weights w : {SMCG::Embedding_weights::mean_value, SMCG::Embedding_weights::symmetric_mean_value})
+  {
+    const std::string what = std::string("generate_surface(9, 0, 4) ") + SMCG::internal::embedding_weights_name(w);
+    SCOPED_TRACE(what);
+    SMCG::Cut_graph_builder_options<TM> options;
+    options.variant = c.variant;
+    options.schedule = c.schedule;
+    options.weights = w;
+    // Every boundary its own label: the invariants of `check_cut_graph` (the refined mesh is M*).
+    {
+      SMCG::Cut_graph_builder<TM> builder(m_star);
+      SMCG::Cut_graph<TM> out;
+      ASSERT_NO_THROW(builder.build(options, out));
+      check_cut_graph(m_star, out, c, what);
+      EXPECT_EQ(out.statistics.reembeddings, 0u);
+      EXPECT_EQ(out.statistics.number_of_embeddings, 1u);
+      EXPECT_EQ(out.statistics.edge_path_fallbacks, 0u);
+    }
+    // With the cutter's labels and gluing: the schema glues back to the genus-9 input.
+    {
+      SMCG::Cut_graph_builder<TM> builder(m_star, stage.labelled.first);
+      builder.set_vertex_gluing(stage.labelled.second);
+      SMCG::Cut_graph<TM> out;
+      ASSERT_NO_THROW(builder.build(options, out));
+      EXPECT_EQ(out.statistics.reembeddings, 0u);
+      EXPECT_EQ(out.statistics.number_of_embeddings, 1u);
+      EXPECT_EQ(out.statistics.flipped_triangles, 0u);
+      EXPECT_TRUE(SMCG::compute_mesh_topology(out.disk).is_disk());
+      const SMCG::Mesh_topology refined = SMCG::compute_mesh_topology(out.refined_mesh);
+      EXPECT_EQ(refined.genus, 9);
+      EXPECT_EQ(refined.boundaries, 0u);
+      const double a = area(input);
+      EXPECT_NEAR(area(out.refined_mesh), a, 1e-9 * a);
+      const SMCG::Polygonal_schema schema = SMCG::compute_polygonal_schema(out.disk, out.labels);
+      const SMCG::Glued_surface glued = schema.glue();
+      EXPECT_TRUE(glued.is_manifold) << schema.to_string();
+      EXPECT_TRUE(glued.is_orientable) << schema.to_string();
+      EXPECT_EQ(glued.genus, 9) << schema.to_string();
+      EXPECT_EQ(glued.boundaries, 0u) << schema.to_string();
+    }
+  }
+}
+
 // Through a source point on a meridian (section 2.2, "with a given source point"): M* holds two
 // copies of s, one on each side of the meridian. The links used to start from both copies (the
 // second one once its side was linked), which split that side: eight.off had 11 sides instead of
