@@ -107,6 +107,22 @@ int main(int argc, char** argv)
     else if(argument == "--scaling") scaling = true;
     else if(argument == "--symmetric-weights") embedding_weights = SMCG::Embedding_weights::symmetric_mean_value;
     else if(argument == "--symmetric-unfolding") unfolding_method = SMCG::Parameterization_method::symmetric_mean_value;
+    else if(argument == "--help" || argument == "-h")
+    {
+      std::printf("usage: bench_table1 [--quick] [--generated-only] [--symmetric-weights] [--symmetric-unfolding] [MESH ...]\n"
+                  "       bench_table1 --scaling [--symmetric-weights] [--symmetric-unfolding]\n"
+                  "  --quick                the small meshes only\n"
+                  "  --generated-only       not CGAL's data set\n"
+                  "  --scaling              mesh to unfolded disk, genus 1 and 10, 10k to 1M vertices\n"
+                  "  --symmetric-weights    embed M* with symmetric mean-value weights (Cholesky)\n"
+                  "  --symmetric-unfolding  unfold with symmetric mean-value weights (Cholesky)\n");
+      return 0;
+    }
+    else if(argument.size() > 1 && argument[0] == '-')
+    {
+      std::fprintf(stderr, "bench_table1: unknown option '%s' (see --help)\n", argument.c_str());
+      return 2;
+    }
     else files.push_back(argument);
   }
   std::printf("%-26s %8s %4s %4s  %-16s %-6s %9s %9s %9s %9s %9s %9s %9s %8s %9s %5s %s\n", "mesh", "V", "g", "b",

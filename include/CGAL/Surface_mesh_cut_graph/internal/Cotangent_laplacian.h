@@ -122,19 +122,12 @@ double half_cotangent_opposite(const FaceGraph& tm, const VertexPointMap& vpm,
   return 0.5 * dot3(u, v) / norm3(cross3(u, v));
 }
 
-/// Cotangent stiffness matrix L (n x n, n = number of vertices, rows in the order of `vim`):
-/// L_ij = -w_ij for each edge ij, L_ii = sum_j w_ij, with w_ij = (cot a_ij + cot b_ij) / 2, a and b
-/// the angles opposite ij; a boundary edge has only one opposite angle and gets cot a / 2.
-/// L is symmetric positive semi-definite with the constants in its kernel; it is the discrete
-/// Dirichlet energy, so the Laplace-Beltrami operator is -M^{-1} L.
-/// Degenerate triangles (see `is_degenerate_triangle`) contribute nothing and are counted in
-/// `statistics`; a vertex all of whose faces are degenerate gets an empty row.
-/// Cost: O(n), filled column by column (no triplet sort). Precondition: a triangle mesh (checked:
-/// throws std::invalid_argument); `vim` a bijection onto 0..n-1.
-template <class FaceGraph, class VertexPointMap, class VertexIndexMap>
-Sparse_matrix cotangent_stiffness_matrix(const FaceGraph& tm, const VertexPointMap& vpm,
-                                         const VertexIndexMap& vim,
-                                         Cotangent_laplacian_statistics* statistics = nullptr)
+/// A matrix with the pattern of a vertex Laplacian of `tm` (rows and columns in the order of `vim`):
+/// column j holds, in ascending row order, one entry per neighbour i of vertex j, -edge_weight(h)
+/// for the halfedge h from i to j, and the diagonal entry, the sum of those weights. Throws
+/// std::invalid_argument if `vim` is not in 0..n-1. Cost O(n), filled column by column.
+template <class FaceGraph, class VertexIndexMap, class EdgeWeight>
+Sparse_matrix assemble_vertex_laplacian(const FaceGraph& tm, const VertexIndexMap& vim, const EdgeWeight& edge_weight)
 {
   typedef typename boost::graph_traits<FaceGraph>::vertex_descriptor vertex_descriptor;
   const Eigen::Index n = static_cast<Eigen::Index>(num_vertices(tm));
@@ -161,8 +154,7 @@ Sparse_matrix cotangent_stiffness_matrix(const FaceGraph& tm, const VertexPointM
     if(halfedge(v, tm) != boost::graph_traits<FaceGraph>::null_halfedge())
       for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
       {
-        // h runs from neighbour i to v; its two sides hold the two angles opposite edge iv
-        const double w = half_cotangent_opposite(tm, vpm, h) + half_cotangent_opposite(tm, vpm, opposite(h, tm));
+        const double w = edge_weight(h);
         column.emplace_back(static_cast<Eigen::Index>(get(vim, source(h, tm))), -w);
         diagonal += w;
       }
@@ -172,6 +164,35 @@ Sparse_matrix cotangent_stiffness_matrix(const FaceGraph& tm, const VertexPointM
     for(const auto& entry : column) L.insert(entry.first, j) = entry.second; // rows ascending: appended at the end
   }
   L.makeCompressed();
+  return L;
+}
+
+/// The pattern of `cotangent_stiffness_matrix(tm, vpm, vim)` without its values (the graph
+/// Laplacian: weight 1 per edge), for a symbolic analysis that need not wait for the cotangents.
+template <class FaceGraph, class VertexIndexMap>
+Sparse_matrix vertex_laplacian_pattern(const FaceGraph& tm, const VertexIndexMap& vim)
+{
+  return assemble_vertex_laplacian(tm, vim, [](const auto&) { return 1.; });
+}
+
+/// Cotangent stiffness matrix L (n x n, n = number of vertices, rows in the order of `vim`):
+/// L_ij = -w_ij for each edge ij, L_ii = sum_j w_ij, with w_ij = (cot a_ij + cot b_ij) / 2, a and b
+/// the angles opposite ij; a boundary edge has only one opposite angle and gets cot a / 2.
+/// L is symmetric positive semi-definite with the constants in its kernel; it is the discrete
+/// Dirichlet energy, so the Laplace-Beltrami operator is -M^{-1} L.
+/// Degenerate triangles (see `is_degenerate_triangle`) contribute nothing and are counted in
+/// `statistics`; a vertex all of whose faces are degenerate gets an empty row.
+/// Cost: O(n), filled column by column (no triplet sort). Precondition: a triangle mesh (checked:
+/// throws std::invalid_argument); `vim` a bijection onto 0..n-1.
+template <class FaceGraph, class VertexPointMap, class VertexIndexMap>
+Sparse_matrix cotangent_stiffness_matrix(const FaceGraph& tm, const VertexPointMap& vpm,
+                                         const VertexIndexMap& vim,
+                                         Cotangent_laplacian_statistics* statistics = nullptr)
+{
+  // h runs from neighbour i to v; its two sides hold the two angles opposite edge iv
+  Sparse_matrix L = assemble_vertex_laplacian(tm, vim, [&](const auto& h) {
+    return half_cotangent_opposite(tm, vpm, h) + half_cotangent_opposite(tm, vpm, opposite(h, tm));
+  });
   if(statistics != nullptr)
   {
     Cotangent_laplacian_statistics stats;

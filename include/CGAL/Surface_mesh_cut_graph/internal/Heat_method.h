@@ -221,9 +221,8 @@ public:
   /// Assembles L (counting its negative weights), the masses, the per-face gradient operator and the
   /// time step, and analyses L's pattern for both factorizations; `factorize()` does the rest.
   /// Cost: one symbolic analysis + O(n log n) (one Dijkstra sweep) with a small constant. With
-  /// `in_parallel` (and TBB) the work runs as two pairs of halves on two threads: L beside the face
-  /// operators, then the analysis beside the sweep (at 100k vertices each pair takes about as
-  /// long as each other); `factorize()` may factor on two threads. Precondition: a
+  /// `in_parallel` (and TBB) the work runs as two halves on two threads: the pattern's analysis and
+  /// the face operators beside L and the sweep; `factorize()` may factor on two threads. Precondition: a
   /// triangle mesh (checked: throws std::invalid_argument), `vim` a bijection onto 0..n-1.
   template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
   Heat_method(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim,
@@ -237,18 +236,24 @@ public:
       const Vector3d p = to_vector3d(get(vpm, v));
       std::copy(p.begin(), p.end(), m_positions.begin() + 3 * std::ptrdiff_t(get(vim, v)));
     }
-    // Two rounds of two independent halves (each reads the mesh and writes its own members):
-    // L | masses and face operators, then the analysis of L's pattern (all it reads; no BLAS) |
-    // the time step from L's edge graph.
-    run_together(in_parallel,
-                 [&] { m_L = cotangent_stiffness_matrix(tm, vpm, vim, &m_statistics); },
-                 [&] { prepare_face_operators(tm, vpm, vim); });
+    // Two independent halves (each reads the mesh and writes its own members): the analysis of
+    // L's pattern (built from the connectivity alone; no BLAS), then the masses and face operators
+    // | L, then the time step from L's edge graph. At 100k vertices (2026-12-13): pattern +
+    // analysis 30 ms and operators 5, against L 21 and the sweep 16, so the halves take about as
+    // long as each other (the earlier split, L | operators then analysis | sweep, waited 48 ms).
+    Sparse_matrix pattern;
     run_together(in_parallel,
                  [&] {
-                   m_heat_solver.analyze_pattern(m_L);
-                   m_poisson_solver.share_analysis(m_heat_solver);
+                   pattern = vertex_laplacian_pattern(tm, vim);
+                   m_heat_solver.analyze_pattern(pattern);
+                   prepare_face_operators(tm, vpm, vim);
                  },
-                 [&] { choose_time_step(); });
+                 [&] {
+                   m_L = cotangent_stiffness_matrix(tm, vpm, vim, &m_statistics);
+                   choose_time_step();
+                 });
+    if(!same_pattern(pattern, m_L)) m_heat_solver.analyze_pattern(m_L); // cannot happen; cheap to check
+    m_poisson_solver.share_analysis(m_heat_solver);
   }
 
   /// What the Laplacian assembly met (negative weights, degenerate faces).
@@ -418,6 +423,13 @@ private:
     m_source_heat = mean_mass; // scale-free heat: u is O(1) near a source whatever the units
   }
 
+  static bool same_pattern(const Sparse_matrix& a, const Sparse_matrix& b)
+  {
+    return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() && a.isCompressed() &&
+           b.isCompressed() && std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+  }
+
   // Mean edge length, diameter estimate (which also labels the components), time step and shift,
   // from L's pattern and the positions.
   void choose_time_step()
@@ -476,7 +488,7 @@ private:
   // class comment); a second sweep from the far end would tighten it at the cost of another run.
   double estimate_diameter()
   {
-    const std::size_t n = number_of_vertices();
+    const std::size_t n = std::size_t(m_L.rows()); // not the masses: they are computed on the other thread
     const double infinity = std::numeric_limits<double>::infinity();
     m_component.assign(n, 0);
     std::vector<double> distance(n, infinity);
