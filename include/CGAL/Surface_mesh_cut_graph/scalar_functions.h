@@ -928,7 +928,7 @@ enum class Laplacian_eigen_method
   /// a supernodal factor costs about two single back-solves for four vectors (the factor is read
   /// once). A block of b vectors finds every member of an eigenvalue of multiplicity up to b, so no
   /// verification run is needed. Default. 100k-vertex genus-1 plate, k = 2 (2026-12-13): 10 block
-  /// steps, about 3.5x one factorization + solve; Spectra's Lanczos below: 11x.
+  /// steps, 3.9x one factorization + solve; Spectra's Lanczos below: 9x.
   block_krylov,
   /// Spectra's shift-invert Lanczos (`SymGEigsShiftSolver`), one vector per back-solve, with
   /// `extra_eigenpairs` and a deflated verification run for repeated eigenvalues. The issue's
