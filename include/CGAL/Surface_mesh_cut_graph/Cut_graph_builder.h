@@ -12,6 +12,7 @@
 
 #include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
 #include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Edge_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Mesh_surgery.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Planar_embedding.h>
 
@@ -545,48 +546,10 @@ private:
     const std::size_t longest = internal::longest_border_loop(m_indexed);
     m_central_loop = longest;
     if(loops < 3) return m_central_loop; // with two boundaries, either is as central as the other
-    // The edge graph of M* (by vertex index, 3D lengths): each triangle gives its three edges in
-    // its own direction, and the border edges, which lie in one triangle only, their other one.
-    const std::size_t n = m_indexed.vertices.size();
-    std::vector<std::size_t> offset(n + 1, 0), neighbour;
-    std::vector<double> length;
-    auto for_each_arc = [&](auto&& arc) {
-      for(const std::array<std::size_t, 3>& t : m_indexed.triangles)
-        for(int c = 0; c < 3; ++c) arc(t[c], t[(c + 1) % 3]);
-      for(const std::vector<std::size_t>& loop : m_indexed.border_loops)
-        for(std::size_t l = 0; l < loop.size(); ++l) arc(loop[l], loop[(l + 1) % loop.size()]);
-    };
-    for_each_arc([&](std::size_t x, std::size_t) { ++offset[x + 1]; });
-    for(std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
-    neighbour.resize(offset[n]);
-    length.resize(offset[n]);
-    {
-      std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
-      for_each_arc([&](std::size_t x, std::size_t y) {
-        const std::array<double, 3>& px = m_indexed.points[x];
-        const std::array<double, 3>& py = m_indexed.points[y];
-        neighbour[fill[x]] = y;
-        length[fill[x]++] = std::sqrt((px[0] - py[0]) * (px[0] - py[0]) + (px[1] - py[1]) * (px[1] - py[1]) +
-                                      (px[2] - py[2]) * (px[2] - py[2]));
-      });
-    }
+    const internal::Edge_graph graph(m_indexed.points, m_indexed.triangles, m_indexed.border_loops);
     // Distance of every boundary from boundary `from`: the smallest over its vertices.
     auto loop_distances = [&](std::size_t from) {
-      std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-      typedef std::pair<double, std::size_t> Entry;
-      std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-      for(std::size_t i : m_indexed.border_loops[from]) { distance[i] = 0.; queue.emplace(0., i); }
-      while(!queue.empty())
-      {
-        const Entry top = queue.top();
-        queue.pop();
-        if(top.first > distance[top.second]) continue;
-        for(std::size_t e = offset[top.second]; e < offset[top.second + 1]; ++e)
-        {
-          const double d = top.first + length[e];
-          if(d < distance[neighbour[e]]) { distance[neighbour[e]] = d; queue.emplace(d, neighbour[e]); }
-        }
-      }
+      const std::vector<double> distance = graph.distances(m_indexed.border_loops[from]);
       std::vector<double> result(loops, std::numeric_limits<double>::infinity());
       for(std::size_t k = 0; k < loops; ++k)
         for(std::size_t i : m_indexed.border_loops[k]) result[k] = (std::min)(result[k], distance[i]);

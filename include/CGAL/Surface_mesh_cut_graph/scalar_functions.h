@@ -18,6 +18,7 @@
 #define CGAL_SURFACE_MESH_CUT_GRAPH_SCALAR_FUNCTIONS_H
 
 #include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Edge_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Heat_method.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
 
@@ -50,7 +51,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <queue>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -96,70 +96,6 @@ void check_scalar_function_input(const TriangleMesh& tm, const char* what)
                                 "(triangulate it first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces)");
 }
 
-/// The edge graph of a mesh in compressed form, by vertex index: the neighbours of vertex i are
-/// neighbour[offset[i] .. offset[i + 1]), with the Euclidean lengths of the edges. Built once in
-/// O(n) for the Dijkstra runs of the sampling and of the far-apart vertices.
-class Edge_graph
-{
-public:
-  template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
-  Edge_graph(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
-  {
-    const auto by_index = vertices_by_index(tm, vim);
-    const std::size_t n = by_index.size();
-    m_offset.assign(n + 1, 0);
-    m_neighbour.reserve(2 * std::size_t(num_edges(tm)));
-    m_length.reserve(2 * std::size_t(num_edges(tm)));
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      const Vector3d p = to_vector3d(get(vpm, by_index[i]));
-      if(halfedge(by_index[i], tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
-        for(auto h : CGAL::halfedges_around_target(halfedge(by_index[i], tm), tm))
-        {
-          m_neighbour.push_back(static_cast<std::size_t>(get(vim, source(h, tm))));
-          m_length.push_back(norm3(sub3(to_vector3d(get(vpm, source(h, tm))), p)));
-        }
-      m_offset[i + 1] = m_neighbour.size();
-    }
-  }
-
-  std::size_t number_of_vertices() const { return m_offset.size() - 1; }
-
-  /// Dijkstra from `starts` that lowers `distance` (by index) where it can and stops where it
-  /// cannot: on an array of infinities, the distances from the nearest start; on the distances from
-  /// earlier starts, the distances from the nearest of all of them, visiting only the vertices that
-  /// get closer (and their rim). Cost O(visited log visited).
-  void lower_distances(const std::vector<std::size_t>& starts, std::vector<double>& distance) const
-  {
-    typedef std::pair<double, std::size_t> Entry; // (distance, index): ties broken by index
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-    for(std::size_t s : starts) { distance[s] = 0; queue.emplace(0., s); }
-    while(!queue.empty())
-    {
-      const Entry top = queue.top();
-      queue.pop();
-      if(top.first > distance[top.second]) continue;
-      for(std::size_t e = m_offset[top.second]; e < m_offset[top.second + 1]; ++e)
-      {
-        const double d = top.first + m_length[e];
-        if(d < distance[m_neighbour[e]]) { distance[m_neighbour[e]] = d; queue.emplace(d, m_neighbour[e]); }
-      }
-    }
-  }
-
-  /// The distances (by index) from the nearest of `sources`; infinity where none is reached.
-  std::vector<double> distances(const std::vector<std::size_t>& sources) const
-  {
-    std::vector<double> distance(number_of_vertices(), std::numeric_limits<double>::infinity());
-    lower_distances(sources, distance);
-    return distance;
-  }
-
-private:
-  std::vector<std::size_t> m_offset, m_neighbour;
-  std::vector<double> m_length;
-};
-
 /// Dijkstra over the edge graph with Euclidean edge lengths; returns the distance of every vertex
 /// (by index) from the sources. Cost O(n log n).
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
@@ -167,7 +103,7 @@ std::vector<double> edge_graph_distances(const TriangleMesh& tm, const VertexPoi
                                          const VertexIndexMap& vim,
                                          const std::vector<std::size_t>& sources)
 {
-  return Edge_graph(tm, vpm, vim).distances(sources);
+  return Edge_graph(tm, vpm, vim, vertices_by_index(tm, vim)).distances(sources);
 }
 
 /// Index of the largest finite value (first one on ties).
@@ -191,7 +127,7 @@ template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
 std::vector<std::size_t> farthest_point_sampling(const TriangleMesh& tm, const VertexPointMap& vpm,
                                                  const VertexIndexMap& vim, std::size_t count)
 {
-  const Edge_graph graph(tm, vpm, vim);
+  const Edge_graph graph(tm, vpm, vim, vertices_by_index(tm, vim));
   const std::size_t n = graph.number_of_vertices();
   std::size_t next = index_of_maximum(graph.distances({0}));
   std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
@@ -213,7 +149,7 @@ template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
 std::pair<std::size_t, std::size_t> far_apart_vertices(const TriangleMesh& tm, const VertexPointMap& vpm,
                                                        const VertexIndexMap& vim)
 {
-  const Edge_graph graph(tm, vpm, vim);
+  const Edge_graph graph(tm, vpm, vim, vertices_by_index(tm, vim));
   const std::size_t a = index_of_maximum(graph.distances({0}));
   const std::size_t b = index_of_maximum(graph.distances({a}));
   return {a, b};

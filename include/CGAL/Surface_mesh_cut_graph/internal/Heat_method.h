@@ -16,6 +16,7 @@
 #define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_HEAT_METHOD_H
 
 #include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Edge_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -34,7 +35,6 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -459,26 +459,16 @@ private:
   // vertex reached. Labels the component of each vertex reached if `component` >= 0.
   std::size_t dijkstra(const std::vector<std::size_t>& starts, std::vector<double>& distance, long component)
   {
-    typedef std::pair<double, std::size_t> Entry;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-    for(std::size_t s : starts) { distance[s] = 0; queue.emplace(0., s); }
     std::size_t farthest = starts.front();
-    while(!queue.empty())
-    {
-      const Entry top = queue.top();
-      queue.pop();
-      const std::size_t v = top.second;
-      if(top.first > distance[v]) continue;
-      if(component >= 0) m_component[v] = std::size_t(component);
-      if(top.first > distance[farthest] || (top.first == distance[farthest] && v < farthest)) farthest = v;
-      for(Sparse_matrix::InnerIterator it(m_L, Eigen::Index(v)); it; ++it)
-      {
-        const std::size_t w = std::size_t(it.row());
-        if(w == v) continue;
-        const double d = top.first + edge_length(v, w);
-        if(d < distance[w]) { distance[w] = d; queue.emplace(d, w); }
-      }
-    }
+    lower_distances(starts, distance,
+                    [this](std::size_t v, const auto& relax) {
+                      for(Sparse_matrix::InnerIterator it(m_L, Eigen::Index(v)); it; ++it)
+                        if(std::size_t(it.row()) != v) relax(std::size_t(it.row()), edge_length(v, std::size_t(it.row())));
+                    },
+                    [&](std::size_t v) {
+                      if(component >= 0) m_component[v] = std::size_t(component);
+                      if(distance[v] > distance[farthest] || (distance[v] == distance[farthest] && v < farthest)) farthest = v;
+                    });
     return farthest;
   }
 
