@@ -573,6 +573,40 @@ TYPED_TEST(Scalar_functions_typed, HeatMethodOnTwoThreadsGivesTheSameBits)
   for(std::size_t i = 0; i < results[0].size(); ++i) ASSERT_EQ(results[0][i], results[1][i]) << "vertex " << i;
 }
 
+// Above the supernodal threshold the second factorization waits for the first field and runs beside
+// its steps I and II, which solve through the heat factor in simplicial storage (Heat_method::
+// factorize): the fields agree with the one-thread order to round-off, for the first source, for a
+// later one and for a block of sources (which keeps the supernodal solves of the Poisson factor).
+TEST(Scalar_functions, HeatMethodFactorsTheSecondMatrixBesideTheFirstFieldAboveTheSupernodalThreshold)
+{
+  const Surface_mesh tm = Surface_mesh_cut_graph_test::generate_surface(
+      1, 0, Surface_mesh_cut_graph_test::resolution_for_vertices(1, 60000.));
+  ASSERT_GE(Eigen::Index(num_vertices(tm)), SMCG::internal::cholmod_supernodal_threshold);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  const std::vector<std::size_t> first{0}, later{std::size_t(num_vertices(tm) / 2)};
+  std::vector<Eigen::MatrixXd> results;
+  for(bool parallel : {false, true})
+  {
+    SMCG::internal::Heat_method heat(tm, get(CGAL::vertex_point, tm), vim, parallel);
+    heat.factorize();
+    Eigen::MatrixXd columns(Eigen::Index(num_vertices(tm)), 4);
+    columns.col(0) = heat.distances(first);
+    columns.col(1) = heat.distances(later);
+    std::vector<std::size_t> negative;
+    columns.rightCols(2) = heat.distances({first, later}, negative);
+    EXPECT_EQ(negative, std::vector<std::size_t>(2, 0));
+    results.push_back(columns);
+  }
+  const double largest = results[0].cwiseAbs().maxCoeff();
+  ASSERT_GT(largest, 1.);
+  EXPECT_LT((results[0] - results[1]).cwiseAbs().maxCoeff(), 1e-9 * largest);
+  EXPECT_LT((results[1].col(0) - results[1].col(2)).cwiseAbs().maxCoeff(), 1e-9 * largest);
+  EXPECT_LT((results[1].col(1) - results[1].col(3)).cwiseAbs().maxCoeff(), 1e-9 * largest);
+  // the field is a distance: 0 at the source, growing away from it
+  EXPECT_EQ(results[1](0, 0), 0.);
+  EXPECT_GT(results[1].col(0).maxCoeff(), 0.5 * largest);
+}
+
 // CHOLMOD's OpenMP regions are kept on the calling thread inside the scope, and the setting of the
 // thread is restored after it (nested scopes included).
 TEST(Scalar_functions, SerialOpenmpScopeRestoresTheThreadSetting)

@@ -319,9 +319,11 @@ struct Geodesic_distance_options
 {
   Geodesic_distance_method method = Geodesic_distance_method::automatic;
   /// The package's method: use a second thread (TBB) for the symbolic analysis beside the other
-  /// precomputation, and for one of the two factorizations where that is safe (simplicial factors,
-  /// meshes below `internal::cholmod_supernodal_threshold` vertices). The results are the same
-  /// either way; false keeps the construction on the calling thread.
+  /// precomputation, and for one of the two factorizations: at once with the other one for
+  /// simplicial factors (meshes below `internal::cholmod_supernodal_threshold` vertices), beside
+  /// the first field's heat solve and gradients for supernodal ones (see
+  /// `internal::Heat_method::factorize`). The results are the same either way; false keeps
+  /// everything on the calling thread.
   bool parallel = true;
 };
 

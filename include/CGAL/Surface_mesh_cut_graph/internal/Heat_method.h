@@ -134,6 +134,31 @@ public:
 #endif
   }
 
+  /// Whether the numerical factor is supernodal: its solves then call the BLAS, like its
+  /// factorization (see `may_factorize_concurrently`).
+  bool is_supernodal() const
+  {
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    return m_factored && m_solver->is_supernodal();
+#else
+    return false;
+#endif
+  }
+
+  /// Turns a supernodal numerical factor into the same factor in simplicial storage, whose solves
+  /// are CHOLMOD's own loops without the BLAS, so that one may run beside a supernodal
+  /// factorization on another thread. A solve gives the same values up to round-off (another order
+  /// of operations). Cost: one copy of the factor (about 10 ms for a 100k-vertex Laplacian).
+  /// Does nothing to a simplicial factor. Throws Linear_solver_error if CHOLMOD cannot convert it
+  /// (out of memory).
+  void make_simplicial()
+  {
+    if(!is_supernodal()) return;
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    m_solver->make_simplicial();
+#endif
+  }
+
   /// Solves for every column of `B` at once (with CHOLMOD one traversal of the factor for all of
   /// them, dense kernels on blocks of columns).
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const
@@ -156,6 +181,14 @@ private:
     Solver() { this->cholmod().print = 0; } // the library does not print; failures are thrown
 
     bool has_analysis() const { return this->m_cholmodFactor != nullptr; } // cholmod_analyze may fail (memory)
+    bool is_supernodal() const { return this->m_cholmodFactor != nullptr && this->m_cholmodFactor->is_super; }
+
+    void make_simplicial()
+    {
+      // numerical LL' kept as LL', packed and monotonic columns: what the simplicial solve reads
+      if(!cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, this->m_cholmodFactor, &this->cholmod()))
+        throw Linear_solver_error("heat method: cannot convert the factor to simplicial storage (out of memory?)");
+    }
 
     void copy_analysis(const Solver& other)
     {
@@ -267,29 +300,40 @@ public:
   std::size_t number_of_vertices() const { return std::size_t(m_mass.size()); }
 
   /// Factors M + t L and L + eps M from the constructor's analysis. Cost: two numerical
-  /// factorizations; with `in_parallel` (by default the constructor's choice; needs TBB) they run at
-  /// once on two threads where that is safe (simplicial factors, below
-  /// `cholmod_supernodal_threshold` rows; see Shared_pattern_cholesky::may_factorize_concurrently),
-  /// so the wall time is about one factorization. Throws Linear_solver_error if one fails.
+  /// factorizations. With `in_parallel` (by default the constructor's choice; needs TBB):
+  /// - simplicial factors (below `cholmod_supernodal_threshold` rows) are made at once on two
+  ///   threads, so the wall time is about one factorization;
+  /// - supernodal ones cannot run at once (their BLAS is not thread-safe, see
+  ///   `Shared_pattern_cholesky::may_factorize_concurrently`), so only M + t L is factored here and
+  ///   L + eps M waits for the first call of `distances`: a call for one set of sources factors it
+  ///   beside steps I and II, which then solve through M + t L's factor in simplicial storage (no
+  ///   BLAS; see `Shared_pattern_cholesky::make_simplicial`; on one thread a single field converts
+  ///   it too, for the same bits). On the benchmark's 100k plate that hides the heat solve and the
+  ///   gradient pass (about 14 ms) behind the second factorization.
+  /// Throws Linear_solver_error if a factorization fails (here or in that first call).
   void factorize() { factorize(m_in_parallel); }
   void factorize(bool in_parallel)
   {
-    Sparse_matrix heat = m_L, poisson = m_L;
+    Sparse_matrix heat = m_L;
     // same pattern as L, whose diagonal is stored in every column: scale values, add the mass
     for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
     {
-      Sparse_matrix::InnerIterator h(heat, c), p(poisson, c);
-      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it, ++h, ++p)
-      {
+      Sparse_matrix::InnerIterator h(heat, c);
+      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it, ++h)
         h.valueRef() = m_time_step * it.value() + (it.row() == c ? m_mass[c] : 0.);
-        p.valueRef() = it.value() + (it.row() == c ? m_poisson_shift * m_mass[c] : 0.);
-      }
     }
-    run_together(in_parallel && m_heat_solver.may_factorize_concurrently(),
-                 [&] { m_heat_solver.factorize(heat); },
-                 [&] { m_poisson_solver.factorize(poisson); });
+    m_poisson_pending = true;
+    if(in_parallel && m_heat_solver.may_factorize_concurrently())
+      run_together(true, [&] { m_heat_solver.factorize(heat); }, [&] { factorize_poisson(); });
+    else
+    {
+      m_heat_solver.factorize(heat);
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB
+      if(!in_parallel || !m_heat_solver.is_supernodal())
+#endif
+        factorize_poisson();
+    }
     m_factored = true;
-    m_L = Sparse_matrix(); // its values live on in the two factors
   }
 
   bool is_factored() const { return m_factored; }
@@ -302,7 +346,7 @@ public:
   /// the discrete maximum principle failed (slivers, obtuse triangles along a boundary) and the
   /// gradient directions there are unreliable. Cost: two back-solves + O(n + number of sources).
   Eigen::VectorXd distances(const std::vector<std::size_t>& sources,
-                            std::size_t* number_of_negative_heat_values = nullptr) const
+                            std::size_t* number_of_negative_heat_values = nullptr)
   {
     std::vector<std::size_t> negative;
     const Eigen::MatrixXd d = distances(std::vector<std::vector<std::size_t> >(1, sources), negative);
@@ -314,9 +358,10 @@ public:
   /// nearest of `source_sets[k]`, as `distances(source_sets[k])`); `number_of_negative_heat_values[k]`
   /// receives that field's count. Cost: two back-solves with as many right-hand sides as sets (one
   /// traversal of each factor: on the benchmark's 100k plate, 16 fields took 4-5 times the time of
-  /// one instead of 16 times) + O(n) per set. Memory: three dense n x (number of sets) matrices.
+  /// one instead of 16 times) + O(n) per set, and for the first call after a `factorize()` that left
+  /// L + eps M to it, that factorization. Memory: three dense n x (number of sets) matrices.
   Eigen::MatrixXd distances(const std::vector<std::vector<std::size_t> >& source_sets,
-                            std::vector<std::size_t>& number_of_negative_heat_values) const
+                            std::vector<std::size_t>& number_of_negative_heat_values)
   {
     if(!m_factored) throw Linear_solver_error("heat method: distances() before factorize()");
     const std::size_t n = number_of_vertices();
@@ -331,13 +376,26 @@ public:
         delta(Eigen::Index(s), k) = m_source_heat;
       }
     }
-    const Eigen::MatrixXd u = m_heat_solver.solve(delta); // step I
     number_of_negative_heat_values.resize(source_sets.size());
     Eigen::MatrixXd b(Eigen::Index(n), columns);
-    for(Eigen::Index k = 0; k < columns; ++k)
+    auto steps_one_and_two = [&] {
+      const Eigen::MatrixXd u = m_heat_solver.solve(delta); // step I
+      for(Eigen::Index k = 0; k < columns; ++k)
+      {
+        number_of_negative_heat_values[std::size_t(k)] = std::size_t((u.col(k).array() < 0).count());
+        poisson_right_hand_side(u.col(k), b.col(k)); // step II
+      }
+    };
+    // One field solves step I through the heat factor in simplicial storage (converted on the first
+    // such call, whether or not it runs beside the Poisson factorization: the same bits on one
+    // thread or two); a block of fields keeps the supernodal factor's block solves.
+    if(m_poisson_pending && columns == 1) // see factorize()
+      run_together(true, [&] { factorize_poisson(); }, [&] { m_heat_solver.make_simplicial(); steps_one_and_two(); });
+    else
     {
-      number_of_negative_heat_values[std::size_t(k)] = std::size_t((u.col(k).array() < 0).count());
-      poisson_right_hand_side(u.col(k), b.col(k)); // step II
+      if(m_poisson_pending) factorize_poisson();
+      if(columns == 1) m_heat_solver.make_simplicial();
+      steps_one_and_two();
     }
     Eigen::MatrixXd phi = m_poisson_solver.solve(b); // step III
     for(Eigen::Index k = 0; k < columns; ++k) shift_to_sources(source_sets[std::size_t(k)], phi.col(k));
@@ -345,6 +403,18 @@ public:
   }
 
 private:
+  // L + eps M from L's values, factored; then L is no longer needed.
+  void factorize_poisson()
+  {
+    Sparse_matrix poisson = m_L;
+    for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(poisson, c); it; ++it)
+        if(it.row() == c) it.valueRef() += m_poisson_shift * m_mass[c];
+    m_poisson_solver.factorize(poisson);
+    m_poisson_pending = false;
+    m_L = Sparse_matrix(); // its values live on in the two factors
+  }
+
   // Step II and the right-hand side of step III, face by face: X = -grad u / |grad u| and
   // b_i = sum_f X_f . r_i (b is overwritten).
   template <class Heat, class RightHandSide>
@@ -507,6 +577,7 @@ private:
   Shared_pattern_cholesky m_heat_solver, m_poisson_solver;
   bool m_in_parallel = true;
   bool m_factored = false;
+  bool m_poisson_pending = false; // L + eps M not factored yet: see factorize()
 };
 
 } // namespace internal

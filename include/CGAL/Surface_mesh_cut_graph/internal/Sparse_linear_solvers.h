@@ -49,11 +49,14 @@ inline const char* eigen_info_message(Eigen::ComputationInfo info)
   return "unknown error";
 }
 
-/// Below this many rows CHOLMOD factors simplicially, above it supernodally: the supernodal kernels
-/// (dense BLAS calls on fronts, with OpenMP regions around them) only pay off on large fronts. On the
-/// benchmark's plates (2026-12-12, OpenBLAS) a simplicial factorization took 0.3-0.6x the time of a
-/// supernodal one at 10k-30k rows, 1.7x at 100k.
-constexpr Eigen::Index cholmod_supernodal_threshold = 50000;
+/// Below this many rows CHOLMOD factors simplicially, above it supernodally (dense BLAS calls on
+/// fronts). Measured on the benchmark's genus-1 plate Laplacians (2026-12-13, serial OpenBLAS,
+/// CHOLMOD's OpenMP regions kept serial by Serial_openmp_scope), simplicial / supernodal
+/// factorization: 0.20 / 0.17 ms at 300 rows, 0.67 / 0.44 at 1k, 6.8 / 2.6 at 5k, 19 / 5.5 at 10k,
+/// 108 / 21 at 30k. (The earlier threshold of 50000 dated from before that scope, when libgomp's
+/// system call at the end of each of the supernodal factorization's OpenMP regions made it slower
+/// than the simplicial one below about 50k rows.)
+constexpr Eigen::Index cholmod_supernodal_threshold = 1000;
 
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
 /// The package's CHOLMOD settings for a matrix of `rows` rows: simplicial or supernodal (see
@@ -134,6 +137,7 @@ private:
   template <class Other>
   static void choose_factor_kind(Other&, Eigen::Index) {}
 
+protected:
   template <class Dense>
   Dense solve_impl(const Dense& b) const
   {
@@ -149,6 +153,7 @@ private:
     return x;
   }
 
+private:
   const char* m_name;
   std::unique_ptr<Solver> m_solver; // CHOLMOD solvers are neither copyable nor movable
   Eigen::Index m_size = 0;
@@ -174,10 +179,58 @@ public:
 };
 
 /// Sparse LU of a general square matrix (UMFPACK when available, Eigen's SparseLU otherwise).
+/// Each solve is checked by the normwise backward error of each column,
+/// w = |b - A x|_inf / (|A|_inf |x|_inf + |b|_inf), and refined by one more solve where w > 1e-14
+/// (a backward-stable LU gives about 1e-16). UMFPACK's own refinement is off: it runs on every
+/// solve, up to two steps with error estimates, and took 6.4 ms per column of a 10k-row Laplacian
+/// against 1.0 ms for the solve alone (2026-12-13). The matrix given to `compute()` must outlive
+/// the solves (UMFPACK needs that anyway: Eigen's wrapper keeps a reference to it).
 class General_sparse_solver : public Sparse_direct_solver<General_eigen_solver>
 {
+  typedef Sparse_direct_solver<General_eigen_solver> Base;
+
 public:
-  General_sparse_solver() : Sparse_direct_solver<General_eigen_solver>("general sparse solver") {}
+  General_sparse_solver() : Base("general sparse solver")
+  {
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    eigen_solver().umfpackControl()(UMFPACK_IRSTEP) = 0;
+#endif
+  }
+
+  /// See `Sparse_direct_solver::compute`; also keeps `A` (by reference) and its infinity norm.
+  bool compute(const Sparse_matrix& A)
+  {
+    m_matrix = &A;
+    Eigen::VectorXd row_sums = Eigen::VectorXd::Zero(A.rows());
+    for(Eigen::Index c = 0; c < A.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(A, c); it; ++it) row_sums[it.row()] += std::abs(it.value());
+    m_norm = row_sums.size() > 0 ? row_sums.maxCoeff() : 0.;
+    return Base::compute(A);
+  }
+
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return refined_solve<Eigen::VectorXd>(b); }
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const { return refined_solve<Eigen::MatrixXd>(B); }
+
+private:
+  template <class Dense>
+  Dense refined_solve(const Dense& B) const
+  {
+    Dense x = solve_impl<Dense>(B);
+    const Dense residual = B - (*m_matrix) * x;
+    for(Eigen::Index c = 0; c < x.cols(); ++c)
+    {
+      const double scale = m_norm * x.col(c).template lpNorm<Eigen::Infinity>() + B.col(c).template lpNorm<Eigen::Infinity>();
+      if(residual.col(c).template lpNorm<Eigen::Infinity>() > 1e-14 * scale)
+      {
+        x += solve_impl<Dense>(residual);
+        break;
+      }
+    }
+    return x;
+  }
+
+  const Sparse_matrix* m_matrix = nullptr;
+  double m_norm = 0;
 };
 
 } // namespace internal
