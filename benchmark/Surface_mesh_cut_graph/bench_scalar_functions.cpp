@@ -146,14 +146,17 @@ void BM_Geodesic(benchmark::State& state)
   set_counters(state, tm);
 }
 
-// The per-source cost once the precomputation is kept (Geodesic_distance_field).
+// The per-source cost once the precomputation is kept (Geodesic_distance_field). The first field
+// is computed before the timed loop: above the supernodal threshold it also factors the Poisson
+// matrix (internal::Heat_method::factorize).
 void BM_Geodesic_one_more_source(benchmark::State& state)
 {
   const Surface_mesh& tm = mesh_of_size(state.range(0));
   Field f = field_of(tm);
   std::unique_ptr<SMCG::Geodesic_distance_field<Surface_mesh> > field(new SMCG::Geodesic_distance_field<Surface_mesh>(tm));
   const std::vector<Surface_mesh::Vertex_index> all(vertices(tm).begin(), vertices(tm).end());
-  std::size_t next = 0;
+  field->compute(all.front(), f);
+  std::size_t next = 1;
   for(auto _ : state) SMCG_BENCH_TRY(field->compute(all[(next++ * 7919) % all.size()], f));
   set_counters(state, tm);
 }

@@ -336,10 +336,12 @@ struct Geodesic_distance_options
 /// (`internal::Heat_method`, which documents its time step, boundary conditions and shift) and falls
 /// back to CGAL's intrinsic Delaunay mode for a set of sources whose heat is not positive.
 /// Cost, package method: construction = cotangent Laplacian + one Dijkstra sweep + one symbolic
-/// analysis + two numerical sparse Cholesky factorizations of the Laplacian's pattern (1.4x, 2.0x
-/// and 1.7x one Cholesky of L at 10k, 100k and 1M vertices, see
-/// benchmark/Surface_mesh_cut_graph/README.md); `compute` = two
-/// back-solves + O(n + number of sources). CGAL's modes: construction = two factorizations from
+/// analysis + two numerical sparse Cholesky factorizations of the Laplacian's pattern (with
+/// `Geodesic_distance_options::parallel`, above `internal::cholmod_supernodal_threshold` vertices,
+/// the second one is made by the first `compute`, beside its heat solve: see
+/// `internal::Heat_method::factorize`); the construction and a first field took 2.2x, 2.3x and
+/// 1.3x one Cholesky of L at 10k, 100k and 1M vertices (benchmark/Surface_mesh_cut_graph/README.md);
+/// `compute` = two back-solves + O(n + number of sources). CGAL's modes: construction = two factorizations from
 /// scratch (and, intrinsic Delaunay, edge flips); `compute` = two back-solves + O(n x number of
 /// sources) (CGAL 5.5 takes the minimum over the sources vertex by vertex).
 /// Precondition: a triangle mesh (checked: std::invalid_argument); distances are meaningful within

@@ -145,18 +145,22 @@ public:
 #endif
   }
 
-  /// Turns a supernodal numerical factor into the same factor in simplicial storage, whose solves
-  /// are CHOLMOD's own loops without the BLAS, so that one may run beside a supernodal
-  /// factorization on another thread. A solve gives the same values up to round-off (another order
-  /// of operations). Cost: one copy of the factor (about 10 ms for a 100k-vertex Laplacian).
-  /// Does nothing to a simplicial factor. Throws Linear_solver_error if CHOLMOD cannot convert it
+  /// A copy of this numerical factor in simplicial storage, whose solves are CHOLMOD's own loops
+  /// without the BLAS, so that one may run beside a supernodal factorization on another thread; a
+  /// solve through it gives the same values as through this one up to round-off (another order of
+  /// operations). Cost: a copy of the factor (at 100k vertices about 70 MB, some 20 ms). Only for
+  /// a supernodal factor (`is_supernodal`). Throws Linear_solver_error if CHOLMOD cannot make it
   /// (out of memory).
-  void make_simplicial()
+  std::unique_ptr<Shared_pattern_cholesky> simplicial_copy() const
   {
-    if(!is_supernodal()) return;
+    if(!is_supernodal()) throw Linear_solver_error("heat method: simplicial_copy() of a factor that is not supernodal");
+    std::unique_ptr<Shared_pattern_cholesky> copy(new Shared_pattern_cholesky());
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-    m_solver->make_simplicial();
+    copy->m_solver->copy_simplicial(*m_solver);
 #endif
+    copy->m_size = m_size;
+    copy->m_analysed = copy->m_factored = true;
+    return copy;
   }
 
   /// Solves for every column of `B` at once (with CHOLMOD one traversal of the factor for all of
@@ -183,11 +187,14 @@ private:
     bool has_analysis() const { return this->m_cholmodFactor != nullptr; } // cholmod_analyze may fail (memory)
     bool is_supernodal() const { return this->m_cholmodFactor != nullptr && this->m_cholmodFactor->is_super; }
 
-    void make_simplicial()
+    // `other`'s numerical factor, in simplicial storage (LL' kept as LL', packed and monotonic
+    // columns: what the simplicial solve reads)
+    void copy_simplicial(const Solver& other)
     {
-      // numerical LL' kept as LL', packed and monotonic columns: what the simplicial solve reads
+      copy_analysis(other); // copies the numerical values too: the factor is numeric
       if(!cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, this->m_cholmodFactor, &this->cholmod()))
         throw Linear_solver_error("heat method: cannot convert the factor to simplicial storage (out of memory?)");
+      this->m_factorizationIsOk = true;
     }
 
     void copy_analysis(const Solver& other)
@@ -306,10 +313,11 @@ public:
   /// - supernodal ones cannot run at once (their BLAS is not thread-safe, see
   ///   `Shared_pattern_cholesky::may_factorize_concurrently`), so only M + t L is factored here and
   ///   L + eps M waits for the first call of `distances`: a call for one set of sources factors it
-  ///   beside steps I and II, which then solve through M + t L's factor in simplicial storage (no
-  ///   BLAS; see `Shared_pattern_cholesky::make_simplicial`; on one thread a single field converts
-  ///   it too, for the same bits). On the benchmark's 100k plate that hides the heat solve and the
-  ///   gradient pass (about 14 ms) behind the second factorization.
+  ///   beside steps I and II, which then solve through a copy of M + t L's factor in simplicial
+  ///   storage (no BLAS; see `Shared_pattern_cholesky::simplicial_copy`; on one thread the first
+  ///   single field goes through such a copy too, for the same bits). On the benchmark's 100k plate
+  ///   that hides the heat solve and the gradient pass (about 14 ms) behind the second
+  ///   factorization; later fields solve through the supernodal factors.
   /// Throws Linear_solver_error if a factorization fails (here or in that first call).
   void factorize() { factorize(m_in_parallel); }
   void factorize(bool in_parallel)
@@ -322,7 +330,7 @@ public:
       for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it, ++h)
         h.valueRef() = m_time_step * it.value() + (it.row() == c ? m_mass[c] : 0.);
     }
-    m_poisson_pending = true;
+    m_poisson_pending = m_first_field_pending = true;
     if(in_parallel && m_heat_solver.may_factorize_concurrently())
       run_together(true, [&] { m_heat_solver.factorize(heat); }, [&] { factorize_poisson(); });
     else
@@ -378,25 +386,30 @@ public:
     }
     number_of_negative_heat_values.resize(source_sets.size());
     Eigen::MatrixXd b(Eigen::Index(n), columns);
-    auto steps_one_and_two = [&] {
-      const Eigen::MatrixXd u = m_heat_solver.solve(delta); // step I
+    auto steps_one_and_two = [&](const Shared_pattern_cholesky& heat_solver) {
+      const Eigen::MatrixXd u = heat_solver.solve(delta); // step I
       for(Eigen::Index k = 0; k < columns; ++k)
       {
         number_of_negative_heat_values[std::size_t(k)] = std::size_t((u.col(k).array() < 0).count());
         poisson_right_hand_side(u.col(k), b.col(k)); // step II
       }
     };
-    // One field solves step I through the heat factor in simplicial storage (converted on the first
-    // such call, whether or not it runs beside the Poisson factorization: the same bits on one
-    // thread or two); a block of fields keeps the supernodal factor's block solves.
-    if(m_poisson_pending && columns == 1) // see factorize()
-      run_together(true, [&] { factorize_poisson(); }, [&] { m_heat_solver.make_simplicial(); steps_one_and_two(); });
+    // The first field after factorize(), alone, with supernodal factors: step I through a simplicial
+    // copy of the heat factor, beside the Poisson factorization if it is pending, and through that
+    // copy on one thread too (the same bits either way). Every other call solves through the factors
+    // themselves.
+    if(m_first_field_pending && columns == 1 && m_heat_solver.is_supernodal())
+    {
+      auto through_a_copy = [&] { steps_one_and_two(*m_heat_solver.simplicial_copy()); };
+      if(m_poisson_pending) run_together(true, [&] { factorize_poisson(); }, through_a_copy);
+      else through_a_copy();
+    }
     else
     {
       if(m_poisson_pending) factorize_poisson();
-      if(columns == 1) m_heat_solver.make_simplicial();
-      steps_one_and_two();
+      steps_one_and_two(m_heat_solver);
     }
+    m_first_field_pending = false;
     Eigen::MatrixXd phi = m_poisson_solver.solve(b); // step III
     for(Eigen::Index k = 0; k < columns; ++k) shift_to_sources(source_sets[std::size_t(k)], phi.col(k));
     return phi;
@@ -577,7 +590,8 @@ private:
   Shared_pattern_cholesky m_heat_solver, m_poisson_solver;
   bool m_in_parallel = true;
   bool m_factored = false;
-  bool m_poisson_pending = false; // L + eps M not factored yet: see factorize()
+  bool m_poisson_pending = false;     // L + eps M not factored yet: see factorize()
+  bool m_first_field_pending = false; // no field since factorize(): see distances()
 };
 
 } // namespace internal
