@@ -336,10 +336,7 @@ public:
     else
     {
       m_heat_solver.factorize(heat);
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB
-      if(!in_parallel || !m_heat_solver.is_supernodal())
-#endif
-        factorize_poisson();
+      if(!in_parallel) factorize_poisson(); // else supernodal: the first field factors it (distances())
     }
     m_factored = true;
   }
