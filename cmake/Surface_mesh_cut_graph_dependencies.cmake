@@ -32,10 +32,13 @@ if(NOT TARGET SMCG::SuiteSparse)
       SMCG_AMD_LIBRARY SMCG_COLAMD_LIBRARY SMCG_SUITESPARSECONFIG_LIBRARY)
     smcg_require(${lib} "SuiteSparse (${lib})" libsuitesparse-dev)
   endforeach()
+  # The BLAS that CHOLMOD and UMFPACK use; internal/Multifrontal_lu.h calls it too (dgemm, dtrsm).
+  find_library(SMCG_BLAS_LIBRARY blas)
+  smcg_require(SMCG_BLAS_LIBRARY "BLAS" libblas-dev)
   add_library(SMCG::SuiteSparse INTERFACE IMPORTED)
   set_target_properties(SMCG::SuiteSparse PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES "${SMCG_CHOLMOD_INCLUDE_DIR}"
-    INTERFACE_LINK_LIBRARIES "${SMCG_CHOLMOD_LIBRARY};${SMCG_UMFPACK_LIBRARY};${SMCG_AMD_LIBRARY};${SMCG_COLAMD_LIBRARY};${SMCG_SUITESPARSECONFIG_LIBRARY}")
+    INTERFACE_LINK_LIBRARIES "${SMCG_CHOLMOD_LIBRARY};${SMCG_UMFPACK_LIBRARY};${SMCG_AMD_LIBRARY};${SMCG_COLAMD_LIBRARY};${SMCG_SUITESPARSECONFIG_LIBRARY};${SMCG_BLAS_LIBRARY}")
   # Debian's CHOLMOD runs OpenMP regions; the package links the OpenMP runtime (not -fopenmp: its own
   # code has no pragmas) to keep them on the calling thread (internal::Serial_openmp_scope).
   find_package(OpenMP QUIET COMPONENTS CXX)

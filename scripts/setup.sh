@@ -12,6 +12,8 @@ packages=(
   libbenchmark-dev
   libspectra-dev
   libsuitesparse-dev
+  # the BLAS interface the package links (internal/Multifrontal_lu.h calls dgemm and dtrsm)
+  libblas-dev
   # An optimised BLAS/LAPACK for CHOLMOD's and UMFPACK's dense kernels, installed as the system
   # libblas.so.3 / liblapack.so.3 (Debian alternatives). The serial build: the pthread one spins
   # idle threads (sched_yield) between calls, which halves the speed of small factorizations on a

@@ -1,6 +1,7 @@
 // Tests of unfold.h and of the writers in IO/: Sander stretch on analytic maps, unfoldings of
 // generated surfaces (flat patch, cylinder, torus) and of real disk-like meshes, input
-// validation, and the OBJ / SVG outputs re-read and checked.
+// validation, the OBJ / SVG outputs re-read and checked, and the sparse LU of the unfolding's
+// systems (internal::Multifrontal_lu).
 
 // The mesh types come first: CGAL::Seam_mesh calls CGAL::num_edges(tm) etc. with qualified
 // names, which only see the overloads declared before it.
@@ -12,6 +13,7 @@
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Random.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <gtest/gtest.h>
@@ -750,3 +752,98 @@ TEST(Factor_once_solver_traits, symmetric_systems_go_to_cholesky_others_to_lu)
     expect_solves(general, false);
   }
 }
+
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+namespace {
+
+// A random row-diagonally-dominant matrix with an unsymmetric pattern: each row has up to
+// `per_row` off-diagonal entries of either sign at random columns, and a diagonal of random sign
+// above the sum of their magnitudes.
+SMCG::internal::Sparse_matrix random_dominant_matrix(int n, int per_row, unsigned seed)
+{
+  CGAL::Random random(seed);
+  std::vector<Eigen::Triplet<double> > triplets;
+  for(int i = 0; i < n; ++i)
+  {
+    double sum = 0;
+    for(int e = 0; e < per_row; ++e)
+    {
+      const int j = random.get_int(0, n);
+      if(j == i) continue;
+      const double v = random.get_double(-1., 1.);
+      triplets.emplace_back(i, j, v);
+      sum += std::abs(v);
+    }
+    triplets.emplace_back(i, i, (random.get_bool() ? 1. : -1.) * (sum + random.get_double(0.01, 1.)));
+  }
+  SMCG::internal::Sparse_matrix A(n, n);
+  A.setFromTriplets(triplets.begin(), triplets.end()); // duplicates are summed: still dominant
+  A.makeCompressed();
+  return A;
+}
+
+} // namespace
+
+TEST(Multifrontal_lu, agrees_with_a_dense_lu_on_dominant_unsymmetric_matrices)
+{
+  for(int n : {1, 2, 7, 60, 400})
+  {
+    const SMCG::internal::Sparse_matrix A = random_dominant_matrix(n, 4, unsigned(n));
+    const Eigen::MatrixXd dense = Eigen::MatrixXd(A);
+    const Eigen::MatrixXd B = Eigen::MatrixXd::Random(n, 3);
+    SMCG::internal::Multifrontal_lu lu;
+    ASSERT_TRUE(lu.analyze_pattern(A)) << lu.failure();
+    ASSERT_TRUE(lu.factorize(A)) << lu.failure();
+    const Eigen::MatrixXd X = lu.solve(B);
+    const Eigen::MatrixXd expected = dense.partialPivLu().solve(B);
+    EXPECT_LT((X - expected).norm(), 1e-10 * expected.norm()) << "n = " << n;
+  }
+}
+
+TEST(Multifrontal_lu, large_fronts_solve_a_mean_value_like_system)
+{
+  // The plate's Laplacian with rows scaled at random (unsymmetric values on a symmetric pattern),
+  // big enough for fronts of a few hundred rows (several blocks of the pivot-block LU).
+  const Surface_mesh tm = generate_surface(1, 0, resolution_for_vertices(1, 20000.));
+  const auto vim = get(CGAL::vertex_index, tm);
+  const auto vpm = get(CGAL::vertex_point, tm);
+  const SMCG::internal::Sparse_matrix L = SMCG::internal::cotangent_stiffness_matrix(tm, vpm, vim);
+  const Eigen::VectorXd mass = SMCG::internal::lumped_vertex_areas(tm, vpm, vim);
+  CGAL::Random random(7);
+  Eigen::VectorXd scale(L.rows());
+  for(Eigen::Index i = 0; i < scale.size(); ++i) scale[i] = random.get_double(0.5, 2.);
+  SMCG::internal::Sparse_matrix A = scale.asDiagonal() * (L + SMCG::internal::diagonal_matrix(mass));
+  A.makeCompressed();
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 2);
+  SMCG::internal::Multifrontal_lu lu;
+  ASSERT_TRUE(lu.analyze_pattern(A));
+  ASSERT_TRUE(lu.factorize(A)) << lu.failure();
+  const Eigen::MatrixXd X = lu.solve(B);
+  EXPECT_LT((A * X - B).norm(), 1e-12 * (A.norm() * X.norm() + B.norm()));
+  // the same bits again from a second factorization of the same matrix
+  SMCG::internal::Multifrontal_lu again;
+  ASSERT_TRUE(again.analyze_pattern(A) && again.factorize(A));
+  EXPECT_TRUE(again.solve(B) == X);
+}
+
+TEST(Multifrontal_lu, a_zero_pivot_is_reported_and_the_general_solver_falls_back_to_umfpack)
+{
+  // A permutation matrix with a zero diagonal: no diagonal pivot exists.
+  const int n = 50;
+  SMCG::internal::Sparse_matrix A(n, n);
+  std::vector<Eigen::Triplet<double> > triplets;
+  for(int i = 0; i < n; ++i) triplets.emplace_back(i, (i + 1) % n, 1. + i);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  A.makeCompressed();
+  SMCG::internal::Multifrontal_lu lu;
+  ASSERT_TRUE(lu.analyze_pattern(A));
+  EXPECT_FALSE(lu.factorize(A));
+  EXPECT_NE(lu.failure().find("pivot"), std::string::npos) << lu.failure();
+
+  SMCG::internal::General_sparse_solver solver;
+  ASSERT_TRUE(solver.compute(A));
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1., 2.);
+  const Eigen::VectorXd x = solver.solve(b);
+  EXPECT_LT((A * x - b).norm(), 1e-13 * b.norm());
+}
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD

@@ -7,6 +7,8 @@
 #ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_SPARSE_LINEAR_SOLVERS_H
 #define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_SPARSE_LINEAR_SOLVERS_H
 
+#include <CGAL/Surface_mesh_cut_graph/internal/Cholmod_settings.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Multifrontal_lu.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Serial_openmp_scope.h>
 
 #include <Eigen/Dense>
@@ -48,30 +50,6 @@ inline const char* eigen_info_message(Eigen::ComputationInfo info)
   }
   return "unknown error";
 }
-
-/// Below this many rows CHOLMOD factors simplicially, above it supernodally (dense BLAS calls on
-/// fronts). Measured on the benchmark's genus-1 plate Laplacians (2026-12-13, serial OpenBLAS,
-/// CHOLMOD's OpenMP regions kept serial by Serial_openmp_scope), simplicial / supernodal
-/// factorization: 0.20 / 0.17 ms at 300 rows, 0.67 / 0.44 at 1k, 6.8 / 2.6 at 5k, 19 / 5.5 at 10k,
-/// 108 / 21 at 30k. (The earlier threshold of 50000 dated from before that scope, when libgomp's
-/// system call at the end of each of the supernodal factorization's OpenMP regions made it slower
-/// than the simplicial one below about 50k rows.)
-constexpr Eigen::Index cholmod_supernodal_threshold = 1000;
-
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-/// The package's CHOLMOD settings for a matrix of `rows` rows: simplicial or supernodal (see
-/// `cholmod_supernodal_threshold`), and CHOLMOD's default orderings (AMD, and METIS too when AMD's
-/// fill is heavy; the better of the two is kept). Tried and measured (2026-12-12): AMD alone. On the
-/// benchmark's 1M-vertex plate Laplacian it is the better choice (METIS's analysis took 5.3 s to save
-/// 0.5 s of factorization: 10.1 s instead of 6.7 s for analysis + factorization + solve), but on the
-/// cut-graph pipeline's systems (M* with its holes' virtual fans, the cut disk) METIS's ordering
-/// pays off: the genus-10 plate of 1M vertices went from mesh to disk in 27.9 s with AMD alone,
-/// 18.2 s with the default.
-inline void configure_cholmod(cholmod_common& common, Eigen::Index rows)
-{
-  common.supernodal = (rows < cholmod_supernodal_threshold) ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
-}
-#endif
 
 /// Base of both solvers: factor once, then solve as many right-hand sides as needed.
 /// `Solver` is an Eigen sparse direct solver type. Not copyable (CHOLMOD's are not).
@@ -138,14 +116,26 @@ private:
   static void choose_factor_kind(Other&, Eigen::Index) {}
 
 protected:
-  template <class Dense>
-  Dense solve_impl(const Dense& b) const
+  // For a derived class that factored `A` by other means: solves are then its own.
+  void set_factored_elsewhere(Eigen::Index size)
+  {
+    m_size = size;
+    m_factored = true;
+  }
+
+  void check_solve(Eigen::Index rows) const
   {
     if(!m_factored)
       throw Linear_solver_error(std::string(m_name) + ": solve() called before a successful compute()");
-    if(b.rows() != m_size)
-      throw std::invalid_argument(std::string(m_name) + ": right-hand side has " + std::to_string(b.rows()) +
+    if(rows != m_size)
+      throw std::invalid_argument(std::string(m_name) + ": right-hand side has " + std::to_string(rows) +
                                   " rows, the matrix has " + std::to_string(m_size));
+  }
+
+  template <class Dense>
+  Dense solve_impl(const Dense& b) const
+  {
+    check_solve(b.rows());
     Serial_openmp_scope serial;
     Dense x = m_solver->solve(b);
     if(m_solver->info() != Eigen::Success)
@@ -178,8 +168,12 @@ public:
   Symmetric_sparse_solver() : Sparse_direct_solver<Symmetric_eigen_solver>("symmetric sparse solver") {}
 };
 
-/// Sparse LU of a general square matrix (UMFPACK when available, Eigen's SparseLU otherwise).
-/// Each solve is checked by the normwise backward error of each column,
+/// Sparse LU of a general square matrix. With SuiteSparse: first `Multifrontal_lu` (diagonal pivots
+/// on CHOLMOD's ordering of the pattern of A + A^T: the package's unsymmetric matrices are
+/// diagonally dominant), and UMFPACK, which pivots, where a diagonal pivot is not clearly nonzero.
+/// On the benchmark plate's row-scaled Laplacian (2026-12-13), analysis + factorization + solve:
+/// 13.7 against 20.7 ms at 10k rows, 216 against 320-520 ms at 100k. Without SuiteSparse: Eigen's
+/// SparseLU. Each solve is checked by the normwise backward error of each column,
 /// w = |b - A x|_inf / (|A|_inf |x|_inf + |b|_inf), and refined by one more solve where w > 1e-14
 /// (a backward-stable LU gives about 1e-16). UMFPACK's own refinement is off: it runs on every
 /// solve, up to two steps with error estimates, and took 6.4 ms per column of a 10k-row Laplacian
@@ -205,6 +199,19 @@ public:
     for(Eigen::Index c = 0; c < A.outerSize(); ++c)
       for(Sparse_matrix::InnerIterator it(A, c); it; ++it) row_sums[it.row()] += std::abs(it.value());
     m_norm = row_sums.size() > 0 ? row_sums.maxCoeff() : 0.;
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    m_multifrontal.reset();
+    if(A.rows() == A.cols() && A.rows() > 0)
+    {
+      std::unique_ptr<Multifrontal_lu> lu(new Multifrontal_lu());
+      if(lu->analyze_pattern(A) && lu->factorize(A))
+      {
+        m_multifrontal = std::move(lu);
+        set_factored_elsewhere(A.rows());
+        return true;
+      }
+    }
+#endif
     return Base::compute(A);
   }
 
@@ -213,16 +220,29 @@ public:
 
 private:
   template <class Dense>
+  Dense solve_once(const Dense& B) const
+  {
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    if(m_multifrontal)
+    {
+      check_solve(B.rows());
+      return m_multifrontal->solve(B);
+    }
+#endif
+    return solve_impl<Dense>(B);
+  }
+
+  template <class Dense>
   Dense refined_solve(const Dense& B) const
   {
-    Dense x = solve_impl<Dense>(B);
+    Dense x = solve_once<Dense>(B);
     const Dense residual = B - (*m_matrix) * x;
     for(Eigen::Index c = 0; c < x.cols(); ++c)
     {
       const double scale = m_norm * x.col(c).template lpNorm<Eigen::Infinity>() + B.col(c).template lpNorm<Eigen::Infinity>();
       if(residual.col(c).template lpNorm<Eigen::Infinity>() > 1e-14 * scale)
       {
-        x += solve_impl<Dense>(residual);
+        x += solve_once<Dense>(residual);
         break;
       }
     }
@@ -231,6 +251,9 @@ private:
 
   const Sparse_matrix* m_matrix = nullptr;
   double m_norm = 0;
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+  std::unique_ptr<Multifrontal_lu> m_multifrontal; // null when UMFPACK factored the matrix
+#endif
 };
 
 } // namespace internal
