@@ -27,16 +27,23 @@ constexpr Eigen::Index cholmod_supernodal_threshold = 1000;
 
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
 /// The package's CHOLMOD settings for a matrix of `rows` rows: simplicial or supernodal (see
-/// `cholmod_supernodal_threshold`), and CHOLMOD's default orderings (AMD, and METIS too when AMD's
-/// fill is heavy; the better of the two is kept). Tried and measured (2026-12-12): AMD alone. On the
-/// benchmark's 1M-vertex plate Laplacian it is the better choice (METIS's analysis took 5.3 s to save
-/// 0.5 s of factorization: 10.1 s instead of 6.7 s for analysis + factorization + solve), but on the
-/// cut-graph pipeline's systems (M* with its holes' virtual fans, the cut disk) METIS's ordering
-/// pays off: the genus-10 plate of 1M vertices went from mesh to disk in 27.9 s with AMD alone,
-/// 18.2 s with the default.
+/// `cholmod_supernodal_threshold`), and the AMD ordering alone. CHOLMOD's default also tries METIS
+/// when AMD's fill is heavy (at about 1M rows here) and keeps the better ordering, but METIS's
+/// analysis costs more than its ordering saves. Measured 2026-12-13 at 1M vertices:
+/// - the benchmark plate's Laplacian (genus 1), analysis + factorization + solve: 7.5 s with the
+///   default (analysis 5.1 s), 3.0 s with AMD alone (analysis 0.37 s, factorization 2.5 against
+///   2.2 s); genus 10: 7.2 against 2.0 s;
+/// - mesh to disk with the default weights (`Multifrontal_lu` on the same analysis), genus 1:
+///   21.8 against 12.5 s; with symmetric weights and unfolding, genus 1: 17.9 against 9.8 s, genus
+///   10: 9.8 against 8.0 s.
+/// (An earlier measurement, 2026-12-12, found the opposite on the genus-10 pipeline: 27.9 s with
+/// AMD alone against 18.2 s; it predates the supernodal threshold of 1000 rows, the serial OpenMP
+/// regions and the package's LU.)
 inline void configure_cholmod(cholmod_common& common, Eigen::Index rows)
 {
   common.supernodal = (rows < cholmod_supernodal_threshold) ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_AMD;
 }
 #endif
 

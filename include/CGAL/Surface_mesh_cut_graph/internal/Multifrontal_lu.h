@@ -50,9 +50,9 @@ namespace internal {
 /// Cost: CHOLMOD's analysis, then about twice the flops of a Cholesky factorization of the same
 /// pattern. Measured against UMFPACK on the benchmark plate's Laplacian with rows scaled at random
 /// (2026-12-13, serial OpenBLAS; analysis + factorization + one solve of two columns, ms):
-/// 12.5-13.3 against 20.7-26 at 10k rows, 209 against 320-520 at 100k, 12.4 s against 15.6 s at
-/// 1M (where CHOLMOD's analysis tries METIS: 6.6 s of it). UMFPACK's analysis is dearer and its
-/// fronts search for pivots.
+/// 12.5-13.3 against 20.7-26 at 10k rows, 209 against 320-520 at 100k; at 1M, 6.5 s with AMD
+/// (`configure_cholmod`) against 15.6 s. UMFPACK's analysis is dearer and its fronts search for
+/// pivots.
 /// Calls the BLAS, so it must not run beside another BLAS user (CHOLMOD's supernodal
 /// factorization, UMFPACK) when the BLAS is Debian's serial OpenBLAS (see
 /// `Shared_pattern_cholesky::may_factorize_concurrently` in Heat_method.h).
