@@ -42,11 +42,12 @@ namespace internal {
 /// analysis of that pattern. The numerical factorization is multifrontal (Duff and Reid 1983): for
 /// each of CHOLMOD's supernodes, in order (children before parents), a dense front gathers the
 /// supernode's rows and columns of A and its children's Schur complements, its pivot block is
-/// factored by blocked LU, and its own Schur complement goes to the parent; every dense step is a
-/// BLAS-3 call (dgemm, dtrsm). The pivots are the diagonal ones, as chosen by the ordering: that
-/// is stable for matrices that are diagonally dominant by rows or columns, whose Schur complements
-/// stay so (growth factor at most 2); `factorize` fails on a pivot that is not clearly nonzero and
-/// the caller can fall back to a pivoting LU.
+/// factored by blocked LU, and its own Schur complement goes to the parent. Apart from the
+/// column operations inside each panel of 48 pivots, the dense work is BLAS-3 (dgemm, dtrsm).
+/// The pivots are the diagonal ones, as chosen by the ordering: that is stable for matrices that
+/// are diagonally dominant by rows or columns, whose Schur complements stay so (growth factor at
+/// most 2); `factorize` fails on a pivot that is not clearly nonzero and the caller can fall back
+/// to a pivoting LU.
 /// Cost: CHOLMOD's analysis, then about twice the flops of a Cholesky factorization of the same
 /// pattern. Measured against UMFPACK on the benchmark plate's Laplacian with rows scaled at random
 /// (2026-12-13, serial OpenBLAS; analysis + factorization + one solve of two columns, ms):

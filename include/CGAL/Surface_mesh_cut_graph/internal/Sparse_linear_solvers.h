@@ -172,8 +172,8 @@ public:
 /// on CHOLMOD's ordering of the pattern of A + A^T: the package's unsymmetric matrices are
 /// diagonally dominant), and UMFPACK, which pivots, where a diagonal pivot is not clearly nonzero.
 /// On the benchmark plate's row-scaled Laplacian (2026-12-13), analysis + factorization + solve:
-/// 13.7 against 20.7 ms at 10k rows, 216 against 320-520 ms at 100k. Without SuiteSparse: Eigen's
-/// SparseLU. Each solve is checked by the normwise backward error of each column,
+/// 12.5-13.3 against 20.7-26 ms at 10k rows, 209 against 320-520 ms at 100k (figures in
+/// `Multifrontal_lu`). Without SuiteSparse: Eigen's SparseLU. Each solve is checked by the normwise backward error of each column,
 /// w = |b - A x|_inf / (|A|_inf |x|_inf + |b|_inf), and refined by one more solve where w > 1e-14
 /// (a backward-stable LU gives about 1e-16). UMFPACK's own refinement is off: it runs on every
 /// solve, up to two steps with error estimates, and took 6.4 ms per column of a 10k-row Laplacian
