@@ -842,8 +842,32 @@ TEST(Multifrontal_lu, a_zero_pivot_is_reported_and_the_general_solver_falls_back
 
   SMCG::internal::General_sparse_solver solver;
   ASSERT_TRUE(solver.compute(A));
+  EXPECT_FALSE(solver.uses_multifrontal_lu());
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1., 2.);
   const Eigen::VectorXd x = solver.solve(b);
   EXPECT_LT((A * x - b).norm(), 1e-13 * b.norm());
+}
+
+TEST(Multifrontal_lu, the_general_solver_keeps_it_for_diagonally_dominant_matrices)
+{
+  // dominant by rows: the package's LU; the same matrix with its diagonal shrunk below the
+  // off-diagonal sums of some rows and columns (nonsingular, but no stability guarantee without
+  // pivoting): UMFPACK; both solve it
+  SMCG::internal::Sparse_matrix A = random_dominant_matrix(300, 4, 11u);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1., 1.);
+  EXPECT_TRUE(SMCG::internal::is_diagonally_dominant(A, true));
+  SMCG::internal::General_sparse_solver dominant;
+  ASSERT_TRUE(dominant.compute(A));
+  EXPECT_TRUE(dominant.uses_multifrontal_lu());
+  EXPECT_LT((A * dominant.solve(b) - b).norm(), 1e-12 * b.norm());
+
+  for(int i = 0; i < A.rows(); i += 3) A.coeffRef(i, i) *= 0.05;
+  EXPECT_FALSE(SMCG::internal::is_diagonally_dominant(A, true));
+  EXPECT_FALSE(SMCG::internal::is_diagonally_dominant(A, false));
+  SMCG::internal::General_sparse_solver general;
+  ASSERT_TRUE(general.compute(A));
+  EXPECT_FALSE(general.uses_multifrontal_lu());
+  const Eigen::VectorXd x = general.solve(b);
+  EXPECT_LT((A * x - b).norm(), 1e-10 * (A.norm() * x.norm() + b.norm()));
 }
 #endif // CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD

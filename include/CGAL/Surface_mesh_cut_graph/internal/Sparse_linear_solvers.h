@@ -22,6 +22,7 @@
 #include <Eigen/SparseLU>
 #endif
 
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
@@ -168,9 +169,28 @@ public:
   Symmetric_sparse_solver() : Sparse_direct_solver<Symmetric_eigen_solver>("symmetric sparse solver") {}
 };
 
-/// Sparse LU of a general square matrix. With SuiteSparse: first `Multifrontal_lu` (diagonal pivots
-/// on CHOLMOD's ordering of the pattern of A + A^T: the package's unsymmetric matrices are
-/// diagonally dominant), and UMFPACK, which pivots, where a diagonal pivot is not clearly nonzero.
+/// Whether |a_ii| >= sum over j != i of |a_ij| in every row (`by_rows`) or every column, up to a
+/// relative 1e-12. Cost: O(nnz).
+inline bool is_diagonally_dominant(const Sparse_matrix& A, bool by_rows)
+{
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(A.rows()), off = Eigen::VectorXd::Zero(A.rows());
+  for(Eigen::Index c = 0; c < A.outerSize(); ++c)
+    for(Sparse_matrix::InnerIterator it(A, c); it; ++it)
+    {
+      const Eigen::Index line = by_rows ? it.row() : c;
+      if(it.row() == c) diagonal[line] += std::abs(it.value());
+      else off[line] += std::abs(it.value());
+    }
+  for(Eigen::Index i = 0; i < A.rows(); ++i)
+    if(!(diagonal[i] >= (1. - 1e-12) * off[i]) || diagonal[i] == 0.) return false;
+  return true;
+}
+
+/// Sparse LU of a general square matrix. With SuiteSparse: `Multifrontal_lu` (diagonal pivots on
+/// CHOLMOD's ordering of the pattern of A + A^T) when `A` is diagonally dominant by rows or by
+/// columns, as the package's mean-value, Floater and uniform systems are (there the diagonal pivots
+/// are stable); UMFPACK, which pivots, for other matrices (authalic weights, a cotangent matrix
+/// that is not positive definite) and where a diagonal pivot is not clearly nonzero.
 /// On the benchmark plate's row-scaled Laplacian (2026-12-13), analysis + factorization + solve:
 /// 12.5-13.3 against 20.7-26 ms at 10k rows, 209 against 320-520 ms at 100k (figures in
 /// `Multifrontal_lu`). Without SuiteSparse: Eigen's SparseLU. Each solve is checked by the normwise backward error of each column,
@@ -201,7 +221,7 @@ public:
     m_norm = row_sums.size() > 0 ? row_sums.maxCoeff() : 0.;
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
     m_multifrontal.reset();
-    if(A.rows() == A.cols() && A.rows() > 0)
+    if(A.rows() == A.cols() && A.rows() > 0 && (is_diagonally_dominant(A, true) || is_diagonally_dominant(A, false)))
     {
       std::unique_ptr<Multifrontal_lu> lu(new Multifrontal_lu());
       if(lu->analyze_pattern(A) && lu->factorize(A))
@@ -217,6 +237,17 @@ public:
 
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return refined_solve<Eigen::VectorXd>(b); }
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const { return refined_solve<Eigen::MatrixXd>(B); }
+
+  /// Whether the last successful `compute` went through `Multifrontal_lu` (else UMFPACK, or Eigen's
+  /// SparseLU without SuiteSparse).
+  bool uses_multifrontal_lu() const
+  {
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+    return m_multifrontal != nullptr;
+#else
+    return false;
+#endif
+  }
 
 private:
   template <class Dense>
