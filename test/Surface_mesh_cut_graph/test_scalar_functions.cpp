@@ -208,6 +208,38 @@ TYPED_TEST(Scalar_functions_typed, CotangentLaplacianIsSymmetricWithLinearPrecis
   }
 }
 
+// The face-by-face assembly puts each half cotangent into the entries of its edge: against weights
+// computed edge by edge from the two opposite angles (by atan2, another formula), on a mesh with
+// boundary; one entry per edge direction and per vertex, and nothing else.
+TYPED_TEST(Scalar_functions_typed, CotangentLaplacianMatchesEdgeByEdgeCotangents)
+{
+  TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(make_perturbed_rectangle(9, 6));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  const auto vpm = get(CGAL::vertex_point, tm);
+  const SMCG::internal::Sparse_matrix L = SMCG::internal::cotangent_stiffness_matrix(tm, vpm, vim);
+  EXPECT_EQ(L.nonZeros(), Eigen::Index(num_vertices(tm) + 2 * num_edges(tm)));
+  auto point = [&](auto v) { return SMCG::internal::to_vector3d(get(vpm, v)); };
+  auto cotangent_opposite = [&](auto h) { // of the angle at the third vertex of h's face
+    if(is_border(h, tm)) return 0.;
+    const auto k = target(next(h, tm), tm);
+    const auto u = SMCG::internal::sub3(point(source(h, tm)), point(k));
+    const auto w = SMCG::internal::sub3(point(target(h, tm)), point(k));
+    return 1. / std::tan(std::atan2(SMCG::internal::norm3(SMCG::internal::cross3(u, w)), SMCG::internal::dot3(u, w)));
+  };
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(L.rows());
+  for(auto e : edges(tm))
+  {
+    const auto h = halfedge(e, tm);
+    const Eigen::Index i = Eigen::Index(get(vim, source(h, tm))), j = Eigen::Index(get(vim, target(h, tm)));
+    const double weight = 0.5 * (cotangent_opposite(h) + cotangent_opposite(opposite(h, tm)));
+    ASSERT_NEAR(L.coeff(i, j), -weight, 1e-12) << "edge " << i << " " << j;
+    ASSERT_NEAR(L.coeff(j, i), -weight, 1e-12) << "edge " << j << " " << i;
+    diagonal[i] += weight;
+    diagonal[j] += weight;
+  }
+  for(Eigen::Index i = 0; i < L.rows(); ++i) ASSERT_NEAR(L.coeff(i, i), diagonal[i], 1e-12) << "vertex " << i;
+}
+
 TEST(Scalar_functions, DegenerateTrianglesAreCountedNotHidden)
 {
   Surface_mesh tm = make_perturbed_rectangle(4, 4);
@@ -574,7 +606,7 @@ TYPED_TEST(Scalar_functions_typed, HeatMethodOnTwoThreadsGivesTheSameBits)
 }
 
 // Above the supernodal threshold the second factorization waits for the first field and runs beside
-// its steps I and II, which solve through the heat factor in simplicial storage (Heat_method::
+// its steps I and II, which solve through the heat factor without the BLAS (Heat_method::
 // factorize): the fields agree with the one-thread order to round-off, for the first source, for a
 // later one and for a block of sources (which keeps the supernodal solves of the Poisson factor).
 TEST(Scalar_functions, HeatMethodFactorsTheSecondMatrixBesideTheFirstFieldAboveTheSupernodalThreshold)
@@ -605,6 +637,105 @@ TEST(Scalar_functions, HeatMethodFactorsTheSecondMatrixBesideTheFirstFieldAboveT
   // the field is a distance: 0 at the source, growing away from it
   EXPECT_EQ(results[1](0, 0), 0.);
   EXPECT_GT(results[1].col(0).maxCoeff(), 0.5 * largest);
+}
+
+// A single field factors the two matrices one after the other into one factor's storage: the same
+// distances as the precomputation kept for several fields (to round-off: other solves), the same
+// bits on one thread and two, and the object is spent afterwards. Below and above the supernodal
+// threshold.
+TEST(Scalar_functions, HeatMethodSingleFieldAgreesWithTheKeptFactors)
+{
+  for(double target : {600., 30000.})
+  {
+    const Surface_mesh tm = Surface_mesh_cut_graph_test::generate_surface(
+        1, 0, Surface_mesh_cut_graph_test::resolution_for_vertices(1, target));
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+    const std::vector<std::size_t> sources{3, std::size_t(num_vertices(tm) / 3)};
+    SMCG::internal::Heat_method kept(tm, get(CGAL::vertex_point, tm), vim);
+    kept.factorize();
+    const Eigen::VectorXd reference = kept.distances(sources);
+    std::vector<Eigen::VectorXd> single;
+    for(bool parallel : {false, true})
+    {
+      SMCG::internal::Heat_method heat(tm, get(CGAL::vertex_point, tm), vim, parallel);
+      std::size_t negative = 1;
+      single.push_back(heat.single_field(sources, &negative));
+      EXPECT_EQ(negative, 0u);
+      EXPECT_THROW(heat.single_field(sources), SMCG::internal::Linear_solver_error);
+      EXPECT_THROW(heat.factorize(), SMCG::internal::Linear_solver_error);
+      EXPECT_THROW(heat.distances(sources), SMCG::internal::Linear_solver_error);
+    }
+    ASSERT_EQ(single[0].size(), reference.size());
+    for(Eigen::Index i = 0; i < reference.size(); ++i) ASSERT_EQ(single[0][i], single[1][i]) << "vertex " << i;
+    const double largest = reference.maxCoeff();
+    ASSERT_GT(largest, 0.5);
+    EXPECT_LT((single[0] - reference).cwiseAbs().maxCoeff(), 1e-9 * largest) << target << " vertices";
+    EXPECT_EQ(single[0][3], 0.);
+  }
+  // the public function takes that route; a field made for one computes once
+  Surface_mesh tm = Surface_mesh_cut_graph_test::generate_surface(1, 0, 6);
+  SMCG::Geodesic_distance_options options;
+  options.method = SMCG::Geodesic_distance_method::heat_method;
+  SMCG::Geodesic_distance_field<Surface_mesh> field(tm, get(CGAL::vertex_point, tm), options,
+                                                    SMCG::internal::Single_field_tag());
+  Vertex_field<Surface_mesh> f(tm);
+  field.compute(*vertices(tm).begin(), f.map);
+  EXPECT_THROW(field.compute(*vertices(tm).begin(), f.map), std::logic_error);
+  Vertex_field<Surface_mesh> g(tm);
+  SMCG::geodesic_distance_function(tm, std::vector<Surface_mesh::Vertex_index>(1, *vertices(tm).begin()), g.map, options);
+  EXPECT_EQ(f.values(), g.values());
+}
+
+// The package's solve through a supernodal factor without the BLAS (what the first field's step I
+// runs beside the second factorization) agrees with CHOLMOD's own solve: to round-off on arbitrary
+// right-hand sides, and entry by entry to a relative 1e-12 on the heat of one source, whose far
+// field is tens of orders of magnitude below its peak. A factor that is not supernodal is refused.
+TEST(Scalar_functions, HeatMethodSolveWithoutBlasAgreesWithCholmodEntryByEntry)
+{
+  const Surface_mesh tm = Surface_mesh_cut_graph_test::generate_surface(
+      1, 0, Surface_mesh_cut_graph_test::resolution_for_vertices(1, 20000.));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  const auto vpm = get(CGAL::vertex_point, tm);
+  const SMCG::internal::Sparse_matrix L = SMCG::internal::cotangent_stiffness_matrix(tm, vpm, vim);
+  const Eigen::VectorXd mass = SMCG::internal::lumped_vertex_areas(tm, vpm, vim);
+  const double h2 = mass.mean(); // about the squared edge length, the heat method's time step
+  const SMCG::internal::Sparse_matrix A = h2 * L + SMCG::internal::diagonal_matrix(mass);
+  ASSERT_GE(A.rows(), SMCG::internal::cholmod_supernodal_threshold);
+  SMCG::internal::Shared_pattern_cholesky solver;
+  solver.analyze_pattern(A);
+  solver.factorize(A);
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
+  ASSERT_TRUE(solver.is_supernodal());
+  std::srand(7);
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 3);
+  const Eigen::MatrixXd reference = solver.solve(B), ours = solver.solve_without_blas(B);
+  EXPECT_LT((reference - ours).norm(), 1e-12 * reference.norm());
+  EXPECT_LT((A * ours - B).norm(), 1e-12 * B.norm());
+
+  Eigen::MatrixXd delta = Eigen::MatrixXd::Zero(A.rows(), 1);
+  delta(0, 0) = mass[0];
+  const Eigen::VectorXd heat = solver.solve(delta).col(0), our_heat = solver.solve_without_blas(delta).col(0);
+  ASSERT_GT(heat.maxCoeff(), 1e25 * heat.minCoeff()); // a far field to check
+  ASSERT_GT(heat.minCoeff(), 0.);
+  for(Eigen::Index i = 0; i < heat.size(); ++i)
+    ASSERT_LE(std::abs(our_heat[i] - heat[i]), 1e-12 * heat[i]) << "vertex " << i;
+#else
+  EXPECT_FALSE(solver.is_supernodal());
+#endif
+
+  // below the supernodal threshold the factor is simplicial: refused
+  const Surface_mesh small = Surface_mesh_cut_graph_test::generate_surface(1, 0, 4);
+  const auto small_vim = CGAL::get_initialized_vertex_index_map(small);
+  const SMCG::internal::Sparse_matrix small_L =
+      SMCG::internal::cotangent_stiffness_matrix(small, get(CGAL::vertex_point, small), small_vim);
+  ASSERT_LT(small_L.rows(), SMCG::internal::cholmod_supernodal_threshold);
+  const SMCG::internal::Sparse_matrix small_A =
+      small_L + SMCG::internal::diagonal_matrix(Eigen::VectorXd::Ones(small_L.rows()));
+  SMCG::internal::Shared_pattern_cholesky small_solver;
+  small_solver.analyze_pattern(small_A);
+  small_solver.factorize(small_A);
+  EXPECT_THROW(small_solver.solve_without_blas(Eigen::MatrixXd::Ones(small_A.rows(), 1)),
+               SMCG::internal::Linear_solver_error);
 }
 
 // CHOLMOD's OpenMP regions are kept on the calling thread inside the scope, and the setting of the

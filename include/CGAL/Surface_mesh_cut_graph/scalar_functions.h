@@ -265,6 +265,9 @@ typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<Eigen::SparseMatri
 #else
 typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Heat_method_solver;
 #endif
+
+/// Tag of the `Geodesic_distance_field` constructor for a field computed once (see there).
+struct Single_field_tag {};
 } // namespace internal
 
 /// Which implementation of the heat method (Crane, Weischedel and Wardetzky 2013) computes geodesic
@@ -322,8 +325,9 @@ struct Geodesic_distance_options
   /// precomputation, and for one of the two factorizations: at once with the other one for
   /// simplicial factors (meshes below `internal::cholmod_supernodal_threshold` vertices), beside
   /// the first field's heat solve and gradients for supernodal ones (see
-  /// `internal::Heat_method::factorize`). The results are the same either way; false keeps
-  /// everything on the calling thread.
+  /// `internal::Heat_method::factorize`); for a single field (`geodesic_distance_function`), the
+  /// gradients beside the second factorization (`internal::Heat_method::single_field`). The
+  /// results are the same either way; false keeps everything on the calling thread.
   bool parallel = true;
 };
 
@@ -363,9 +367,25 @@ public:
 
   Geodesic_distance_field(const TriangleMesh& tm, VertexPointMap vpm,
                           const Geodesic_distance_options& options = Geodesic_distance_options())
+    : Geodesic_distance_field(tm, vpm, options, false)
+  {}
+
+  /// For the package's functions that compute one field and drop the object (geodesic_distance_function,
+  /// curvature_extrema_geodesic_function): the package's method then factors at the first `compute`,
+  /// one matrix after the other into the same storage (`internal::Heat_method::single_field`), and
+  /// the object serves that one `compute` only (a second throws std::logic_error).
+  Geodesic_distance_field(const TriangleMesh& tm, VertexPointMap vpm, const Geodesic_distance_options& options,
+                          internal::Single_field_tag)
+    : Geodesic_distance_field(tm, vpm, options, true)
+  {}
+
+private:
+  Geodesic_distance_field(const TriangleMesh& tm, VertexPointMap vpm, const Geodesic_distance_options& options,
+                          bool single_field)
     : m_tm(tm), m_vpm(vpm), m_vim(CGAL::get_initialized_vertex_index_map(tm)),
       m_is_automatic(options.method == Geodesic_distance_method::automatic),
-      m_method(m_is_automatic ? Geodesic_distance_method::heat_method : options.method)
+      m_method(m_is_automatic ? Geodesic_distance_method::heat_method : options.method),
+      m_single_field(single_field)
   {
     internal::check_scalar_function_input(tm, "Geodesic_distance_field");
     internal::Serial_openmp_scope serial; // CGAL's modes factor with CHOLMOD too
@@ -375,7 +395,7 @@ public:
       case Geodesic_distance_method::heat_method:
         m_by_index = internal::vertices_by_index(tm, m_vim);
         m_own.reset(new internal::Heat_method(tm, vpm, m_vim, options.parallel));
-        m_own->factorize();
+        if(!m_single_field) m_own->factorize();
         break;
       case Geodesic_distance_method::cgal_intrinsic_delaunay:
         m_intrinsic_delaunay.reset(new Cgal_intrinsic_delaunay(tm, vpm));
@@ -386,6 +406,7 @@ public:
     }
   }
 
+public:
   /// Writes into `dmap` the estimated geodesic distance from the nearest of `sources` (a range of
   /// vertex descriptors); the smallest value at a source is 0. Throws std::invalid_argument if
   /// `sources` is empty.
@@ -399,7 +420,11 @@ public:
       for(vertex_descriptor v : sources) indices.push_back(static_cast<std::size_t>(get(m_vim, v)));
       if(indices.empty()) throw std::invalid_argument("geodesic distance: no source vertex given");
       std::size_t negative_heat = 0;
-      const Eigen::VectorXd distances = m_own->distances(indices, &negative_heat);
+      if(m_single_field && m_single_field_used)
+        throw std::logic_error("Geodesic_distance_field: a second compute() on a field made for one");
+      m_single_field_used = m_single_field;
+      const Eigen::VectorXd distances =
+          m_single_field ? m_own->single_field(indices, &negative_heat) : m_own->distances(indices, &negative_heat);
       m_method = Geodesic_distance_method::heat_method;
       if(m_is_automatic && negative_heat > 0)
       {
@@ -434,6 +459,7 @@ public:
   template <class VertexRange, class Visitor>
   void compute_each(const VertexRange& sources, const Visitor& visit)
   {
+    if(m_single_field) throw std::logic_error("Geodesic_distance_field: compute_each() on a field made for one");
     const std::vector<vertex_descriptor> all(std::begin(sources), std::end(sources));
     if(!m_own)
     {
@@ -528,6 +554,7 @@ private:
   std::unique_ptr<internal::Heat_method> m_own;
   std::unique_ptr<Cgal_intrinsic_delaunay> m_intrinsic_delaunay;
   std::unique_ptr<Cgal_direct> m_direct;
+  bool m_single_field = false, m_single_field_used = false;
 };
 
 namespace internal {
@@ -536,7 +563,7 @@ template <class TriangleMesh, class VertexPointMap, class Body>
 void with_geodesic_field(const TriangleMesh& tm, const VertexPointMap& vpm, const Geodesic_distance_options& options,
                          const Body& body)
 {
-  Geodesic_distance_field<TriangleMesh, VertexPointMap> field(tm, vpm, options);
+  Geodesic_distance_field<TriangleMesh, VertexPointMap> field(tm, vpm, options, Single_field_tag());
   body(field);
 }
 
@@ -561,9 +588,10 @@ vertices_from_indices(const TriangleMesh& tm, const VertexIndexMap& vim, const s
 
 /// Geodesic distance from the nearest of the given source vertices (heat method, see
 /// `Geodesic_distance_field`, which to use instead when several fields share the precomputation).
-/// Cost: one `Geodesic_distance_field` construction (package method: one symbolic analysis + two
-/// numerical factorizations) + two back-solves. Throws std::invalid_argument if `sources` is
-/// empty or the mesh is not a triangle mesh.
+/// Cost, package method: one symbolic analysis + two numerical factorizations, one after the other
+/// into the same storage (`internal::Heat_method::single_field`: one factor's memory) + two
+/// back-solves; CGAL's modes: a `Geodesic_distance_field` construction + two back-solves. Throws
+/// std::invalid_argument if `sources` is empty or the mesh is not a triangle mesh.
 /// \cgalNamedParamsBegin vertex_point_map \cgalNamedParamsEnd
 template <class TriangleMesh, class VertexRange, class FunctionMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -767,7 +795,7 @@ std::vector<std::size_t> curvature_extrema(const TriangleMesh& tm,
 
 /// Geodesic distance from the curvature extrema of `curvature_extrema()` (the distance to the nearest
 /// one). Writes the field into `fmap`; returns the extrema's indices.
-/// Cost: O(n log n) + one heat-method precomputation + two back-solves + O(n + number of extrema)
+/// Cost: O(n log n) + one heat-method precomputation (as `geodesic_distance_function`) + two back-solves + O(n + number of extrema)
 /// (CGAL's modes: O(n x number of extrema), since CGAL 5.5 takes the minimum over the sources vertex
 /// by vertex; with the tens of thousands of extrema of a noisy 1M-vertex mesh that ran for minutes).
 /// Throws std::runtime_error if no extremum passes the threshold (lower `options.quantile`).

@@ -104,75 +104,51 @@ triangle_vertex_indices(const FaceGraph& tm,
           static_cast<std::size_t>(get(vim, target(halfedges[2], tm)))};
 }
 
-/// Half the cotangent of the angle opposite halfedge `h` in its face (0 for a border halfedge or a
-/// degenerate face). Throws if the face is not a triangle.
-template <class FaceGraph, class VertexPointMap>
-double half_cotangent_opposite(const FaceGraph& tm, const VertexPointMap& vpm,
-                               typename boost::graph_traits<FaceGraph>::halfedge_descriptor h)
-{
-  if(is_border(h, tm)) return 0.;
-  const auto h1 = next(h, tm), h2 = next(h1, tm);
-  if(next(h2, tm) != h)
-    throw std::invalid_argument("cotangent Laplacian: the mesh has a face that is not a triangle "
-                                "(triangulate it first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces)");
-  const Vector3d pi = to_vector3d(get(vpm, source(h, tm))), pj = to_vector3d(get(vpm, target(h, tm)));
-  const Vector3d pk = to_vector3d(get(vpm, target(h1, tm)));
-  if(is_degenerate_triangle(pi, pj, pk)) return 0.;
-  const Vector3d u = sub3(pi, pk), v = sub3(pj, pk);
-  return 0.5 * dot3(u, v) / norm3(cross3(u, v));
-}
-
-/// A matrix with the pattern of a vertex Laplacian of `tm` (rows and columns in the order of `vim`):
-/// column j holds, in ascending row order, one entry per neighbour i of vertex j, -edge_weight(h)
-/// for the halfedge h from i to j, and the diagonal entry, the sum of those weights. Throws
-/// std::invalid_argument if `vim` is not in 0..n-1. Cost O(n), filled column by column.
-template <class FaceGraph, class VertexIndexMap, class EdgeWeight>
-Sparse_matrix assemble_vertex_laplacian(const FaceGraph& tm, const VertexIndexMap& vim, const EdgeWeight& edge_weight)
-{
-  typedef typename boost::graph_traits<FaceGraph>::vertex_descriptor vertex_descriptor;
-  const Eigen::Index n = static_cast<Eigen::Index>(num_vertices(tm));
-  std::vector<vertex_descriptor> by_index(static_cast<std::size_t>(n));
-  Eigen::VectorXi column_sizes(n);
-  for(vertex_descriptor v : vertices(tm))
-  {
-    const Eigen::Index i = static_cast<Eigen::Index>(get(vim, v));
-    if(i < 0 || i >= n)
-      throw std::invalid_argument("cotangent Laplacian: vertex index " + std::to_string(i) + " is not in 0.." +
-                                  std::to_string(n - 1) + " (a Surface_mesh with removed elements needs collect_garbage())");
-    by_index[std::size_t(i)] = v;
-    column_sizes[i] = 1 + static_cast<int>(halfedge(v, tm) == boost::graph_traits<FaceGraph>::null_halfedge()
-                                           ? 0 : CGAL::halfedges_around_target(halfedge(v, tm), tm).size());
-  }
-  Sparse_matrix L(n, n);
-  L.reserve(column_sizes);
-  std::vector<std::pair<Eigen::Index, double> > column;
-  for(Eigen::Index j = 0; j < n; ++j)
-  {
-    const vertex_descriptor v = by_index[std::size_t(j)];
-    column.clear();
-    double diagonal = 0;
-    if(halfedge(v, tm) != boost::graph_traits<FaceGraph>::null_halfedge())
-      for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
-      {
-        const double w = edge_weight(h);
-        column.emplace_back(static_cast<Eigen::Index>(get(vim, source(h, tm))), -w);
-        diagonal += w;
-      }
-    column.emplace_back(j, diagonal);
-    std::sort(column.begin(), column.end(),
-              [](const std::pair<Eigen::Index, double>& a, const std::pair<Eigen::Index, double>& b) { return a.first < b.first; });
-    for(const auto& entry : column) L.insert(entry.first, j) = entry.second; // rows ascending: appended at the end
-  }
-  L.makeCompressed();
-  return L;
-}
-
-/// The pattern of `cotangent_stiffness_matrix(tm, vpm, vim)` without its values (the graph
-/// Laplacian: weight 1 per edge), for a symbolic analysis that need not wait for the cotangents.
+/// The pattern of a vertex Laplacian of `tm` (rows and columns in the order of `vim`), all values
+/// 0: column j holds, in ascending row order, the neighbours of vertex j and j itself. Built from
+/// two passes over the halfedges (one to count, one to fill), which visit memory in storage order,
+/// rather than circulating around each vertex. Throws std::invalid_argument if `vim` is not in
+/// 0..n-1. Cost O(n).
 template <class FaceGraph, class VertexIndexMap>
 Sparse_matrix vertex_laplacian_pattern(const FaceGraph& tm, const VertexIndexMap& vim)
 {
-  return assemble_vertex_laplacian(tm, vim, [](const auto&) { return 1.; });
+  const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
+  auto index = [&](typename boost::graph_traits<FaceGraph>::vertex_descriptor v) {
+    const std::size_t i = static_cast<std::size_t>(get(vim, v));
+    if(i >= n)
+      throw std::invalid_argument("cotangent Laplacian: vertex index " + std::to_string(i) + " is not in 0.." +
+                                  std::to_string(n - 1) + " (a Surface_mesh with removed elements needs collect_garbage())");
+    return i;
+  };
+  // column j: the diagonal, then the source of every halfedge into j (an edge's two halfedges give
+  // its two entries, a border edge's included)
+  std::vector<int> start(n + 1, 0);
+  for(std::size_t j = 0; j < n; ++j) start[j + 1] = 1;
+  for(auto h : halfedges(tm)) ++start[index(target(h, tm)) + 1];
+  for(std::size_t j = 0; j < n; ++j) start[j + 1] += start[j];
+  std::vector<int> rows(static_cast<std::size_t>(start[n]));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for(std::size_t j = 0; j < n; ++j) rows[std::size_t(fill[j]++)] = int(j);
+  for(auto h : halfedges(tm)) rows[std::size_t(fill[index(target(h, tm))]++)] = int(index(source(h, tm)));
+  // sort each column; a repeated neighbour (two edges between the same vertices) is one entry
+  Sparse_matrix L{Eigen::Index(n), Eigen::Index(n)};
+  L.resizeNonZeros(Eigen::Index(rows.size()));
+  int* outer = L.outerIndexPtr();
+  int* inner = L.innerIndexPtr();
+  int size = 0;
+  for(std::size_t j = 0; j < n; ++j)
+  {
+    outer[j] = size;
+    int* first = rows.data() + start[j];
+    int* last = rows.data() + start[j + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    for(int* r = first; r != last; ++r) inner[size++] = *r;
+  }
+  outer[n] = size;
+  L.resizeNonZeros(size);
+  std::fill_n(L.valuePtr(), size, 0.);
+  return L;
 }
 
 /// Cotangent stiffness matrix L (n x n, n = number of vertices, rows in the order of `vim`):
@@ -181,34 +157,54 @@ Sparse_matrix vertex_laplacian_pattern(const FaceGraph& tm, const VertexIndexMap
 /// L is symmetric positive semi-definite with the constants in its kernel; it is the discrete
 /// Dirichlet energy, so the Laplace-Beltrami operator is -M^{-1} L.
 /// Degenerate triangles (see `is_degenerate_triangle`) contribute nothing and are counted in
-/// `statistics`; a vertex all of whose faces are degenerate gets an empty row.
-/// Cost: O(n), filled column by column (no triplet sort). Precondition: a triangle mesh (checked:
-/// throws std::invalid_argument); `vim` a bijection onto 0..n-1.
+/// `statistics`; a vertex all of whose faces are degenerate gets a zero column (its pattern stays).
+/// Cost: O(n): the pattern (`vertex_laplacian_pattern`), then one pass over the faces, each adding
+/// its three half cotangents (one cross product and norm per face) into the entries of its edges.
+/// Precondition: a triangle mesh (checked: throws std::invalid_argument); `vim` a bijection onto
+/// 0..n-1.
 template <class FaceGraph, class VertexPointMap, class VertexIndexMap>
 Sparse_matrix cotangent_stiffness_matrix(const FaceGraph& tm, const VertexPointMap& vpm,
                                          const VertexIndexMap& vim,
                                          Cotangent_laplacian_statistics* statistics = nullptr)
 {
-  // h runs from neighbour i to v; its two sides hold the two angles opposite edge iv
-  Sparse_matrix L = assemble_vertex_laplacian(tm, vim, [&](const auto& h) {
-    return half_cotangent_opposite(tm, vpm, h) + half_cotangent_opposite(tm, vpm, opposite(h, tm));
-  });
-  if(statistics != nullptr)
+  Sparse_matrix L = vertex_laplacian_pattern(tm, vim);
+  const int* outer = L.outerIndexPtr();
+  const int* inner = L.innerIndexPtr();
+  double* value = L.valuePtr();
+  auto entry = [&](std::size_t row, std::size_t column) -> double& { // in the pattern by construction
+    return value[std::lower_bound(inner + outer[column], inner + outer[column + 1], int(row)) - inner];
+  };
+  Cotangent_laplacian_statistics stats;
+  std::array<typename boost::graph_traits<FaceGraph>::halfedge_descriptor, 3> hs;
+  for(auto f : faces(tm))
   {
-    Cotangent_laplacian_statistics stats;
-    std::array<typename boost::graph_traits<FaceGraph>::halfedge_descriptor, 3> hs;
-    for(auto f : faces(tm))
+    const std::array<std::size_t, 3> id = triangle_vertex_indices(tm, f, vim, hs);
+    const Vector3d p[3] = {to_vector3d(get(vpm, target(hs[0], tm))), to_vector3d(get(vpm, target(hs[1], tm))),
+                           to_vector3d(get(vpm, target(hs[2], tm)))};
+    if(is_degenerate_triangle(p[0], p[1], p[2])) { ++stats.number_of_degenerate_faces; continue; }
+    const double inverse_double_area = 1. / norm3(cross3(sub3(p[1], p[0]), sub3(p[2], p[0])));
+    for(int k = 0; k < 3; ++k)
     {
-      triangle_vertex_indices(tm, f, vim, hs);
-      if(is_degenerate_triangle(to_vector3d(get(vpm, target(hs[0], tm))), to_vector3d(get(vpm, target(hs[1], tm))),
-                                to_vector3d(get(vpm, target(hs[2], tm)))))
-        ++stats.number_of_degenerate_faces;
+      // corner k faces the edge between a and b
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      const double w = 0.5 * dot3(sub3(p[a], p[k]), sub3(p[b], p[k])) * inverse_double_area;
+      entry(id[std::size_t(a)], id[std::size_t(b)]) -= w;
+      entry(id[std::size_t(b)], id[std::size_t(a)]) -= w;
     }
-    for(Eigen::Index c = 0; c < L.outerSize(); ++c)
-      for(Sparse_matrix::InnerIterator it(L, c); it; ++it)
-        if(it.row() > it.col() && it.value() > 0) ++stats.number_of_negative_weights;
-    *statistics = stats;
   }
+  for(Eigen::Index c = 0; c < L.outerSize(); ++c)
+  {
+    double diagonal = 0, *diagonal_entry = nullptr;
+    for(Sparse_matrix::InnerIterator it(L, c); it; ++it)
+      if(it.row() == c) diagonal_entry = &it.valueRef();
+      else
+      {
+        diagonal -= it.value();
+        if(it.row() > c && it.value() > 0) ++stats.number_of_negative_weights;
+      }
+    *diagonal_entry = diagonal; // every column holds its diagonal
+  }
+  if(statistics != nullptr) *statistics = stats;
   return L;
 }
 

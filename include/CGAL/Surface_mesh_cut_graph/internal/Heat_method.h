@@ -145,22 +145,23 @@ public:
 #endif
   }
 
-  /// A copy of this numerical factor in simplicial storage, whose solves are CHOLMOD's own loops
-  /// without the BLAS, so that one may run beside a supernodal factorization on another thread; a
-  /// solve through it gives the same values as through this one up to round-off (another order of
-  /// operations). Cost: a copy of the factor (at 100k vertices about 70 MB, some 20 ms). Only for
-  /// a supernodal factor (`is_supernodal`). Throws Linear_solver_error if CHOLMOD cannot make it
-  /// (out of memory).
-  std::unique_ptr<Shared_pattern_cholesky> simplicial_copy() const
+  /// Solves for every column of `B` through the supernodal factor with the package's own loops
+  /// over its supernodes and Eigen's dense kernels instead of the BLAS, so that it may run beside a
+  /// supernodal factorization on another thread (see `may_factorize_concurrently`). Gives CHOLMOD's
+  /// solution up to round-off (another order of operations); like any triangular solve of an
+  /// M-matrix's factor with a non-negative right-hand side it adds non-negative terms only, so it
+  /// keeps the relative accuracy of tiny entries (the far field of the heat method's step I). Cost:
+  /// one pass over the factor forward and one backward, as CHOLMOD's solve; no copy of the factor.
+  /// Only for a supernodal factor (`is_supernodal`).
+  Eigen::MatrixXd solve_without_blas(const Eigen::MatrixXd& B) const
   {
-    if(!is_supernodal()) throw Linear_solver_error("heat method: simplicial_copy() of a factor that is not supernodal");
-    std::unique_ptr<Shared_pattern_cholesky> copy(new Shared_pattern_cholesky());
+    if(!is_supernodal()) throw Linear_solver_error("heat method: solve_without_blas() of a factor that is not supernodal");
+    if(B.rows() != m_size) throw Linear_solver_error("heat method: solve_without_blas() with a right-hand side of the wrong size");
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
-    copy->m_solver->copy_simplicial(*m_solver);
+    return m_solver->solve_supernodal_without_blas(B);
+#else
+    return B; // unreachable: is_supernodal() is false without CHOLMOD
 #endif
-    copy->m_size = m_size;
-    copy->m_analysed = copy->m_factored = true;
-    return copy;
   }
 
   /// Solves for every column of `B` at once (with CHOLMOD one traversal of the factor for all of
@@ -187,14 +188,56 @@ private:
     bool has_analysis() const { return this->m_cholmodFactor != nullptr; } // cholmod_analyze may fail (memory)
     bool is_supernodal() const { return this->m_cholmodFactor != nullptr && this->m_cholmodFactor->is_super; }
 
-    // `other`'s numerical factor, in simplicial storage (LL' kept as LL', packed and monotonic
-    // columns: what the simplicial solve reads)
-    void copy_simplicial(const Solver& other)
+    // L L' = P A P' with L in CHOLMOD's supernodal storage: supernode j holds columns
+    // super[j] .. super[j + 1] - 1 as a dense column-major block of the rows s[pi[j] .. pi[j + 1]),
+    // the diagonal block first, at x[px[j]]; (P b)_k = b_Perm[k]. Forward L y = P b and backward
+    // L' z = y, supernode by supernode: a dense triangular solve of the diagonal block, and a
+    // matrix product with the rows below it (scattered into y forward, gathered from z backward).
+    Eigen::MatrixXd solve_supernodal_without_blas(const Eigen::MatrixXd& B) const
     {
-      copy_analysis(other); // copies the numerical values too: the factor is numeric
-      if(!cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, this->m_cholmodFactor, &this->cholmod()))
-        throw Linear_solver_error("heat method: cannot convert the factor to simplicial storage (out of memory?)");
-      this->m_factorizationIsOk = true;
+      const cholmod_factor& L = *this->m_cholmodFactor;
+      if(!L.is_super || !L.is_ll || L.xtype != CHOLMOD_REAL || L.dtype != CHOLMOD_DOUBLE || L.itype != CHOLMOD_INT)
+        throw Linear_solver_error("heat method: the factor is not a real supernodal LL' factor with int indices");
+      typedef Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<> > Block;
+      const int* permutation = static_cast<const int*>(L.Perm);
+      const int* super = static_cast<const int*>(L.super);
+      const int* row_start = static_cast<const int*>(L.pi);
+      const int* value_start = static_cast<const int*>(L.px);
+      const int* rows = static_cast<const int*>(L.s);
+      const double* values = static_cast<const double*>(L.x);
+      const Eigen::Index n = Eigen::Index(L.n), supernodes = Eigen::Index(L.nsuper);
+      Eigen::MatrixXd y(n, B.cols()), below;
+      for(Eigen::Index k = 0; k < n; ++k) y.row(k) = B.row(permutation[k]);
+      auto for_each_supernode = [&](Eigen::Index j, const auto& body) {
+        const Eigen::Index first = super[j], columns = super[j + 1] - first;
+        const Eigen::Index height = row_start[j + 1] - row_start[j];
+        const Block block(values + value_start[j], height, columns, Eigen::OuterStride<>(height));
+        body(first, columns, block.topRows(columns), block.bottomRows(height - columns), rows + row_start[j] + columns);
+      };
+      for(Eigen::Index j = 0; j < supernodes; ++j)
+        for_each_supernode(j, [&](Eigen::Index first, Eigen::Index columns, const auto& diagonal, const auto& lower,
+                                  const int* lower_rows) {
+          auto part = y.middleRows(first, columns);
+          diagonal.template triangularView<Eigen::Lower>().solveInPlace(part);
+          if(lower.rows() == 0) return;
+          below.noalias() = lower * part;
+          for(Eigen::Index r = 0; r < lower.rows(); ++r) y.row(lower_rows[r]) -= below.row(r);
+        });
+      for(Eigen::Index j = supernodes - 1; j >= 0; --j)
+        for_each_supernode(j, [&](Eigen::Index first, Eigen::Index columns, const auto& diagonal, const auto& lower,
+                                  const int* lower_rows) {
+          auto part = y.middleRows(first, columns);
+          if(lower.rows() > 0)
+          {
+            below.resize(lower.rows(), y.cols());
+            for(Eigen::Index r = 0; r < lower.rows(); ++r) below.row(r) = y.row(lower_rows[r]);
+            part.noalias() -= lower.transpose() * below;
+          }
+          diagonal.template triangularView<Eigen::Lower>().transpose().solveInPlace(part);
+        });
+      Eigen::MatrixXd x(n, B.cols());
+      for(Eigen::Index k = 0; k < n; ++k) x.row(permutation[k]) = y.row(k);
+      return x;
     }
 
     void copy_analysis(const Solver& other)
@@ -277,19 +320,19 @@ public:
       std::copy(p.begin(), p.end(), m_positions.begin() + 3 * std::ptrdiff_t(get(vim, v)));
     }
     // Two independent halves (each reads the mesh and writes its own members): the analysis of
-    // L's pattern (built from the connectivity alone; no BLAS), then the masses and face operators
-    // | L, then the time step from L's edge graph. At 100k vertices (2026-12-13): pattern +
-    // analysis 30 ms and operators 5, against L 21 and the sweep 16, so the halves take about as
-    // long as each other (the earlier split, L | operators then analysis | sweep, waited 48 ms).
+    // L's pattern (built from the connectivity alone; no BLAS) | L, the masses and face operators,
+    // then the time step from L's edge graph. The analysis is what a single Cholesky
+    // factorization needs too; the other half should end before it. At 100k vertices (2026-12-13):
+    // pattern 3 ms + analysis 28, against L 9, operators 5 and the sweep 14.
     Sparse_matrix pattern;
     run_together(in_parallel,
                  [&] {
                    pattern = vertex_laplacian_pattern(tm, vim);
                    m_heat_solver.analyze_pattern(pattern);
-                   prepare_face_operators(tm, vpm, vim);
                  },
                  [&] {
                    m_L = cotangent_stiffness_matrix(tm, vpm, vim, &m_statistics);
+                   prepare_face_operators(tm, vpm, vim);
                    choose_time_step();
                  });
     if(!same_pattern(pattern, m_L)) m_heat_solver.analyze_pattern(m_L); // cannot happen; cheap to check
@@ -313,23 +356,17 @@ public:
   /// - supernodal ones cannot run at once (their BLAS is not thread-safe, see
   ///   `Shared_pattern_cholesky::may_factorize_concurrently`), so only M + t L is factored here and
   ///   L + eps M waits for the first call of `distances`: a call for one set of sources factors it
-  ///   beside steps I and II, which then solve through a copy of M + t L's factor in simplicial
-  ///   storage (no BLAS; see `Shared_pattern_cholesky::simplicial_copy`; on one thread the first
-  ///   single field goes through such a copy too, for the same bits). On the benchmark's 100k plate
-  ///   that hides the heat solve and the gradient pass (about 14 ms) behind the second
-  ///   factorization; later fields solve through the supernodal factors.
+  ///   beside steps I and II, whose solve then reads M + t L's factor without the BLAS (see
+  ///   `Shared_pattern_cholesky::solve_without_blas`; on one thread the first single field is
+  ///   solved that way too, for the same bits). On the benchmark's 100k plate that hides the heat
+  ///   solve and the gradient pass (about 14 ms) behind the second factorization; later fields
+  ///   solve through CHOLMOD.
   /// Throws Linear_solver_error if a factorization fails (here or in that first call).
   void factorize() { factorize(m_in_parallel); }
   void factorize(bool in_parallel)
   {
-    Sparse_matrix heat = m_L;
-    // same pattern as L, whose diagonal is stored in every column: scale values, add the mass
-    for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
-    {
-      Sparse_matrix::InnerIterator h(heat, c);
-      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it, ++h)
-        h.valueRef() = m_time_step * it.value() + (it.row() == c ? m_mass[c] : 0.);
-    }
+    if(m_L.size() == 0) throw Linear_solver_error("heat method: factorize() after single_field()");
+    const Sparse_matrix heat = heat_matrix();
     m_poisson_pending = m_first_field_pending = true;
     if(in_parallel && m_heat_solver.may_factorize_concurrently())
       run_together(true, [&] { m_heat_solver.factorize(heat); }, [&] { factorize_poisson(); });
@@ -342,6 +379,36 @@ public:
   }
 
   bool is_factored() const { return m_factored; }
+
+  /// The distances from the nearest of `sources` (as `distances(sources)`) for a single field, with
+  /// one factor's memory instead of two: M + t L is factored and solved for step I, then its factor
+  /// is overwritten by that of L + eps M (same analysis, same storage), beside step II on a second
+  /// thread with `in_parallel`. Against `factorize()` + `distances()` the heat solve no longer runs
+  /// beside the second factorization, but the second factor needs no new pages, which cost more:
+  /// at 1M vertices (2026-12-13) a supernodal factorization took 2.2 s into mapped pages and 3.9 s
+  /// into new ones, against 0.15 s for the solve. For a mesh's one-off field (geodesic_distance_function).
+  /// Afterwards the object holds neither factor: a call of this, `factorize` or `distances` throws
+  /// Linear_solver_error. Precondition: `factorize` not called.
+  Eigen::VectorXd single_field(const std::vector<std::size_t>& sources,
+                               std::size_t* number_of_negative_heat_values = nullptr)
+  {
+    if(m_factored || m_L.size() == 0)
+      throw Linear_solver_error("heat method: single_field() after factorize() or single_field()");
+    const Eigen::MatrixXd delta = source_heat(std::vector<std::vector<std::size_t> >(1, sources));
+    m_heat_solver.factorize(heat_matrix());
+    const Eigen::VectorXd u = m_heat_solver.solve(delta).col(0); // step I
+    if(number_of_negative_heat_values != nullptr) *number_of_negative_heat_values = std::size_t((u.array() < 0).count());
+    Eigen::VectorXd b(u.size());
+    run_together(m_in_parallel,
+                 [&] {
+                   m_heat_solver.factorize(poisson_matrix()); // the heat factor's storage
+                   m_L = Sparse_matrix();
+                 },
+                 [&] { poisson_right_hand_side(u, b); }); // step II
+    Eigen::VectorXd phi = m_heat_solver.solve(b).col(0); // step III
+    shift_to_sources(sources, phi);
+    return phi;
+  }
 
   /// Geodesic distances (by vertex index) from the nearest of `sources` (indices, not empty, each
   /// < n): 0 at every source, and values below 0 (discretisation error next to a source) set to 0.
@@ -371,40 +438,30 @@ public:
     if(!m_factored) throw Linear_solver_error("heat method: distances() before factorize()");
     const std::size_t n = number_of_vertices();
     const Eigen::Index columns = Eigen::Index(source_sets.size());
-    Eigen::MatrixXd delta = Eigen::MatrixXd::Zero(Eigen::Index(n), columns);
-    for(Eigen::Index k = 0; k < columns; ++k)
-    {
-      if(source_sets[std::size_t(k)].empty()) throw std::invalid_argument("geodesic distance: no source vertex given");
-      for(std::size_t s : source_sets[std::size_t(k)])
-      {
-        if(s >= n) throw std::invalid_argument("geodesic distance: source index " + std::to_string(s) + " out of range");
-        delta(Eigen::Index(s), k) = m_source_heat;
-      }
-    }
+    const Eigen::MatrixXd delta = source_heat(source_sets);
     number_of_negative_heat_values.resize(source_sets.size());
     Eigen::MatrixXd b(Eigen::Index(n), columns);
-    auto steps_one_and_two = [&](const Shared_pattern_cholesky& heat_solver) {
-      const Eigen::MatrixXd u = heat_solver.solve(delta); // step I
+    auto steps_one_and_two = [&](bool without_blas) {
+      const Eigen::MatrixXd u = without_blas ? m_heat_solver.solve_without_blas(delta) : m_heat_solver.solve(delta); // step I
       for(Eigen::Index k = 0; k < columns; ++k)
       {
         number_of_negative_heat_values[std::size_t(k)] = std::size_t((u.col(k).array() < 0).count());
         poisson_right_hand_side(u.col(k), b.col(k)); // step II
       }
     };
-    // The first field after factorize(), alone, with supernodal factors: step I through a simplicial
-    // copy of the heat factor, beside the Poisson factorization if it is pending, and through that
-    // copy on one thread too (the same bits either way). Every other call solves through the factors
-    // themselves.
+    // The first field after factorize(), alone, with supernodal factors: step I by the package's
+    // solve without the BLAS, beside the Poisson factorization if it is pending, and by that solve on
+    // one thread too (the same bits either way). Every other call solves through CHOLMOD.
     if(m_first_field_pending && columns == 1 && m_heat_solver.is_supernodal())
     {
-      auto through_a_copy = [&] { steps_one_and_two(*m_heat_solver.simplicial_copy()); };
-      if(m_poisson_pending) run_together(true, [&] { factorize_poisson(); }, through_a_copy);
-      else through_a_copy();
+      auto without_blas = [&] { steps_one_and_two(true); };
+      if(m_poisson_pending) run_together(true, [&] { factorize_poisson(); }, without_blas);
+      else without_blas();
     }
     else
     {
       if(m_poisson_pending) factorize_poisson();
-      steps_one_and_two(m_heat_solver);
+      steps_one_and_two(false);
     }
     m_first_field_pending = false;
     Eigen::MatrixXd phi = m_poisson_solver.solve(b); // step III
@@ -413,14 +470,50 @@ public:
   }
 
 private:
-  // L + eps M from L's values, factored; then L is no longer needed.
-  void factorize_poisson()
+  // The right-hand sides of step I, one column per set of sources (validated).
+  Eigen::MatrixXd source_heat(const std::vector<std::vector<std::size_t> >& source_sets) const
+  {
+    const std::size_t n = number_of_vertices();
+    Eigen::MatrixXd delta = Eigen::MatrixXd::Zero(Eigen::Index(n), Eigen::Index(source_sets.size()));
+    for(std::size_t k = 0; k < source_sets.size(); ++k)
+    {
+      if(source_sets[k].empty()) throw std::invalid_argument("geodesic distance: no source vertex given");
+      for(std::size_t s : source_sets[k])
+      {
+        if(s >= n) throw std::invalid_argument("geodesic distance: source index " + std::to_string(s) + " out of range");
+        delta(Eigen::Index(s), Eigen::Index(k)) = m_source_heat;
+      }
+    }
+    return delta;
+  }
+
+  // M + t L from L's values: the same pattern, whose diagonal is stored in every column
+  Sparse_matrix heat_matrix() const
+  {
+    Sparse_matrix heat = m_L;
+    for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
+    {
+      Sparse_matrix::InnerIterator h(heat, c);
+      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it, ++h)
+        h.valueRef() = m_time_step * it.value() + (it.row() == c ? m_mass[c] : 0.);
+    }
+    return heat;
+  }
+
+  // L + eps M from L's values
+  Sparse_matrix poisson_matrix() const
   {
     Sparse_matrix poisson = m_L;
     for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
       for(Sparse_matrix::InnerIterator it(poisson, c); it; ++it)
         if(it.row() == c) it.valueRef() += m_poisson_shift * m_mass[c];
-    m_poisson_solver.factorize(poisson);
+    return poisson;
+  }
+
+  // L + eps M factored; then L is no longer needed.
+  void factorize_poisson()
+  {
+    m_poisson_solver.factorize(poisson_matrix());
     m_poisson_pending = false;
     m_L = Sparse_matrix(); // its values live on in the two factors
   }
@@ -475,7 +568,7 @@ private:
   void prepare_face_operators(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
   {
     const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
-    m_mass = lumped_vertex_areas(tm, vpm, vim);
+    m_mass = Eigen::VectorXd::Zero(Eigen::Index(n)); // lumped_vertex_areas, from the same normals
     // Per non-degenerate face: its vertex indices and r_k = A grad psi_k = (n x e_k) / (2 |n|),
     // e_k the edge opposite vertex k (counter-clockwise), n the face normal; then the gradient of a
     // linear u is sum_k u_k r_k / A and the divergence term of step III is X . r_k.
@@ -488,6 +581,8 @@ private:
       const Vector3d p[3] = {position(id[0]), position(id[1]), position(id[2])};
       if(is_degenerate_triangle(p[0], p[1], p[2])) continue;
       const Vector3d normal = cross3(sub3(p[1], p[0]), sub3(p[2], p[0]));
+      const double third_of_area = norm3(normal) / 6.;
+      for(std::size_t i : id) m_mass[Eigen::Index(i)] += third_of_area;
       const double scale = 0.5 / norm3(normal);
       for(int k = 0; k < 3; ++k)
       {
@@ -496,7 +591,7 @@ private:
         for(int c = 0; c < 3; ++c) m_face_operator.push_back(scale * r[std::size_t(c)]);
       }
     }
-    // a vertex without area has an empty row of L: give it a placeholder mass so that both matrices
+    // a vertex without area has a zero column in L: give it a placeholder mass so that both matrices
     // stay definite (its equation is decoupled from every other)
     const double mean_mass = m_mass.sum() > 0 ? m_mass.sum() / double(n) : 1.;
     for(Eigen::Index i = 0; i < m_mass.size(); ++i) if(!(m_mass[i] > 0)) m_mass[i] = mean_mass;
@@ -514,14 +609,20 @@ private:
   // from L's pattern and the positions.
   void choose_time_step()
   {
+    // the length of each entry's edge, in L's storage order (0 on the diagonal), for the sweep
+    std::vector<double> lengths(std::size_t(m_L.nonZeros()), 0.);
     double length_sum = 0;
     std::size_t edge_count = 0;
+    const int* outer = m_L.outerIndexPtr();
+    const int* inner = m_L.innerIndexPtr();
     for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
-      for(Sparse_matrix::InnerIterator it(m_L, c); it; ++it)
-        if(it.row() < c) { length_sum += edge_length(std::size_t(it.row()), std::size_t(c)); ++edge_count; }
+      for(int k = outer[c]; k < outer[c + 1]; ++k)
+        if(inner[k] != c) lengths[std::size_t(k)] = edge_length(std::size_t(inner[k]), std::size_t(c));
+    for(Eigen::Index c = 0; c < m_L.outerSize(); ++c)
+      for(int k = outer[c]; k < outer[c + 1] && inner[k] < c; ++k) { length_sum += lengths[std::size_t(k)]; ++edge_count; }
     m_number_of_edges = edge_count;
     m_mean_edge_length = edge_count > 0 ? length_sum / double(edge_count) : 0.;
-    m_diameter = estimate_diameter();
+    m_diameter = estimate_diameter(lengths);
     const double length = m_mean_edge_length > 0 ? m_mean_edge_length : 1.;
     const double diameter = m_diameter > 0 ? m_diameter : length;
     m_time_step = (std::max)(length * length, (diameter / diameter_steps) * (diameter / diameter_steps));
@@ -534,16 +635,19 @@ private:
   }
   double edge_length(std::size_t i, std::size_t j) const { return norm3(sub3(position(i), position(j))); }
 
-  // Dijkstra over the pattern of L (the edge graph) from `starts`, writing into `distance` (by
-  // index, infinity where not reached, which must be its value on entry); returns the farthest
-  // vertex reached. Labels the component of each vertex reached if `component` >= 0.
-  std::size_t dijkstra(const std::vector<std::size_t>& starts, std::vector<double>& distance, long component)
+  // Dijkstra over the pattern of L (the edge graph, `lengths` by entry) from `starts`, writing into
+  // `distance` (by index, infinity where not reached, which must be its value on entry); returns
+  // the farthest vertex reached. Labels the component of each vertex reached if `component` >= 0.
+  std::size_t dijkstra(const std::vector<std::size_t>& starts, std::vector<double>& distance, long component,
+                       const std::vector<double>& lengths)
   {
     std::size_t farthest = starts.front();
+    const int* outer = m_L.outerIndexPtr();
+    const int* inner = m_L.innerIndexPtr();
     lower_distances(starts, distance,
-                    [this](std::size_t v, const auto& relax) {
-                      for(Sparse_matrix::InnerIterator it(m_L, Eigen::Index(v)); it; ++it)
-                        if(std::size_t(it.row()) != v) relax(std::size_t(it.row()), edge_length(v, std::size_t(it.row())));
+                    [&](std::size_t v, const auto& relax) {
+                      for(int k = outer[v]; k < outer[v + 1]; ++k)
+                        if(std::size_t(inner[k]) != v) relax(std::size_t(inner[k]), lengths[std::size_t(k)]);
                     },
                     [&](std::size_t v) {
                       if(component >= 0) m_component[v] = std::size_t(component);
@@ -556,9 +660,9 @@ private:
   // also labels the components); returns the largest eccentricity found. Any vertex's eccentricity
   // bounds the component's diameter within a factor 2, which is all the time step needs (see the
   // class comment); a second sweep from the far end would tighten it at the cost of another run.
-  double estimate_diameter()
+  double estimate_diameter(const std::vector<double>& lengths)
   {
-    const std::size_t n = std::size_t(m_L.rows()); // not the masses: they are computed on the other thread
+    const std::size_t n = std::size_t(m_L.rows());
     const double infinity = std::numeric_limits<double>::infinity();
     m_component.assign(n, 0);
     std::vector<double> distance(n, infinity);
@@ -567,7 +671,7 @@ private:
     for(std::size_t i = 0; i < n; ++i)
       if(distance[i] == infinity)
       {
-        const std::size_t far = dijkstra({i}, distance, long(components++));
+        const std::size_t far = dijkstra({i}, distance, long(components++), lengths);
         result = (std::max)(result, distance[far]);
       }
     m_number_of_components = components;
