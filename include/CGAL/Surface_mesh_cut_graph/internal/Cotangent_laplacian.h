@@ -168,6 +168,18 @@ Sparse_matrix cotangent_stiffness_matrix(const FaceGraph& tm, const VertexPointM
                                          Cotangent_laplacian_statistics* statistics = nullptr)
 {
   Sparse_matrix L = vertex_laplacian_pattern(tm, vim);
+  fill_cotangent_stiffness_values(tm, vpm, vim, L, statistics);
+  return L;
+}
+
+/// Overwrites the values of `L`, which must have the pattern `vertex_laplacian_pattern(tm, vim)`
+/// (unchecked), with those of `cotangent_stiffness_matrix(tm, vpm, vim)`: for a caller that has the
+/// pattern already. Same preconditions and statistics.
+template <class FaceGraph, class VertexPointMap, class VertexIndexMap>
+void fill_cotangent_stiffness_values(const FaceGraph& tm, const VertexPointMap& vpm, const VertexIndexMap& vim,
+                                     Sparse_matrix& L, Cotangent_laplacian_statistics* statistics = nullptr)
+{
+  std::fill_n(L.valuePtr(), L.nonZeros(), 0.);
   const int* outer = L.outerIndexPtr();
   const int* inner = L.innerIndexPtr();
   double* value = L.valuePtr();
@@ -205,7 +217,6 @@ Sparse_matrix cotangent_stiffness_matrix(const FaceGraph& tm, const VertexPointM
     *diagonal_entry = diagonal; // every column holds its diagonal
   }
   if(statistics != nullptr) *statistics = stats;
-  return L;
 }
 
 /// Lumped (barycentric) vertex areas: a third of the area of each incident face; degenerate faces

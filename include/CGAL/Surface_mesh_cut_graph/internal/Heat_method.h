@@ -319,23 +319,21 @@ public:
       const Vector3d p = to_vector3d(get(vpm, v));
       std::copy(p.begin(), p.end(), m_positions.begin() + 3 * std::ptrdiff_t(get(vim, v)));
     }
-    // Two independent halves (each reads the mesh and writes its own members): the analysis of
-    // L's pattern (built from the connectivity alone; no BLAS) | L, the masses and face operators,
-    // then the time step from L's edge graph. The analysis is what a single Cholesky
-    // factorization needs too; the other half should end before it. At 100k vertices (2026-12-13):
-    // pattern 3 ms + analysis 28, against L 9, operators 5 and the sweep 14.
+    // Two steps of two independent halves each (each half reads the mesh and writes its own
+    // members): L's pattern (the connectivity alone) | the masses and face operators; then the
+    // pattern's analysis (no BLAS) | L's values and the time step from L's edge graph. The
+    // pattern and the analysis are what a single Cholesky factorization needs too, so the other
+    // halves should end before them. At 100k vertices (2026-12-13): pattern 5 ms | masses and
+    // operators 5; analysis 28 | values 8 and the sweep 16.
     Sparse_matrix pattern;
-    run_together(in_parallel,
+    run_together(in_parallel, [&] { pattern = vertex_laplacian_pattern(tm, vim); },
+                 [&] { prepare_face_operators(tm, vpm, vim); });
+    m_L = pattern;
+    run_together(in_parallel, [&] { m_heat_solver.analyze_pattern(pattern); },
                  [&] {
-                   pattern = vertex_laplacian_pattern(tm, vim);
-                   m_heat_solver.analyze_pattern(pattern);
-                 },
-                 [&] {
-                   m_L = cotangent_stiffness_matrix(tm, vpm, vim, &m_statistics);
-                   prepare_face_operators(tm, vpm, vim);
+                   fill_cotangent_stiffness_values(tm, vpm, vim, m_L, &m_statistics);
                    choose_time_step();
                  });
-    if(!same_pattern(pattern, m_L)) m_heat_solver.analyze_pattern(m_L); // cannot happen; cheap to check
     m_poisson_solver.share_analysis(m_heat_solver);
   }
 
@@ -596,13 +594,6 @@ private:
     const double mean_mass = m_mass.sum() > 0 ? m_mass.sum() / double(n) : 1.;
     for(Eigen::Index i = 0; i < m_mass.size(); ++i) if(!(m_mass[i] > 0)) m_mass[i] = mean_mass;
     m_source_heat = mean_mass; // scale-free heat: u is O(1) near a source whatever the units
-  }
-
-  static bool same_pattern(const Sparse_matrix& a, const Sparse_matrix& b)
-  {
-    return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() && a.isCompressed() &&
-           b.isCompressed() && std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
-           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
   }
 
   // Mean edge length, diameter estimate (which also labels the components), time step and shift,
