@@ -343,9 +343,10 @@ struct Geodesic_distance_options
 /// analysis + two numerical sparse Cholesky factorizations of the Laplacian's pattern (with
 /// `Geodesic_distance_options::parallel`, above `internal::cholmod_supernodal_threshold` vertices,
 /// the second one is made by the first `compute`, beside its heat solve: see
-/// `internal::Heat_method::factorize`); the construction and a first field took 2.05x, 2.2x and
-/// 2.0x one Cholesky of L (analysis + factorization + solve) at 10k, 100k and 1M vertices
-/// (2026-12-13, benchmark/Surface_mesh_cut_graph/README.md);
+/// `internal::Heat_method::factorize`); `geodesic_distance_function`, which makes the two
+/// factorizations into one factor's storage instead, took 1.87x, 1.90x and 1.65x one Cholesky of L
+/// (analysis + factorization + solve) at 10k, 100k and 1M vertices (2026-12-13,
+/// benchmark/Surface_mesh_cut_graph/README.md);
 /// `compute` = two back-solves + O(n + number of sources). CGAL's modes: construction = two factorizations from
 /// scratch (and, intrinsic Delaunay, edge flips); `compute` = two back-solves + O(n x number of
 /// sources) (CGAL 5.5 takes the minimum over the sources vertex by vertex).

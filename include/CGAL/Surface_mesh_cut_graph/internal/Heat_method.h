@@ -10,7 +10,9 @@
 //   III. (L + eps M) phi = b, b_i = sum_f A_f X_f . grad psi_i   (the Poisson problem
 //        Delta phi = div X in weak form, i.e. least squares for grad phi = X; eps M: see below)
 // The two matrices have the pattern of L, so CHOLMOD analyses it once and factors it twice; both
-// factors are kept, and each later set of sources costs two back-solves and O(n) flat-array work.
+// factors are kept, and each later set of sources costs two back-solves and O(n) flat-array work
+// (`factorize` + `distances`), or, for one field, the second factorization overwrites the first
+// (`single_field`: one factor's memory).
 
 #ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_HEAT_METHOD_H
 #define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_HEAT_METHOD_H
@@ -65,7 +67,7 @@ void run_together(bool in_parallel, const First& first, const Second& second)
 /// analysis (fill-reducing ordering, supernodes) is done once by `analyze_pattern` and copied into
 /// the others by `share_analysis`; each then keeps its own numerical factor.
 /// With CHOLMOD: the analysis is copied with cholmod_copy_factor; the package's settings
-/// (`configure_cholmod`: CHOLMOD's default orderings; simplicial factors below
+/// (`configure_cholmod`: the AMD ordering; simplicial factors below
 /// `cholmod_supernodal_threshold` rows, supernodal ones above).
 /// Without CHOLMOD: Eigen's SimplicialLDLT, which cannot copy an analysis, so each `factorize`
 /// analyses again.
@@ -151,8 +153,10 @@ public:
   /// solution up to round-off (another order of operations); like any triangular solve of an
   /// M-matrix's factor with a non-negative right-hand side it adds non-negative terms only, so it
   /// keeps the relative accuracy of tiny entries (the far field of the heat method's step I). Cost:
-  /// one pass over the factor forward and one backward, as CHOLMOD's solve; no copy of the factor.
-  /// Only for a supernodal factor (`is_supernodal`).
+  /// one pass over the factor forward and one backward, no copy of the factor; with one column
+  /// about 1.4x CHOLMOD's solve (benchmark plate, 2026-12-13: 16.7 against 11.8 ms at 100k
+  /// vertices, 205 against 142 ms at 1M), where the simplicial copy it replaces cost 10-20 ms at
+  /// 100k and 2.3 s at 1M before its solve. Only for a supernodal factor (`is_supernodal`).
   Eigen::MatrixXd solve_without_blas(const Eigen::MatrixXd& B) const
   {
     if(!is_supernodal()) throw Linear_solver_error("heat method: solve_without_blas() of a factor that is not supernodal");
