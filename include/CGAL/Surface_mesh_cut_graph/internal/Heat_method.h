@@ -153,10 +153,13 @@ public:
   /// solution up to round-off (another order of operations); like any triangular solve of an
   /// M-matrix's factor with a non-negative right-hand side it adds non-negative terms only, so it
   /// keeps the relative accuracy of tiny entries (the far field of the heat method's step I). Cost:
-  /// one pass over the factor forward and one backward, no copy of the factor; with one column
-  /// about 1.4x CHOLMOD's solve (benchmark plate, 2026-12-13: 16.7 against 11.8 ms at 100k
-  /// vertices, 205 against 142 ms at 1M), where the simplicial copy it replaces cost 10-20 ms at
-  /// 100k and 2.3 s at 1M before its solve. Only for a supernodal factor (`is_supernodal`).
+  /// one pass over the factor backward, and forward over the supernodes that the right-hand
+  /// side's nonzeros reach (their paths to the root: all of them for a dense column); no copy of
+  /// the factor. On the benchmark plate's heat matrix (2026-12-13), one source: 13.2-14.3 against
+  /// CHOLMOD's 16.1-16.5 ms at 100k vertices, 114-116 against 135-136 ms at 1M; a dense column,
+  /// before the forward pass skipped anything: 16.7 against 11.8 ms at 100k. The simplicial copy it
+  /// replaces cost 10-20 ms at 100k and 2.3 s at 1M before its solve. Only for a supernodal factor
+  /// (`is_supernodal`).
   Eigen::MatrixXd solve_without_blas(const Eigen::MatrixXd& B) const
   {
     if(!is_supernodal()) throw Linear_solver_error("heat method: solve_without_blas() of a factor that is not supernodal");
@@ -210,8 +213,12 @@ private:
       const int* rows = static_cast<const int*>(L.s);
       const double* values = static_cast<const double*>(L.x);
       const Eigen::Index n = Eigen::Index(L.n), supernodes = Eigen::Index(L.nsuper);
-      Eigen::MatrixXd y(n, B.cols()), below;
+      Eigen::MatrixXd y(n, B.cols());
       for(Eigen::Index k = 0; k < n; ++k) y.row(k) = B.row(permutation[k]);
+      Eigen::Index most_rows_below = 0;
+      for(Eigen::Index j = 0; j < supernodes; ++j)
+        most_rows_below = (std::max)(most_rows_below, Eigen::Index(row_start[j + 1] - row_start[j] - (super[j + 1] - super[j])));
+      std::vector<double> buffer(std::size_t(most_rows_below * B.cols()));
       auto for_each_supernode = [&](Eigen::Index j, const auto& body) {
         const Eigen::Index first = super[j], columns = super[j + 1] - first;
         const Eigen::Index height = row_start[j + 1] - row_start[j];
@@ -222,8 +229,12 @@ private:
         for_each_supernode(j, [&](Eigen::Index first, Eigen::Index columns, const auto& diagonal, const auto& lower,
                                   const int* lower_rows) {
           auto part = y.middleRows(first, columns);
+          // a zero block stays zero and adds nothing below: a right-hand side with few nonzeros (the
+          // sources of step I) only visits the supernodes on their paths to the root
+          if((part.array() == 0.).all()) return;
           diagonal.template triangularView<Eigen::Lower>().solveInPlace(part);
           if(lower.rows() == 0) return;
+          Eigen::Map<Eigen::MatrixXd> below(buffer.data(), lower.rows(), y.cols());
           below.noalias() = lower * part;
           for(Eigen::Index r = 0; r < lower.rows(); ++r) y.row(lower_rows[r]) -= below.row(r);
         });
@@ -233,7 +244,7 @@ private:
           auto part = y.middleRows(first, columns);
           if(lower.rows() > 0)
           {
-            below.resize(lower.rows(), y.cols());
+            Eigen::Map<Eigen::MatrixXd> below(buffer.data(), lower.rows(), y.cols());
             for(Eigen::Index r = 0; r < lower.rows(); ++r) below.row(r) = y.row(lower_rows[r]);
             part.noalias() -= lower.transpose() * below;
           }
@@ -361,8 +372,8 @@ public:
   ///   beside steps I and II, whose solve then reads M + t L's factor without the BLAS (see
   ///   `Shared_pattern_cholesky::solve_without_blas`; on one thread the first single field is
   ///   solved that way too, for the same bits). On the benchmark's 100k plate that hides the heat
-  ///   solve and the gradient pass (about 14 ms) behind the second factorization; later fields
-  ///   solve through CHOLMOD.
+  ///   solve and the gradient pass (about 14 ms) behind the second factorization. Later single
+  ///   fields solve step I the same way; blocks of fields, and every step III, through CHOLMOD.
   /// Throws Linear_solver_error if a factorization fails (here or in that first call).
   void factorize() { factorize(m_in_parallel); }
   void factorize(bool in_parallel)
@@ -398,7 +409,8 @@ public:
       throw Linear_solver_error("heat method: single_field() after factorize() or single_field()");
     const Eigen::MatrixXd delta = source_heat(std::vector<std::vector<std::size_t> >(1, sources));
     m_heat_solver.factorize(heat_matrix());
-    const Eigen::VectorXd u = m_heat_solver.solve(delta).col(0); // step I
+    const Eigen::VectorXd u = (m_heat_solver.is_supernodal() ? m_heat_solver.solve_without_blas(delta) // step I
+                                                              : m_heat_solver.solve(delta)).col(0);
     if(number_of_negative_heat_values != nullptr) *number_of_negative_heat_values = std::size_t((u.array() < 0).count());
     Eigen::VectorXd b(u.size());
     run_together(m_in_parallel,
@@ -451,9 +463,9 @@ public:
         poisson_right_hand_side(u.col(k), b.col(k)); // step II
       }
     };
-    // The first field after factorize(), alone, with supernodal factors: step I by the package's
-    // solve without the BLAS, beside the Poisson factorization if it is pending, and by that solve on
-    // one thread too (the same bits either way). Every other call solves through CHOLMOD.
+    // A single field with supernodal factors: step I by the package's solve without the BLAS (for
+    // the first field after factorize(), beside the Poisson factorization if it is pending; the
+    // same bits on one thread); a block of fields through CHOLMOD's (BLAS-3 on the whole block).
     if(m_first_field_pending && columns == 1 && m_heat_solver.is_supernodal())
     {
       auto without_blas = [&] { steps_one_and_two(true); };
@@ -463,7 +475,7 @@ public:
     else
     {
       if(m_poisson_pending) factorize_poisson();
-      steps_one_and_two(false);
+      steps_one_and_two(columns == 1 && m_heat_solver.is_supernodal());
     }
     m_first_field_pending = false;
     Eigen::MatrixXd phi = m_poisson_solver.solve(b); // step III
