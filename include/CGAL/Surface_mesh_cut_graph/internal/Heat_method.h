@@ -582,7 +582,7 @@ private:
   void prepare_face_operators(const TriangleMesh& tm, const VertexPointMap& vpm, const VertexIndexMap& vim)
   {
     const std::size_t n = static_cast<std::size_t>(num_vertices(tm));
-    m_mass = Eigen::VectorXd::Zero(Eigen::Index(n)); // lumped_vertex_areas, from the same normals
+    m_mass = lumped_vertex_areas(tm, vpm, vim);
     // Per non-degenerate face: its vertex indices and r_k = A grad psi_k = (n x e_k) / (2 |n|),
     // e_k the edge opposite vertex k (counter-clockwise), n the face normal; then the gradient of a
     // linear u is sum_k u_k r_k / A and the divergence term of step III is X . r_k.
@@ -595,8 +595,6 @@ private:
       const Vector3d p[3] = {position(id[0]), position(id[1]), position(id[2])};
       if(is_degenerate_triangle(p[0], p[1], p[2])) continue;
       const Vector3d normal = cross3(sub3(p[1], p[0]), sub3(p[2], p[0]));
-      const double third_of_area = norm3(normal) / 6.;
-      for(std::size_t i : id) m_mass[Eigen::Index(i)] += third_of_area;
       const double scale = 0.5 / norm3(normal);
       for(int k = 0; k < 3; ++k)
       {
