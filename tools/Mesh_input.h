@@ -1,25 +1,24 @@
-// Reading of the input mesh for every sub-command of cut_graph: the file is read as a polygon soup
-// first, so that what a halfedge mesh cannot hold (non-manifold edges, bad indices, non-finite
-// coordinates) gets a message that names the file, the element and the problem.
+// Reading of the input mesh for every sub-command of cut_graph: the file is read as a flat polygon
+// soup first (Polygon_soup_reader.h), so that what a halfedge mesh cannot hold (non-manifold edges,
+// bad indices, non-finite coordinates) gets a message that names the file, the element and the
+// problem (Polygon_soup_checks.h); then the halfedge mesh is built directly from flat arrays.
 
 #ifndef SMCG_TOOLS_MESH_INPUT_H
 #define SMCG_TOOLS_MESH_INPUT_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
+#include "Polygon_soup_checks.h"
+#include "Polygon_soup_reader.h"
+
 #include <algorithm>
-#include <cmath>
+#include <cctype>
 #include <cstddef>
-#include <fstream>
-#include <map>
+#include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace cut_graph_tool {
@@ -47,88 +46,69 @@ inline std::string file_extension(const std::string& path)
   return extension;
 }
 
-/// Drops the points that no polygon uses and renumbers the polygons; returns how many were dropped.
-inline std::size_t remove_unreferenced_points(std::vector<Point_3>& points,
-                                              std::vector<std::vector<std::size_t> >& polygons)
+/// Builds `mesh` from `soup`, whose faces are consistently oriented around manifold edges and
+/// vertices (what check_faces_and_points, build_soup_edges, split_non_manifold_points and
+/// orient_faces give), with `edges` built on it: the halfedges, their next, opposite, target and
+/// face are set directly, edge `e` of `edges` being edge `e` of the mesh. Cost: O(n), no search.
+inline void build_surface_mesh(const Flat_polygon_soup& soup, const Soup_edges& edges, Surface_mesh& mesh)
 {
-  std::vector<std::size_t> new_index(points.size(), std::size_t(-1));
-  std::vector<Point_3> kept;
-  for(auto& polygon : polygons)
-    for(std::size_t& v : polygon)
+  typedef Surface_mesh::Vertex_index Vertex_index;
+  typedef Surface_mesh::Halfedge_index Halfedge_index;
+  typedef Surface_mesh::Face_index Face_index;
+  mesh.clear();
+  mesh.reserve(soup.number_of_points(), edges.number_of_edges(), soup.number_of_faces());
+  for(std::size_t p = 0; p < soup.number_of_points(); ++p)
+    mesh.add_vertex(Point_3(soup.coordinates[3 * p], soup.coordinates[3 * p + 1], soup.coordinates[3 * p + 2]));
+  for(std::size_t e = 0; e < edges.number_of_edges(); ++e)
+    mesh.add_edge();
+  for(std::size_t f = 0; f < soup.number_of_faces(); ++f)
+    mesh.add_face();
+  // Corner c is halfedge 2e + (c is the edge's second corner).
+  auto halfedge_of_corner = [&](std::uint32_t c) {
+    const std::uint32_t e = edges.edge_of_corner[c];
+    return Halfedge_index(2 * e + (edges.edge_corner[2 * e] == c ? 0 : 1));
+  };
+  const std::vector<std::uint32_t>& v = soup.indices;
+  for(std::size_t f = 0; f < soup.number_of_faces(); ++f)
+  {
+    const Face_index face(static_cast<Surface_mesh::size_type>(f));
+    for(std::size_t c = soup.face_start[f]; c < soup.face_start[f + 1]; ++c)
     {
-      if(new_index[v] == std::size_t(-1))
-      {
-        new_index[v] = kept.size();
-        kept.push_back(points[v]);
-      }
-      v = new_index[v];
+      const std::uint32_t next = edges.next_corner[c];
+      const Halfedge_index h = halfedge_of_corner(static_cast<std::uint32_t>(c));
+      mesh.set_target(h, Vertex_index(v[next]));
+      mesh.set_face(h, face);
+      mesh.set_next(h, halfedge_of_corner(next));
+      mesh.set_halfedge(Vertex_index(v[next]), h);
     }
-  const std::size_t dropped = points.size() - kept.size();
-  points.swap(kept);
-  return dropped;
+    mesh.set_halfedge(face, halfedge_of_corner(static_cast<std::uint32_t>(soup.face_start[f])));
+  }
+  // Border halfedges: opposite a boundary corner c, from the next corner's vertex to v[c]; each
+  // boundary vertex has one outgoing border halfedge, the next of the border halfedge entering it.
+  std::vector<Halfedge_index> border_out;
+  for(std::size_t e = 0; e < edges.number_of_edges(); ++e)
+  {
+    if(edges.edge_corner[2 * e + 1] != Soup_edges::no_corner) continue;
+    if(border_out.empty()) border_out.resize(soup.number_of_points());
+    const std::uint32_t c = edges.edge_corner[2 * e];
+    const Halfedge_index border(static_cast<Surface_mesh::size_type>(2 * e + 1));
+    mesh.set_target(border, Vertex_index(v[c]));
+    mesh.set_face(border, Face_index());
+    mesh.set_halfedge(Vertex_index(v[c]), border);
+    border_out[v[edges.next_corner[c]]] = border;
+  }
+  for(std::size_t e = 0; e < edges.number_of_edges() && !border_out.empty(); ++e)
+    if(edges.edge_corner[2 * e + 1] == Soup_edges::no_corner)
+    {
+      const Halfedge_index border(static_cast<Surface_mesh::size_type>(2 * e + 1));
+      mesh.set_next(border, border_out[v[edges.edge_corner[2 * e]]]);
+    }
 }
 
-/// Gives each pinched (non-manifold) vertex one copy per fan of faces around it, as
-/// CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices does on a mesh. A fan is a set of
-/// polygon corners at the vertex connected through shared edges. Returns the number of copies made.
-inline std::size_t split_non_manifold_points(std::vector<Point_3>& points,
-                                             std::vector<std::vector<std::size_t> >& polygons)
-{
-  // Corners (polygon, position); corners at the same vertex that share an edge are in one fan.
-  std::vector<std::pair<std::size_t, std::size_t> > corners;
-  std::vector<std::size_t> first_corner(polygons.size() + 1, 0);
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-  {
-    first_corner[f + 1] = first_corner[f] + polygons[f].size();
-    for(std::size_t i = 0; i < polygons[f].size(); ++i)
-      corners.emplace_back(f, i);
-  }
-  CGAL::Surface_mesh_cut_graph::internal::Disjoint_sets fans(corners.size());
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> corner_of_edge_end; // (vertex, other end)
-  for(std::size_t c = 0; c < corners.size(); ++c)
-  {
-    const auto& polygon = polygons[corners[c].first];
-    const std::size_t n = polygon.size(), i = corners[c].second;
-    const std::size_t v = polygon[i];
-    for(std::size_t other : {polygon[(i + 1) % n], polygon[(i + n - 1) % n]})
-    {
-      auto inserted = corner_of_edge_end.emplace(std::make_pair(v, other), c);
-      if(!inserted.second)
-        fans.unite(inserted.first->second, c);
-    }
-  }
-  std::vector<std::size_t> fan_vertex(corners.size(), std::size_t(-1)); // by fan root
-  std::vector<bool> vertex_used(points.size(), false);
-  std::size_t copies = 0;
-  for(std::size_t c = 0; c < corners.size(); ++c)
-  {
-    const std::size_t root = fans.find(c);
-    std::size_t& v = polygons[corners[c].first][corners[c].second];
-    if(fan_vertex[root] == std::size_t(-1))
-    {
-      if(vertex_used[v])
-      {
-        points.push_back(points[v]); // a second fan at v: a new vertex for it
-        fan_vertex[root] = points.size() - 1;
-        ++copies;
-      }
-      else
-      {
-        vertex_used[v] = true;
-        fan_vertex[root] = v;
-      }
-    }
-    v = fan_vertex[root];
-  }
-  return copies;
-}
-
-/// Reads `path` (OFF, OBJ, PLY, STL) into `mesh`. On failure returns false and sets `error` to
-/// "<path>: <problem>". Accepts any polygon mesh that is an oriented 2-manifold (with or without
-/// boundary). Repairs, reported in `notes`: vertices used by no face are dropped, pinched vertices
-/// are split (one copy per fan of faces), faces are reoriented consistently when needed.
-inline bool read_input_mesh(const std::string& path, Surface_mesh& mesh, std::string& error,
-                            Input_notes* notes = nullptr)
+/// Reads, checks and repairs `path` into a flat soup ready for build_surface_mesh, with its edges.
+/// On failure returns false and sets `error` to "<path>: <problem>". Cost: O(n).
+inline bool read_checked_soup(const std::string& path, Flat_polygon_soup& soup, Soup_edges& edges,
+                              std::string& error, Input_notes& notes)
 {
   const std::string extension = file_extension(path);
   if(extension != "off" && extension != "obj" && extension != "ply" && extension != "stl")
@@ -136,111 +116,53 @@ inline bool read_input_mesh(const std::string& path, Surface_mesh& mesh, std::st
     error = path + ": unsupported file format '" + extension + "' (expected .off, .obj, .ply or .stl)";
     return false;
   }
-  if(!std::ifstream(path).good())
+  std::string data;
+  if(!read_whole_file(path, data))
   {
     error = path + ": cannot open the file";
     return false;
   }
-  std::vector<Point_3> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  bool read = false;
-  try
+  std::string problem;
+  std::vector<std::uint32_t> original_index;
+  if(!read_flat_polygon_soup(data, extension, soup, problem) || !check_faces_and_points(soup, problem))
   {
-    read = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
-  }
-  catch(const std::exception& e)
-  {
-    error = path + ": cannot parse the file (" + e.what() + ")";
+    error = path + ": " + problem;
     return false;
   }
-  if(!read)
+  std::string().swap(data);
+  notes.unreferenced_vertices = remove_unreferenced_points(soup, original_index);
+  if(!build_soup_edges(soup, original_index, edges, problem))
   {
-    error = path + ": cannot parse the file as " + extension;
+    error = path + ": " + problem;
     return false;
   }
-  if(polygons.empty())
+  notes.split_non_manifold_vertices = split_non_manifold_points(soup, edges, original_index);
+  if(!orient_faces(soup, edges, notes.reoriented, problem))
   {
-    error = path + ": the mesh is empty (no faces)";
+    error = path + ": " + problem;
     return false;
   }
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-  {
-    const auto& polygon = polygons[f];
-    if(polygon.size() < 3)
-    {
-      error = path + ": face " + std::to_string(f) + " has " + std::to_string(polygon.size()) +
-              " vertices (at least 3 needed)";
-      return false;
-    }
-    for(std::size_t i = 0; i < polygon.size(); ++i)
-    {
-      if(polygon[i] >= points.size())
-      {
-        error = path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(polygon[i]) +
-                " but the file has " + std::to_string(points.size()) + " vertices";
-        return false;
-      }
-      for(std::size_t j = i + 1; j < polygon.size(); ++j)
-        if(polygon[i] == polygon[j])
-        {
-          error = path + ": face " + std::to_string(f) + " is degenerate (vertex " +
-                  std::to_string(polygon[i]) + " appears twice)";
-          return false;
-        }
-    }
-  }
-  for(std::size_t v = 0; v < points.size(); ++v)
-  {
-    const Point_3& p = points[v];
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-    {
-      error = path + ": vertex " + std::to_string(v) + " has a non-finite coordinate";
-      return false;
-    }
-  }
-  // Non-manifold edges: an undirected edge in more than two faces.
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> edge_use;
-  for(const auto& polygon : polygons)
-    for(std::size_t i = 0; i < polygon.size(); ++i)
-    {
-      std::size_t a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-      if(a > b) std::swap(a, b);
-      if(++edge_use[std::make_pair(a, b)] == 3)
-      {
-        error = path + ": edge (" + std::to_string(a) + ", " + std::to_string(b) +
-                ") is shared by more than two faces (non-manifold edge)";
-        return false;
-      }
-    }
-  const std::size_t unreferenced = remove_unreferenced_points(points, polygons);
-  const std::size_t split = split_non_manifold_points(points, polygons);
-  bool reoriented = false;
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-  {
-    const std::size_t original_points = points.size();
-    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons);
-    if(points.size() != original_points)
-    {
-      error = path + ": the surface is not orientable (" +
-              std::to_string(points.size() - original_points) +
-              " vertices would have to be duplicated to orient its faces consistently)";
-      return false;
-    }
-    reoriented = true;
-    if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    {
-      error = path + ": the faces do not form an oriented 2-manifold";
-      return false;
-    }
-  }
-  mesh.clear();
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if(notes.reoriented)
+    build_soup_edges(soup, original_index, edges, problem); // cannot fail: the same edges
+  return true;
+}
+
+/// Reads `path` (OFF, OBJ, PLY, STL) into `mesh`. On failure returns false and sets `error` to
+/// "<path>: <problem>", the problem naming the face, vertex or edge. Accepts any polygon mesh that
+/// is an oriented 2-manifold (with or without boundary). Repairs, reported in `notes`: vertices
+/// used by no face are dropped, pinched vertices are split (one copy per fan of faces), faces are
+/// reoriented consistently when needed. Cost: O(n) time, flat arrays (no node-based containers).
+inline bool read_input_mesh(const std::string& path, Surface_mesh& mesh, std::string& error,
+                            Input_notes* notes = nullptr)
+{
+  Flat_polygon_soup soup;
+  Soup_edges edges;
+  Input_notes found;
+  if(!read_checked_soup(path, soup, edges, error, found))
+    return false;
+  build_surface_mesh(soup, edges, mesh);
   if(notes)
-  {
-    notes->unreferenced_vertices = unreferenced;
-    notes->split_non_manifold_vertices = split;
-    notes->reoriented = reoriented;
-  }
+    *notes = found;
   return true;
 }
 
