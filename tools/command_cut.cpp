@@ -7,6 +7,7 @@
 #include "Mesh_input.h"
 
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
+#include <CGAL/Surface_mesh_cut_graph/measure_cut.h>
 #include <CGAL/Surface_mesh_cut_graph/IO/write_unfolded_obj.h>
 #include <CGAL/Surface_mesh_cut_graph/IO/write_unfolding_svg.h>
 #include <CGAL/Surface_mesh_cut_graph/IO/internal/Atomic_file.h>
@@ -269,6 +270,15 @@ int run_cut(const std::vector<std::string>& raw)
   cut_graph["seam_edges"] = result.cut_graph.seam_edges.size();
   cut_graph["embedding_flipped_triangles"] = statistics.flipped_triangles;
   cut_graph["cotangent_fallbacks"] = statistics.cotangent_fallbacks;
+  // Smoothness and slivers of the cut on the refined surface (measure_cut.h).
+  const SMCG::Cut_measures measures = SMCG::measure_cut(refined, result.cut_graph.seam_edges);
+  Json& cut_measures = report["cut_measures"] = Json::object();
+  cut_measures["length"] = measures.length;
+  cut_measures["turning_per_diagonal"] = measures.turning_per_diagonal;
+  cut_measures["near_straight_share"] = measures.near_straight_share;
+  cut_measures["smallest_angle_deg"] = measures.smallest_angle;
+  cut_measures["cut_edges"] = measures.cut_edges;
+  cut_measures["branch_vertices"] = measures.branch_vertices;
   Json& schema = report["polygonal_schema"] = Json::object();
   schema["word"] = result.schema.to_string();
   schema["sides"] = result.schema.number_of_sides();
@@ -330,6 +340,10 @@ int run_cut(const std::vector<std::string>& raw)
               << " sides): " << abbreviated(result.schema.to_string()) << "\n"
               << "  disk: Euler characteristic " << result.disk_topology.euler_characteristic << ", "
               << result.disk_topology.boundaries << " boundary\n"
+              << "  cut measures: turning " << measures.turning_per_diagonal << " deg per diagonal, "
+              << 100. * measures.near_straight_share << "% near-straight vertices, " << measures.cut_edges
+              << " edges, " << measures.branch_vertices << " branch vertices, smallest angle "
+              << measures.smallest_angle << " deg\n"
               << "  unfolding (" << SMCG::parameterization_method_name(result.unfolding.method) << "): L2 stretch "
               << result.unfolding.distortion.l2_stretch << ", Linf stretch " << result.unfolding.distortion.linf_stretch
               << ", " << result.unfolding.distortion.flipped_triangles << " flipped triangles\n"
