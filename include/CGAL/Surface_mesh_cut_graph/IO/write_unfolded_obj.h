@@ -6,7 +6,8 @@
 
 /// \file write_unfolded_obj.h
 /// OBJ writers of the package's outputs: the unfolded surface (`v`, `vt`, `f v/vt`) and the
-/// cut-graph as polylines (`l`). Files are written atomically (temporary file + rename).
+/// cut-graph as polylines (`l`). Files are written atomically (temporary file + rename), through a
+/// buffer with std::to_chars (no allocation per element).
 
 #include <CGAL/Surface_mesh_cut_graph/IO/internal/Atomic_file.h>
 
@@ -18,8 +19,10 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <charconv>
 #include <cstddef>
-#include <map>
+#include <ios>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -27,13 +30,92 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+namespace internal {
+
+// Text output into a fixed 64 KiB buffer handed to an std::ostream block by block; numbers are
+// formatted with std::to_chars in the stream's floatfield and precision (the same characters as
+// `out << value`). No allocation per element. The caller calls flush() at the end.
+class Buffered_text_writer
+{
+public:
+  explicit Buffered_text_writer(std::ostream& out)
+    : out_(out), precision_(static_cast<int>(out.precision())), buffer_(new char[capacity])
+  {
+    const std::ios_base::fmtflags field = out.flags() & std::ios_base::floatfield;
+    format_ = field == std::ios_base::fixed ? std::chars_format::fixed
+            : field == std::ios_base::scientific ? std::chars_format::scientific
+            : field == (std::ios_base::fixed | std::ios_base::scientific) ? std::chars_format::hex
+            : std::chars_format::general;
+  }
+  Buffered_text_writer(const Buffered_text_writer&) = delete;
+  Buffered_text_writer& operator=(const Buffered_text_writer&) = delete;
+
+  Buffered_text_writer& operator<<(char c)
+  {
+    make_room(1);
+    buffer_[size_++] = c;
+    return *this;
+  }
+  Buffered_text_writer& operator<<(const char* text)
+  {
+    for(; *text != '\0'; ++text) *this << *text;
+    return *this;
+  }
+  Buffered_text_writer& operator<<(double value)
+  {
+    make_room(max_number_length);
+    const auto result = format_ == std::chars_format::hex
+      ? std::to_chars(buffer_.get() + size_, buffer_.get() + capacity, value, format_)
+      : std::to_chars(buffer_.get() + size_, buffer_.get() + capacity, value, format_, precision_);
+    size_ = static_cast<std::size_t>(result.ptr - buffer_.get());
+    return *this;
+  }
+  Buffered_text_writer& operator<<(std::size_t value)
+  {
+    make_room(max_number_length);
+    size_ = static_cast<std::size_t>(std::to_chars(buffer_.get() + size_, buffer_.get() + capacity, value).ptr - buffer_.get());
+    return *this;
+  }
+  void flush()
+  {
+    out_.write(buffer_.get(), static_cast<std::streamsize>(size_));
+    size_ = 0;
+  }
+
+private:
+  static constexpr std::size_t capacity = 1 << 16;
+  // Longest double in any format with a precision up to 17 digits, or a 64-bit integer.
+  static constexpr std::size_t max_number_length = 400;
+
+  void make_room(std::size_t n)
+  {
+    if(size_ + n > capacity) flush();
+  }
+
+  std::ostream& out_;
+  int precision_;
+  std::chars_format format_;
+  std::size_t size_ = 0;
+  std::unique_ptr<char[]> buffer_;
+};
+
+template <class Point>
+void write_obj_vertex(Buffered_text_writer& out, const Point& p)
+{
+  out << "v " << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << '\n';
+}
+
+} // namespace internal
+
 namespace IO {
 
 /// Writes the unfolded surface as OBJ to `out`: the mesh's vertices as `v x y z`, the distinct
 /// UVs as `vt u v` (one per vertex and distinct UV value, so a vertex on the seam has one `vt`
 /// per side of the seam), and each face as `f v/vt v/vt v/vt` (1-based, in the face's order).
 /// The faces read over `v` give back the surface; read over `vt` they give the disk.
-/// Cost: O(n log d) for vertex degree d.
+/// Numbers are written as `out << value` writes them (its precision and floatfield).
+/// Cost: O(n k) for k distinct UVs per vertex (1, or 2 to 3 on the seam), through a buffer;
+/// memory O(n).
 ///
 /// \tparam CornerUVMap readable property map, key `halfedge_descriptor`, value a 2D point: the UV
 ///         of corner `target(h)` of `face(h)` (what `unfold()` fills).
@@ -49,40 +131,49 @@ void write_unfolded_obj(std::ostream& out, const TriangleMesh& tm, CornerUVMap u
                              get_const_property_map(vertex_point, tm));
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
 
+  internal::Buffered_text_writer writer(out);
   auto vertex_number = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
   std::size_t count = 0;
-  out << "# unfolded surface: v = refined surface, vt = unfolding; the seam is where a vertex has several vt\n";
+  writer << "# unfolded surface: v = refined surface, vt = unfolding; the seam is where a vertex has several vt\n";
   for(auto v : vertices(tm))
   {
-    const auto& p = get(vpm, v);
-    out << "v " << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << '\n';
+    internal::write_obj_vertex(writer, get(vpm, v));
     put(vertex_number, v, ++count);
   }
-  // One vt per (vertex, UV value): corners of a vertex with equal UVs share it.
-  std::map<std::pair<std::size_t, std::pair<double, double> >, std::size_t> texture_number;
+  // One vt per (vertex, UV value), numbered in the order of first use: the vts of a vertex form
+  // a chain (first_texture[vertex], then next_texture), searched for an equal UV.
+  const std::size_t none = 0;
+  std::vector<std::size_t> first_texture(count + 1, none), next_texture(1, none);
+  std::vector<std::pair<double, double> > texture(1);
+  next_texture.reserve(count + count / 4);
+  texture.reserve(count + count / 4);
   auto corner_number = get(CGAL::dynamic_halfedge_property_t<std::size_t>(), tm);
-  std::size_t texture_count = 0;
   for(auto f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {
       const auto p = get(uv, h);
-      const double u = CGAL::to_double(p.x()), w = CGAL::to_double(p.y());
-      auto inserted = texture_number.emplace(
-        std::make_pair(get(vertex_number, target(h, tm)), std::make_pair(u, w)), texture_count + 1);
-      if(inserted.second)
+      const std::pair<double, double> value(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+      const std::size_t vertex = get(vertex_number, target(h, tm));
+      std::size_t t = first_texture[vertex];
+      while(t != none && texture[t] != value) t = next_texture[t];
+      if(t == none)
       {
-        ++texture_count;
-        out << "vt " << u << ' ' << w << '\n';
+        t = texture.size();
+        texture.push_back(value);
+        next_texture.push_back(first_texture[vertex]);
+        first_texture[vertex] = t;
+        writer << "vt " << value.first << ' ' << value.second << '\n';
       }
-      put(corner_number, h, inserted.first->second);
+      put(corner_number, h, t);
     }
   for(auto f : faces(tm))
   {
-    out << 'f';
+    writer << 'f';
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-      out << ' ' << get(vertex_number, target(h, tm)) << '/' << get(corner_number, h);
-    out << '\n';
+      writer << ' ' << get(vertex_number, target(h, tm)) << '/' << get(corner_number, h);
+    writer << '\n';
   }
+  writer.flush();
 }
 
 /// Writes the unfolded surface as OBJ to the file `filename` (see the stream overload),
@@ -102,7 +193,8 @@ void write_unfolded_obj(const std::string& filename, const TriangleMesh& tm, Cor
 template <class PolylineRange>
 void write_polylines_obj(std::ostream& out, const PolylineRange& polylines)
 {
-  out << "# cut-graph: one l line per polyline\n";
+  internal::Buffered_text_writer writer(out);
+  writer << "# cut-graph: one l line per polyline\n";
   std::vector<std::pair<std::size_t, std::size_t> > ranges;
   std::size_t count = 0;
   for(const auto& polyline : polylines)
@@ -110,7 +202,7 @@ void write_polylines_obj(std::ostream& out, const PolylineRange& polylines)
     const std::size_t first = count + 1;
     for(const auto& p : polyline)
     {
-      out << "v " << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << '\n';
+      internal::write_obj_vertex(writer, p);
       ++count;
     }
     ranges.emplace_back(first, count);
@@ -118,10 +210,11 @@ void write_polylines_obj(std::ostream& out, const PolylineRange& polylines)
   for(const auto& r : ranges)
   {
     if(r.second < r.first + 1) continue; // fewer than two points: not a line
-    out << 'l';
-    for(std::size_t i = r.first; i <= r.second; ++i) out << ' ' << i;
-    out << '\n';
+    writer << 'l';
+    for(std::size_t i = r.first; i <= r.second; ++i) writer << ' ' << i;
+    writer << '\n';
   }
+  writer.flush();
 }
 
 /// Writes polylines as OBJ to the file `filename`, atomically.
