@@ -385,33 +385,12 @@ TYPED_TEST(Scalar_functions_typed, PackageHeatMethodAgreesWithCgalDirectMode)
   }
 }
 
-namespace {
-
-/// A flat strip [0, length] x [0, width] of unit squares, each cut along a diagonal.
-Surface_mesh make_strip(int length, int width)
-{
-  Surface_mesh mesh;
-  std::vector<Surface_mesh::Vertex_index> v;
-  for(int i = 0; i <= length; ++i)
-    for(int j = 0; j <= width; ++j) v.push_back(mesh.add_vertex(Point_3(i, j, 0)));
-  auto at = [&](int i, int j) { return v[std::size_t(i * (width + 1) + j)]; };
-  for(int i = 0; i < length; ++i)
-    for(int j = 0; j < width; ++j)
-    {
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return mesh;
-}
-
-} // namespace
-
 TYPED_TEST(Scalar_functions_typed, HeatMethodDoesNotUnderflowAlongALongStrip)
 {
   // 3000 edge rings from end to end: with t = h^2 the heat would be about exp(-3000) at the far end,
   // far below the double range; the distance from the whole left end is exactly x
   const int length = 3000;
-  TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(make_strip(length, 4));
+  TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(Surface_mesh_cut_graph_test::generate_strip(length, 4));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
   const auto p = positions(tm);
   const auto by_index = SMCG::internal::vertices_by_index(tm, vim);

@@ -165,6 +165,25 @@ inline int resolution_for_vertices(int genus, double target_vertices)
   return std::max(4, static_cast<int>(std::lround(std::sqrt(target_vertices / per_square))));
 }
 
+/// A flat strip [0, length] x [0, width] of unit squares in the plane z = 0, each split along its
+/// diagonal from (i, j) to (i + 1, j + 1): corner angles of 45 and 90 degrees. Vertex (i, j) has
+/// index i (width + 1) + j.
+inline Surface_mesh generate_strip(int length, int width)
+{
+  Surface_mesh mesh;
+  std::vector<Surface_mesh::Vertex_index> v;
+  for(int i = 0; i <= length; ++i)
+    for(int j = 0; j <= width; ++j) v.push_back(mesh.add_vertex(Point_3(i, j, 0)));
+  auto at = [&](int i, int j) { return v[std::size_t(i * (width + 1) + j)]; };
+  for(int i = 0; i < length; ++i)
+    for(int j = 0; j < width; ++j)
+    {
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return mesh;
+}
+
 /// Copies a mesh into another FaceGraph model (e.g. Polyhedron_3) for typed tests.
 template <class TriangleMesh>
 TriangleMesh convert(const Surface_mesh& mesh)
