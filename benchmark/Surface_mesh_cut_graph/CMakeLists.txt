@@ -10,3 +10,10 @@ foreach(source ${SMCG_BENCHMARK_SOURCES})
     SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}" SMCG_DEFAULT_MESH="${SMCG_DEFAULT_MESH}")
   target_compile_options(${name} PRIVATE -O3)
 endforeach()
+
+# The cut-quality runner: the package's cut beside the tree-cotree reference (Tree_cotree_cut.h).
+add_executable(cut_quality cut_quality.cpp)
+target_include_directories(cut_quality PRIVATE ${PROJECT_SOURCE_DIR}/test/Surface_mesh_cut_graph/include)
+target_link_libraries(cut_quality PRIVATE CGAL::Surface_mesh_cut_graph)
+target_compile_definitions(cut_quality PRIVATE NDEBUG CGAL_NDEBUG SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}")
+target_compile_options(cut_quality PRIVATE -O3)

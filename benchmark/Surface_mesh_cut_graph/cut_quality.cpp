@@ -1,0 +1,264 @@
+// The cut-quality runner: the package's default cut (compute_cut_graph: height function, shortest
+// meridians, bifurcations, single embedding) beside the tree-cotree cut along edges
+// (Tree_cotree_cut.h), both unfolded with unfold()'s defaults (mean-value on a circle). One row per
+// mesh and method: cut length, turning per diagonal, near-straight share, smallest angle, stretch,
+// flipped triangles, time.
+//
+//   cut_quality [--remesh] [--write DIR] [mesh ...]
+//   --remesh     also cut two other meshings of each surface (isotropic remeshing at about the same
+//                vertex count, one Loop subdivision step) and print the distances between the cuts
+//   --write DIR  write every unfolding as DIR/NAME-METHOD[-MESHING].obj (v, vt, f v/vt)
+// Default meshes: CGAL data-set triangle meshes of genus >= 1 (1 to 133, polygon_mesh with 14 boundaries).
+
+#include <Surface_mesh_cut_graph_test/meshes.h>
+
+#include "Tree_cotree_cut.h"
+
+#include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
+#include <CGAL/Surface_mesh_cut_graph/measure_cut.h>
+#include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
+#include <CGAL/Surface_mesh_cut_graph/unfold.h>
+#include <CGAL/Surface_mesh_cut_graph/IO/write_unfolded_obj.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
+
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/subdivision_method_3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <utility>
+#include <vector>
+
+using namespace Surface_mesh_cut_graph_test;
+namespace SMCG = CGAL::Surface_mesh_cut_graph;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+typedef boost::graph_traits<Surface_mesh>::edge_descriptor edge_descriptor;
+typedef boost::graph_traits<Surface_mesh>::halfedge_descriptor halfedge_descriptor;
+
+// One method's cut of one meshing: the mesh it lives on (the refined surface for the package),
+// its seam edges, the unfolding's figures and UVs, and the time from mesh to unfolded disk.
+struct Cut_run
+{
+  std::string method;
+  bool ok = false;
+  std::string error;
+  Surface_mesh mesh;
+  std::vector<edge_descriptor> seam;
+  SMCG::Unfolding_result unfolding;
+  std::vector<Kernel::Point_2> uv; // by halfedge index of `mesh`
+  double cut_milliseconds = 0., total_milliseconds = 0.;
+};
+
+Cut_run run_package(const Surface_mesh& input)
+{
+  Cut_run run;
+  run.method = "package";
+  const auto start = std::chrono::steady_clock::now();
+  try
+  {
+    auto f = get(CGAL::dynamic_vertex_property_t<double>(), input);
+    SMCG::compute_scalar_function(input, "height", f);
+    Surface_mesh refined;
+    auto seam_map = refined.add_property_map<Surface_mesh::Edge_index, bool>("e:seam", false).first;
+    SMCG::Cut_graph_result<Surface_mesh> result = SMCG::compute_cut_graph(input, f, refined, seam_map);
+    run.total_milliseconds = SMCG::internal::milliseconds_since(start);
+    run.cut_milliseconds = run.total_milliseconds - result.timings.unfolding;
+    run.unfolding = result.unfolding;
+    run.ok = result.unfolding.ok();
+    if(!run.ok) { run.error = result.unfolding.message; return run; }
+    // The result's own refined mesh, which its UVs are indexed by (a Surface_mesh copy keeps indices).
+    run.mesh = std::move(result.cut_graph.refined_mesh);
+    run.seam = result.cut_graph.seam_edges;
+    run.uv = std::move(result.uv);
+  }
+  catch(const std::exception& e) { run.error = e.what(); }
+  return run;
+}
+
+Cut_run run_tree_cotree(const Surface_mesh& input)
+{
+  Cut_run run;
+  run.method = "tree-cotree";
+  run.mesh = input;
+  const auto start = std::chrono::steady_clock::now();
+  run.seam = Surface_mesh_cut_graph_benchmark::compute_tree_cotree_cut(run.mesh).seam_edges;
+  run.cut_milliseconds = SMCG::internal::milliseconds_since(start);
+  auto seam_map = get(CGAL::dynamic_edge_property_t<bool>(), run.mesh);
+  for(edge_descriptor e : edges(run.mesh)) put(seam_map, e, false);
+  for(edge_descriptor e : run.seam) put(seam_map, e, true);
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), run.mesh);
+  run.unfolding = SMCG::unfold(run.mesh, seam_map, uv);
+  run.total_milliseconds = SMCG::internal::milliseconds_since(start);
+  run.ok = run.unfolding.ok();
+  if(!run.ok) { run.error = run.unfolding.message; return run; }
+  for(halfedge_descriptor h : halfedges(run.mesh))
+    run.uv.push_back(is_border(h, run.mesh) ? Kernel::Point_2(0, 0) : get(uv, h));
+  return run;
+}
+
+void print_header()
+{
+  std::printf("%-22s %-12s %8s %10s %10s %8s %9s %9s %10s %6s %9s %9s\n", "mesh", "method", "V", "cut length",
+              "turn/diag", "straight", "min angle", "L2", "Linf", "flips", "cut ms", "total ms");
+}
+
+void print_row(const std::string& name, const Cut_run& run)
+{
+  if(!run.ok)
+  {
+    std::printf("%-22s %-12s failed: %s\n", name.c_str(), run.method.c_str(), run.error.c_str());
+    return;
+  }
+  const SMCG::Cut_measures m = SMCG::measure_cut(run.mesh, run.seam);
+  const SMCG::Distortion& d = run.unfolding.distortion;
+  std::printf("%-22s %-12s %8zu %10.4g %10.1f %7.1f%% %9.3f %9.4g %10.4g %6zu %9.1f %9.1f\n", name.c_str(),
+              run.method.c_str(), std::size_t(num_vertices(run.mesh)), m.length, m.turning_per_diagonal,
+              100. * m.near_straight_share, m.smallest_angle, d.l2_stretch, d.linf_stretch, d.flipped_triangles,
+              run.cut_milliseconds, run.total_milliseconds);
+  std::fflush(stdout);
+}
+
+void write_run(const std::string& directory, const std::string& name, const Cut_run& run)
+{
+  if(directory.empty() || !run.ok) return;
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), run.mesh);
+  std::size_t k = 0;
+  for(halfedge_descriptor h : halfedges(run.mesh)) put(uv, h, run.uv[k++]);
+  SMCG::IO::write_unfolded_obj(directory + "/" + name + "-" + run.method + ".obj", run.mesh, uv);
+}
+
+// The other meshings of a surface: isotropic remeshing at about the same vertex count (the target
+// edge length starts at the mean edge length, which suits near-equilateral meshes, and is rescaled
+// once by the square root of the vertex ratio when that is more than 10% off, as on CAD meshes with
+// long thin triangles) and one Loop subdivision step.
+Surface_mesh isotropic_twin(const Surface_mesh& mesh)
+{
+  double total = 0.;
+  for(edge_descriptor e : edges(mesh))
+    total += std::sqrt(CGAL::squared_distance(mesh.point(source(e, mesh)), mesh.point(target(e, mesh))));
+  auto remeshed = [&](double target) {
+    Surface_mesh twin = mesh;
+    PMP::isotropic_remeshing(faces(twin), target, twin, CGAL::parameters::number_of_iterations(3));
+    twin.collect_garbage();
+    return twin;
+  };
+  const double mean = total / double(num_edges(mesh));
+  Surface_mesh twin = remeshed(mean);
+  const double ratio = double(num_vertices(twin)) / double(num_vertices(mesh));
+  if(std::abs(ratio - 1.) > 0.1) twin = remeshed(mean * std::sqrt(ratio));
+  return twin;
+}
+
+Surface_mesh loop_twin(const Surface_mesh& mesh)
+{
+  Surface_mesh twin = mesh;
+  CGAL::Subdivision_method_3::Loop_subdivision(twin, CGAL::parameters::number_of_iterations(1));
+  return twin;
+}
+
+// The line of the distance table for one method's cuts of two meshings.
+std::string distance_line(const std::string& name, const std::string& meshing, const Surface_mesh& twin,
+                          const Cut_run& original, const Cut_run& other)
+{
+  char line[256];
+  if(!original.ok || !other.ok)
+    std::snprintf(line, sizeof(line), "%-22s %-10s %8zu %-12s no distance: a cut failed\n", name.c_str(),
+                  meshing.c_str(), std::size_t(num_vertices(twin)), original.method.c_str());
+  else
+  {
+    const SMCG::Cut_distance d = SMCG::cut_distance(original.mesh, original.seam, other.mesh, other.seam);
+    std::snprintf(line, sizeof(line), "%-22s %-10s %8zu %-12s %9.3f%% %9.3f%%\n", name.c_str(), meshing.c_str(),
+                  std::size_t(num_vertices(twin)), original.method.c_str(), 100. * d.hausdorff, 100. * d.mean);
+  }
+  return line;
+}
+
+std::string stem(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  SMCG::internal::restart_with_huge_pages(argv);
+  SMCG::internal::keep_freed_memory_for_reuse();
+  bool remesh = false;
+  std::string directory;
+  std::vector<std::string> paths;
+  for(int i = 1; i < argc; ++i)
+  {
+    if(std::strcmp(argv[i], "--remesh") == 0) remesh = true;
+    else if(std::strcmp(argv[i], "--write") == 0 && i + 1 < argc) directory = argv[++i];
+    else if(argv[i][0] == '-')
+    {
+      std::fprintf(stderr, "usage: cut_quality [--remesh] [--write DIR] [mesh ...]\n");
+      return 2;
+    }
+    else paths.push_back(argv[i]);
+  }
+  if(paths.empty())
+    for(const char* name : {"pinion.off", "rotor.off", "knot1.off", "eight.off", "elephant.off",
+                            "polygon_mesh.off", "couplingdown.off", "turbine.off", "cheese.off"})
+      paths.push_back(cgal_data_path(name));
+
+  std::vector<std::pair<std::string, std::vector<Cut_run> > > originals;
+  print_header();
+  for(const std::string& path : paths)
+  {
+    Surface_mesh mesh;
+    if(!read_mesh(path, mesh))
+    {
+      std::printf("%s: cannot be read as a polygon mesh\n", path.c_str());
+      continue;
+    }
+    // A vertex where two boundaries touch (polygon_mesh.off) is split into manifold ones.
+    PMP::duplicate_non_manifold_vertices(mesh);
+    const std::string name = stem(path);
+    std::vector<Cut_run> runs = {run_package(mesh), run_tree_cotree(mesh)};
+    for(const Cut_run& run : runs)
+    {
+      print_row(name, run);
+      write_run(directory, name, run);
+    }
+    if(remesh) originals.emplace_back(path, std::move(runs));
+  }
+  if(!remesh) return 0;
+
+  std::printf("\nThe other meshings (isotropic remeshing at about the same vertex count, one Loop step)\n");
+  print_header();
+  std::vector<std::string> distances;
+  for(const auto& original : originals)
+  {
+    Surface_mesh mesh;
+    read_mesh(original.first, mesh);
+    PMP::duplicate_non_manifold_vertices(mesh);
+    const std::string name = stem(original.first);
+    for(const std::string meshing : {"isotropic", "loop"})
+    {
+      const Surface_mesh twin = meshing == "isotropic" ? isotropic_twin(mesh) : loop_twin(mesh);
+      const std::vector<Cut_run> runs = {run_package(twin), run_tree_cotree(twin)};
+      for(std::size_t k = 0; k < runs.size(); ++k)
+      {
+        print_row(name + "-" + meshing, runs[k]);
+        write_run(directory, name + "-" + meshing, runs[k]);
+        distances.push_back(distance_line(name, meshing, twin, original.second[k], runs[k]));
+      }
+    }
+  }
+  std::printf("\nDistances between the cuts of two meshings, relative to the diagonal of the first\n");
+  std::printf("%-22s %-10s %8s %-12s %10s %10s\n", "mesh", "meshing", "V", "method", "Hausdorff", "mean");
+  for(const std::string& line : distances) std::fputs(line.c_str(), stdout);
+  return 0;
+}
