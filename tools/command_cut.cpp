@@ -29,7 +29,13 @@ const char* cut_help =
   "                           integral-geodesic[:N], curvature-geodesic, harmonic[:MAX,MIN],\n"
   "                           eigen[:K], file:PATH (one value per vertex)\n"
   "  --levels N               number of levels of the Reeb graph (default 16; refined where needed)\n"
-  "  --meridian shortest|middle   which iso-contour of a handle becomes its meridian (default shortest)\n"
+  "  --meridian shortest|sliced|middle   which iso-contour of a handle becomes its meridian: the shortest,\n"
+  "                           its level searched between the sliced levels (default), the shortest of the\n"
+  "                           sliced levels (the paper's rule), or the middle one of its handle\n"
+  "  --snap T                 crossings closer than T (relative, along an edge) to a vertex snap to it\n"
+  "                           (default 0.05)\n"
+  "  --link-paths shortened|segment   link paths shortened within the faces they cross (default), or the\n"
+  "                           pre-images of straight segments of the embedding (the paper's)\n"
   "  --join bifurcations|no-bifurcations|source:VERTEX   how the boundaries are linked (default\n"
   "                           bifurcations); source:V makes every link path start at vertex V\n"
   "  --weights mean-value|floater|uniform|cotangent|symmetric-mean-value\n"
@@ -102,8 +108,8 @@ Json topology_json(const SMCG::Mesh_topology& t)
 int run_cut(const std::vector<std::string>& raw)
 {
   Arguments arguments(raw,
-                      {"--function", "--levels", "--meridian", "--join", "--weights", "--schedule", "--unfold",
-                       "--output", "--cut", "--report", "--svg", "--select"},
+                      {"--function", "--levels", "--meridian", "--link-paths", "--snap", "--join", "--weights",
+                       "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select"},
                       {"--quiet"}, {{"-o", "--output"}});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
@@ -118,8 +124,23 @@ int run_cut(const std::vector<std::string>& raw)
   SMCG::Cut_graph_options options;
   const std::string meridian = arguments.value("--meridian", "shortest");
   if(meridian == "shortest") options.meridian = SMCG::Meridian_choice::shortest;
+  else if(meridian == "sliced") options.meridian = SMCG::Meridian_choice::sliced_shortest;
   else if(meridian == "middle") options.meridian = SMCG::Meridian_choice::middle;
-  else throw Usage_error("--meridian must be shortest or middle, not '" + meridian + "'");
+  else throw Usage_error("--meridian must be shortest, sliced or middle, not '" + meridian + "'");
+  if(arguments.has("--snap"))
+  {
+    const std::string text = arguments.value("--snap");
+    std::size_t used = 0;
+    double t = -1.;
+    try { t = std::stod(text, &used); } catch(const std::exception&) {}
+    if(used != text.size() || !(t >= 0. && t < 0.5))
+      throw Usage_error("--snap needs a number in [0, 0.5), not '" + text + "'");
+    options.snap_tolerance = t;
+  }
+  const std::string link_paths = arguments.value("--link-paths", "shortened");
+  if(link_paths == "segment") options.straighten_links = false;
+  else if(link_paths != "shortened")
+    throw Usage_error("--link-paths must be shortened or segment, not '" + link_paths + "'");
   options.join = parse_join(arguments.value("--join", "bifurcations"), options.source_vertex);
   options.weights = parse_weights(arguments.value("--weights", "mean-value"));
   const std::string schedule = arguments.value("--schedule", "single");

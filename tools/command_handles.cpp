@@ -1,4 +1,4 @@
-// cut_graph handles MESH [--function KIND[:ARGS]] [--levels N] [--meridian shortest|middle|index:K]
+// cut_graph handles MESH [--function KIND[:ARGS]] [--levels N] [--meridian shortest|sliced|middle|index:K]
 //                        [--snap T] --out MSTAR.off [--json]
 // Cuts the handles of MESH along meridian iso-contours (Handle_cutter, section 2.1), writes the
 // genus-0 surface M* and reports the cuts.
@@ -28,7 +28,7 @@ namespace SMCG = CGAL::Surface_mesh_cut_graph;
 std::string handles_help()
 {
   return "Usage: cut_graph handles MESH [--function KIND[:ARGS]] [--levels N]\n"
-         "                              [--meridian shortest|middle|index:K] [--snap T]\n"
+         "                              [--meridian shortest|sliced|middle|index:K] [--snap T]\n"
          "                              --out MSTAR.off [--json]\n"
          "Cuts the g handles of the triangle mesh MESH along meridian iso-contours of a scalar field\n"
          "(section 2.1 of the paper): the Reeb graph of the field is walked from its branching nodes,\n"
@@ -103,6 +103,8 @@ int run_handles(const std::vector<std::string>& raw)
   const std::string meridian = arguments.value("--meridian", "shortest");
   if(meridian == "shortest")
     options.meridian = SMCG::Meridian_choice::shortest;
+  else if(meridian == "sliced")
+    options.meridian = SMCG::Meridian_choice::sliced_shortest;
   else if(meridian == "middle")
     options.meridian = SMCG::Meridian_choice::middle;
   else if(meridian.compare(0, 6, "index:") == 0)
@@ -116,7 +118,7 @@ int run_handles(const std::vector<std::string>& raw)
     options.meridian_index = std::size_t(k);
   }
   else
-    throw Usage_error("--meridian must be shortest, middle or index:K, not '" + meridian + "'");
+    throw Usage_error("--meridian must be shortest, sliced, middle or index:K, not '" + meridian + "'");
   if(arguments.has("--snap"))
   {
     const std::string s = arguments.value("--snap");

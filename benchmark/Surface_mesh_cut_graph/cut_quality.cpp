@@ -1,5 +1,6 @@
 // The cut-quality runner: the package's default cut (compute_cut_graph: height function, shortest
-// meridians, bifurcations, single embedding) beside the tree-cotree cut along edges
+// meridians, bifurcations, single embedding, shortened link paths), its cut with the paper's choices
+// (the shortest sliced contour, link paths along straight segments), and the tree-cotree cut along edges
 // (Tree_cotree_cut.h), both unfolded with unfold()'s defaults (mean-value on a circle). One row per
 // mesh and method: cut length, turning per diagonal, near-straight share, smallest angle, stretch,
 // flipped triangles, time.
@@ -56,10 +57,18 @@ struct Cut_run
   double cut_milliseconds = 0., total_milliseconds = 0.;
 };
 
-Cut_run run_package(const Surface_mesh& input)
+// The package's cut with its defaults ("package"), or with the paper's choices ("paper": the
+// shortest of the sliced contours, link paths as pre-images of straight segments).
+Cut_run run_package(const Surface_mesh& input, bool paper)
 {
   Cut_run run;
-  run.method = "package";
+  run.method = paper ? "paper" : "package";
+  SMCG::Cut_graph_options options;
+  if(paper)
+  {
+    options.meridian = SMCG::Meridian_choice::sliced_shortest;
+    options.straighten_links = false;
+  }
   const auto start = std::chrono::steady_clock::now();
   try
   {
@@ -67,7 +76,7 @@ Cut_run run_package(const Surface_mesh& input)
     SMCG::compute_scalar_function(input, "height", f);
     Surface_mesh refined;
     auto seam_map = refined.add_property_map<Surface_mesh::Edge_index, bool>("e:seam", false).first;
-    SMCG::Cut_graph_result<Surface_mesh> result = SMCG::compute_cut_graph(input, f, refined, seam_map);
+    SMCG::Cut_graph_result<Surface_mesh> result = SMCG::compute_cut_graph(input, f, refined, seam_map, options);
     run.total_milliseconds = SMCG::internal::milliseconds_since(start);
     run.cut_milliseconds = run.total_milliseconds - result.timings.unfolding;
     run.unfolding = result.unfolding;
@@ -226,7 +235,7 @@ int main(int argc, char** argv)
     // A vertex where two boundaries touch (polygon_mesh.off) is split into manifold ones.
     PMP::duplicate_non_manifold_vertices(mesh);
     const std::string name = stem(path);
-    std::vector<Cut_run> runs = {run_package(mesh), run_tree_cotree(mesh)};
+    std::vector<Cut_run> runs = {run_package(mesh, true), run_package(mesh, false), run_tree_cotree(mesh)};
     for(const Cut_run& run : runs)
     {
       print_row(name, run);
@@ -248,7 +257,7 @@ int main(int argc, char** argv)
     for(const std::string meshing : {"isotropic", "loop"})
     {
       const Surface_mesh twin = meshing == "isotropic" ? isotropic_twin(mesh) : loop_twin(mesh);
-      const std::vector<Cut_run> runs = {run_package(twin), run_tree_cotree(twin)};
+      const std::vector<Cut_run> runs = {run_package(twin, true), run_package(twin, false), run_tree_cotree(twin)};
       for(std::size_t k = 0; k < runs.size(); ++k)
       {
         print_row(name + "-" + meshing, runs[k]);

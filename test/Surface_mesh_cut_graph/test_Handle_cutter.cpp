@@ -172,7 +172,8 @@ TYPED_TEST(Handle_cutter_test, GeneratedMeshes)
 TYPED_TEST(Handle_cutter_test, MeridianChoices)
 {
   const TypeParam tm = convert<TypeParam>(generate_surface(3, 1, 5));
-  for(SMCG::Meridian_choice choice : {SMCG::Meridian_choice::shortest, SMCG::Meridian_choice::middle, SMCG::Meridian_choice::index})
+  for(SMCG::Meridian_choice choice : {SMCG::Meridian_choice::shortest, SMCG::Meridian_choice::sliced_shortest,
+                                      SMCG::Meridian_choice::middle, SMCG::Meridian_choice::index})
   {
     SMCG::Handle_cutter_options options;
     options.meridian = choice;
@@ -192,6 +193,74 @@ TYPED_TEST(Handle_cutter_test, MeridianChoices)
       }
     }
   }
+}
+
+// A torus of revolution about the z axis (radii `R` and `r`), `u` steps around the axis and `v`
+// around the tube, rotated by a fraction of a step so that no vertex lies on the plane x = 0.
+inline Surface_mesh torus(double R, double r, int u, int v)
+{
+  Surface_mesh tm;
+  std::vector<Surface_mesh::Vertex_index> index;
+  const double pi = std::acos(-1.);
+  for(int i = 0; i < u; ++i)
+    for(int j = 0; j < v; ++j)
+    {
+      const double a = 2. * pi * (i + 0.37) / u, b = 2. * pi * j / v;
+      index.push_back(tm.add_vertex(Point_3((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a),
+                                            r * std::sin(b))));
+    }
+  for(int i = 0; i < u; ++i)
+    for(int j = 0; j < v; ++j)
+    {
+      const auto p = index[i * v + j], q = index[((i + 1) % u) * v + j];
+      const auto p1 = index[i * v + (j + 1) % v], q1 = index[((i + 1) % u) * v + (j + 1) % v];
+      tm.add_face(p, q, q1);
+      tm.add_face(p, q1, p1);
+    }
+  return tm;
+}
+
+// The level search of the shortest rule: with f = x on a torus about z, every contour of the arc
+// through y > 0 is a plane section of the tube, and the shortest one is the tube's circle in the
+// plane x = 0 (a polygon of v sides of radius r), which no sliced level meets. With levels at
+// x = ±0.26 and ±0.78 the handle's path holds two contours, and the search runs between them; with
+// levels at -1, -0.5 and 1 it holds one, and the search runs up to the saddles at x = ±0.7.
+class Handle_cutter_meridian : public ::testing::TestWithParam<std::vector<double> > {};
+INSTANTIATE_TEST_SUITE_P(Levels, Handle_cutter_meridian,
+                         ::testing::Values(std::vector<double>{-0.78, -0.26, 0.26, 0.78},
+                                           std::vector<double>{-1., -0.5, 1.}));
+
+TEST_P(Handle_cutter_meridian, LevelSearchFindsTheShortestContour)
+{
+  const double R = 1., r = 0.3, pi = std::acos(-1.);
+  const int u = 96, v = 32;
+  const Surface_mesh tm = torus(R, r, u, v);
+  Height_map<Surface_mesh> f = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  for(auto w : vertices(tm)) put(f, w, tm.point(w).x());
+  SMCG::Reeb_graph_options reeb_options;
+  reeb_options.levels = GetParam();
+  SMCG::Reeb_graph_2_manifold<Surface_mesh, Height_map<Surface_mesh> > reeb(tm, f, reeb_options);
+  const double polygon = 2. * v * r * std::sin(pi / v);
+  double searched_length = 0., sliced_length = 0.;
+  for(bool search : {true, false})
+  {
+    SMCG::Handle_cutter_options options;
+    options.meridian = search ? SMCG::Meridian_choice::shortest : SMCG::Meridian_choice::sliced_shortest;
+    SMCG::Handle_cutter<Surface_mesh, Height_map<Surface_mesh> > cutter(reeb, options);
+    ASSERT_EQ(cutter.cuts().size(), 1u);
+    const SMCG::Handle_cut& cut = cutter.cuts().front();
+    (search ? searched_length : sliced_length) = cut.length;
+    EXPECT_EQ(cutter.result_topology().genus, 0);
+    EXPECT_EQ(cutter.result_topology().boundaries, 2u);
+    if(search)
+    {
+      EXPECT_NEAR(cut.level, 0., 0.02 * (R + r));
+      EXPECT_NEAR(cut.length, polygon, 0.02 * polygon);
+    }
+    else
+      EXPECT_GT(std::fabs(cut.level), 0.1); // a sliced level
+  }
+  EXPECT_LT(searched_length, 0.995 * sliced_length);
 }
 
 // In place: the caller's mesh becomes M*.

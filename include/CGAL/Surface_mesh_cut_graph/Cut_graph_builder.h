@@ -12,6 +12,7 @@
 
 #include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
 #include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Curve_straightening.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Edge_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Mesh_surgery.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Planar_embedding.h>
@@ -114,6 +115,10 @@ struct Cut_graph_builder_options
   typename GT::halfedge_descriptor outer_boundary = GT::null_halfedge();
   /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
   double snap_tolerance = 0.05;
+  /// Shorten each link path, before it is inserted, to the shortest path through the faces it
+  /// crosses with the same ends (a geodesic of that strip of faces, `internal::straighten_curve`).
+  /// Off: the link path is the pre-image of the straight segment, as in the paper.
+  bool straighten_links = true;
   /// Growth guard: `build()` stops with std::runtime_error once the disk has more than
   /// `maximum_growth` times the vertices of M* plus `growth_allowance` vertices. Cutting along the
   /// link paths copies their vertices and splits the faces they cross, so the disk normally stays
@@ -144,6 +149,8 @@ struct Cut_graph_statistics
   /// Link paths that could not be traced as a straight segment of the embedding and were laid
   /// along a shortest interior edge path between the same kinds of boundaries instead.
   std::size_t edge_path_fallbacks = 0;
+  /// Link paths shortened by `Cut_graph_builder_options::straighten_links`.
+  std::size_t straightened_links = 0;
   /// Cotangent embeddings that folded and were redone with mean-value weights.
   std::size_t cotangent_fallbacks = 0;
   /// Largest number of flipped triangles over the embeddings used (0 for a bijective embedding).
@@ -1715,6 +1722,12 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
       }
       if(options.variant == Link_variant::bifurcations && is_link_junction(vp)) ++stats.bifurcations;
 
+      if(options.straighten_links)
+      {
+        internal::Straightening_options straightening;
+        straightening.border_clearance = (std::max)(straightening.border_clearance, 1.01 * options.snap_tolerance);
+        if(internal::straighten_curve(disk, vpm, curve, straightening)) ++stats.straightened_links;
+      }
       const Clock::time_point t1 = Clock::now();
       std::vector<Surface_curve<TriangleMesh> > curves(1, curve);
       std::vector<std::vector<halfedge_descriptor> > paths =

@@ -8,6 +8,7 @@
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 #include <CGAL/Surface_mesh_cut_graph/Reeb_graph_2_manifold.h>
 #include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Meridian_search.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Mesh_surgery.h>
 
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -22,10 +23,13 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -35,14 +39,21 @@ namespace Surface_mesh_cut_graph {
 /// Which contour of a handle arc becomes its meridian (a degree of freedom of the family, section 2.1).
 enum class Meridian_choice
 {
-  shortest, ///< the contour of smallest 3D length along the path
+  shortest, ///< the shortest contour along the path, its level searched between the sliced levels
+  sliced_shortest, ///< the shortest of the sliced contours along the path (the paper's rule)
   middle,   ///< the contour in the middle of the path of internal nodes
   index     ///< the contour at position `Handle_cutter_options::meridian_index` along the path (clamped)
 };
 
 inline std::string to_string(Meridian_choice choice)
 {
-  return choice == Meridian_choice::shortest ? "shortest" : choice == Meridian_choice::middle ? "middle" : "index";
+  switch(choice)
+  {
+    case Meridian_choice::shortest: return "shortest";
+    case Meridian_choice::sliced_shortest: return "sliced";
+    case Meridian_choice::middle: return "middle";
+    default: return "index";
+  }
 }
 
 /// Options of `Handle_cutter`.
@@ -335,6 +346,8 @@ private:
   {
     std::size_t node = 0, position = 0, path_size = 0;
     Handle_cut::Kind kind = Handle_cut::genus_lowering;
+    Surface_curve<TriangleMesh> curve; // the contour to cut: the node's, or one found between levels
+    double level = 0.;
   };
 
   // Visitor of the surgery: carries f, input locations, labels and partners onto the new elements.
@@ -513,6 +526,49 @@ private:
     return it == cycles.end() ? std::size_t(-1) : it->second;
   }
 
+  typedef internal::Meridian_level_search<TriangleMesh, Work_point_map> Level_search;
+
+  // The choice of contour k of `path`. With `Meridian_choice::shortest`, the contour is the shortest
+  // one isotopic to it between the levels of its neighbours on the path (`regular_range`), as long as
+  // it is of the same kind: closed, or open between the same boundaries.
+  Choice make_choice(const std::vector<Candidate_node>& nodes, const std::vector<std::size_t>& path, std::size_t k,
+                     Handle_cut::Kind kind, std::unique_ptr<Level_search>& search,
+                     const std::map<halfedge_descriptor, std::size_t>& cycles) const
+  {
+    const Candidate_node& node = nodes[path[k]];
+    Choice choice{path[k], k, path.size(), kind, node.curve, node.level};
+    if(options_.meridian != Meridian_choice::shortest || node.curve.points.empty())
+      return choice;
+    // Bounds: the neighbouring contours of the path, and the first critical or border vertex on
+    // either side (beyond it the contour would change its topology).
+    const double infinity = std::numeric_limits<double>::infinity();
+    double lower = -infinity, upper = infinity;
+    for(std::size_t neighbour : {k - 1, k + 1})
+      if(neighbour < path.size())
+        (nodes[path[neighbour]].level < node.level ? lower : upper) = nodes[path[neighbour]].level;
+    if(!search) search.reset(new Level_search(*work_, values_, get(CGAL::vertex_point, *work_)));
+    std::tie(lower, upper) = search->regular_range(node.curve, node.level, lower, upper);
+    if(!(lower < upper)) return choice;
+    const std::pair<std::size_t, std::size_t> ends =
+      node.is_closed ? std::make_pair(std::size_t(0), std::size_t(0))
+                     : std::make_pair(end_boundary(node.curve.points.front(), cycles),
+                                      end_boundary(node.curve.points.back(), cycles));
+    auto accept = [&](const Surface_curve<TriangleMesh>& curve, bool is_closed) {
+      if(is_closed != node.is_closed) return false;
+      if(is_closed) return true;
+      const std::size_t b1 = end_boundary(curve.points.front(), cycles), b2 = end_boundary(curve.points.back(), cycles);
+      return (b1 == ends.first && b2 == ends.second) || (b1 == ends.second && b2 == ends.first);
+    };
+    const internal::Searched_contour<TriangleMesh> found =
+      search->shortest(node.curve.points.front().halfedge, lower, upper, accept);
+    if(found.found && found.length < node.length)
+    {
+      choice.curve = found.curve;
+      choice.level = found.level;
+    }
+    return choice;
+  }
+
   // The walk of section 2.1 on one Reeb graph: returns the contours to cut in this round.
   std::vector<Choice> plan_round(const std::vector<Candidate_node>& nodes,
                                  const std::vector<std::pair<std::size_t, std::size_t> >& arcs, long genus) const
@@ -577,6 +633,7 @@ private:
       }
     }
 
+    std::unique_ptr<Level_search> search; // built on the first use of this round
     std::vector<Choice> chosen;
     std::set<std::size_t> touched_boundaries; // boundaries changed by an open cut of this round
     std::vector<Choice> merging_candidates;
@@ -592,7 +649,7 @@ private:
     };
     auto pick = [&](const std::vector<std::size_t>& path, const std::vector<bool>& eligible) {
       std::size_t best = std::size_t(-1);
-      if(options_.meridian == Meridian_choice::shortest)
+      if(options_.meridian == Meridian_choice::shortest || options_.meridian == Meridian_choice::sliced_shortest)
       {
         for(std::size_t k = 0; k < path.size(); ++k)
           if(eligible[k] && (best == std::size_t(-1) || nodes[path[k]].length < nodes[path[best]].length)) best = k;
@@ -629,7 +686,7 @@ private:
       if(any_lowering)
       {
         const std::size_t k = pick(path, lowering);
-        chosen.push_back(Choice{path[k], k, path.size(), Handle_cut::genus_lowering});
+        chosen.push_back(make_choice(nodes, path, k, Handle_cut::genus_lowering, search, cycles));
         if(!nodes[path[k]].is_closed) touched_boundaries.insert(boundaries_of(path[k]).first);
         graph.split(path[k]);
         --genus_left;
@@ -637,7 +694,7 @@ private:
       else if(any_merging)
       {
         const std::size_t k = pick(path, merging);
-        merging_candidates.push_back(Choice{path[k], k, path.size(), Handle_cut::merging});
+        merging_candidates.push_back(make_choice(nodes, path, k, Handle_cut::merging, search, cycles));
       }
     }
     // No genus-lowering contour left but genus left: one merging cut, then a rebuild.
@@ -657,7 +714,7 @@ private:
     TriangleMesh& tm = *work_;
     Work_point_map vpm = get(CGAL::vertex_point, tm);
     std::vector<Surface_curve<TriangleMesh> > curves;
-    for(const Choice& c : chosen) curves.push_back(nodes[c.node].curve);
+    for(const Choice& c : chosen) curves.push_back(c.curve);
     Surgery_visitor visitor;
     visitor.self = this;
     internal::Surgery_options surgery_options;
@@ -671,7 +728,7 @@ private:
       cut.kind = chosen[c].kind;
       cut.meridian = cuts_.size();
       cut.is_closed = nodes[chosen[c].node].is_closed;
-      cut.level = nodes[chosen[c].node].level;
+      cut.level = chosen[c].level;
       cut.round = round;
       cut.reeb_node = chosen[c].node;
       cut.path_position = chosen[c].position;

@@ -54,6 +54,9 @@ struct Cut_graph_options
   std::size_t source_vertex = (std::numeric_limits<std::size_t>::max)();
   /// Relative parameter along an edge under which inserted crossings snap to the vertex.
   double snap_tolerance = 0.05;
+  /// Shorten each link path within the faces it crosses (see `Cut_graph_builder_options`); off:
+  /// the pre-image of a straight segment of the embedding, as in the paper.
+  bool straighten_links = true;
   Unfolding_options unfolding;
 };
 
@@ -266,6 +269,7 @@ public:
     builder_options.schedule = options.schedule;
     builder_options.weights = options.weights;
     builder_options.snap_tolerance = options.snap_tolerance;
+    builder_options.straighten_links = options.straighten_links;
     if(options.join == Link_variant::source_point)
       builder_options.source_point = source_in_m_star(stage, options.source_vertex);
     stage.builder->build(builder_options, result.cut_graph);

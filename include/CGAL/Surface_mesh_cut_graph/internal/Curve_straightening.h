@@ -1,0 +1,339 @@
+// Copyright (c) 2026 The Surface_mesh_cut_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_CURVE_STRAIGHTENING_H
+#define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_CURVE_STRAIGHTENING_H
+
+// Straightening of a link path on the surface (section 2.2): the pre-image of a straight segment of
+// the planar embedding bends wherever the embedding's distortion changes. The faces the curve
+// crosses form a sleeve; unfolded into the plane, the shortest path through the sleeve with the same
+// two ends is found by the funnel algorithm (Lee and Preparata 1984). It crosses the same edges in
+// the same order, so it keeps the curve's homotopy class and its ends, and it is a geodesic of the
+// sleeve: straight inside faces, and straight across edges when unfolded.
+
+#include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_cut_graph {
+namespace internal {
+
+namespace straightening_detail {
+
+typedef std::array<double, 2> Point_2d;
+
+inline double cross(const Point_2d& u, const Point_2d& v) { return u[0] * v[1] - u[1] * v[0]; }
+inline Point_2d minus(const Point_2d& a, const Point_2d& b) { return {{a[0] - b[0], a[1] - b[1]}}; }
+inline Point_2d lerp(const Point_2d& a, const Point_2d& b, double s)
+{
+  return {{a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])}};
+}
+
+// The point w with |w - a| = da, |w - b| = db and (a, b, w) counterclockwise.
+inline Point_2d place(const Point_2d& a, const Point_2d& b, double da, double db)
+{
+  const Point_2d u = minus(b, a);
+  const double l = std::sqrt(u[0] * u[0] + u[1] * u[1]);
+  const double x = (da * da - db * db + l * l) / (2. * l);
+  const double y = std::sqrt((std::max)(0., da * da - x * x));
+  return {{a[0] + (u[0] * x - u[1] * y) / l, a[1] + (u[1] * x + u[0] * y) / l}};
+}
+
+// One portal of the sleeve: the crossed edge, its ends seen along the curve, and their unfolded
+// positions (`left` and `right` shrunk away from border vertices for the funnel).
+template <class TriangleMesh>
+struct Portal
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  halfedge_descriptor h;                    // from the right end to the left end
+  vertex_descriptor left_vertex, right_vertex;
+  Point_2d left_position, right_position;   // unfolded ends
+  Point_2d left, right;                     // the funnel's ends
+  double lowest = 0., highest = 1.;         // allowed range of the parameter along h
+};
+
+// A corner of the shortest path: a funnel end of portal `portal` (`side` 0 left, 1 right), or one of
+// the two ends of the piece (`portal` is then not used).
+struct Corner
+{
+  Point_2d position;
+  std::size_t portal;
+  int side;
+};
+
+// The funnel algorithm over `portals`, from `start` to `end`; returns the path's corners (empty if
+// the unfolded sleeve is degenerate).
+template <class PortalRange>
+std::vector<Corner> funnel(const Point_2d& start, const Point_2d& end, const PortalRange& portals)
+{
+  const std::size_t n = portals.size();
+  std::vector<Corner> path(1, Corner{start, n, -1});
+  Corner apex = path.front(), left = apex, right = apex;
+  std::size_t apex_index = 0, left_index = 0, right_index = 0; // indices 1..n are portals, n + 1 the end
+  auto at = [&](std::size_t i, int side) {
+    if(i > n) return Corner{end, n, -1};
+    return Corner{side == 0 ? portals[i - 1].left : portals[i - 1].right, i - 1, side};
+  };
+  for(std::size_t i = 1; i <= n + 1; ++i)
+  {
+    const Corner l = at(i, 0), r = at(i, 1);
+    const Point_2d a = apex.position;
+    // A portal end at the apex (the fan around a corner vertex) leaves its side as it is.
+    const bool r_is_apex = r.position == a, l_is_apex = l.position == a;
+    // Right side: tighten when r lies left of (or on) apex -> right.
+    if(!r_is_apex && cross(minus(right.position, a), minus(r.position, a)) >= 0.)
+    {
+      if(left.position == a || cross(minus(left.position, a), minus(r.position, a)) < 0.)
+      {
+        right = r;
+        right_index = i;
+      }
+      else
+      {
+        if(left_index <= apex_index) return std::vector<Corner>(); // no progress: degenerate sleeve
+        path.push_back(left);
+        apex = left;
+        apex_index = left_index;
+        right = left = apex;
+        right_index = left_index = apex_index;
+        i = apex_index;
+        continue;
+      }
+    }
+    // Left side: tighten when l lies right of (or on) apex -> left.
+    if(!l_is_apex && cross(minus(left.position, a), minus(l.position, a)) <= 0.)
+    {
+      if(right.position == a || cross(minus(right.position, a), minus(l.position, a)) > 0.)
+      {
+        left = l;
+        left_index = i;
+      }
+      else
+      {
+        if(right_index <= apex_index) return std::vector<Corner>();
+        path.push_back(right);
+        apex = right;
+        apex_index = right_index;
+        right = left = apex;
+        right_index = left_index = apex_index;
+        i = apex_index;
+        continue;
+      }
+    }
+  }
+  path.push_back(Corner{end, n, -1});
+  return path;
+}
+
+} // namespace straightening_detail
+
+/// Options of `straighten_curve()`.
+struct Straightening_options
+{
+  /// Relative parameter along an edge kept free next to a border vertex: the straightened curve
+  /// neither touches the border between its ends nor passes close enough to a border vertex to
+  /// make a sliver there.
+  double border_clearance = 0.1;
+};
+
+/// Replaces the open curve `curve` of `tm` by the shortest curve through the same sequence of edges
+/// with the same ends (see the file comment). Vertex points of the curve (t == 0 or 1) stay where
+/// they are; between two of them the curve may come to pass through interior vertices, never through
+/// border vertices other than its ends. Points on edges keep `options.border_clearance` from the
+/// border vertices of their edge.
+/// \returns true if the curve was replaced (it is then no longer than before).
+/// \pre `curve` is open, its points are on edges of `tm` with consecutive points on a common face,
+/// and its intermediate points are not on the border.
+/// Cost: O(m) for m curve points (the funnel algorithm restarts at most once per corner, and the
+/// corners are bounded by the portals).
+template <class TriangleMesh, class VertexPointMap>
+bool straighten_curve(const TriangleMesh& tm, VertexPointMap vpm, Surface_curve<TriangleMesh>& curve,
+                      const Straightening_options& options = Straightening_options())
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef straightening_detail::Point_2d Point_2d;
+  typedef straightening_detail::Portal<TriangleMesh> Portal;
+  using straightening_detail::cross;
+  using straightening_detail::minus;
+
+  if(curve.is_closed || curve.points.size() < 3) return false;
+  auto xyz = [&](vertex_descriptor v) {
+    const auto& p = get(vpm, v);
+    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  };
+  auto distance = [&](vertex_descriptor a, vertex_descriptor b) {
+    const std::array<double, 3> p = xyz(a), q = xyz(b);
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  };
+  auto point_of = [&](const Edge_point<TriangleMesh>& e) {
+    const std::array<double, 3> p = xyz(source(e.halfedge, tm)), q = xyz(target(e.halfedge, tm));
+    return std::array<double, 3>{{(1. - e.t) * p[0] + e.t * q[0], (1. - e.t) * p[1] + e.t * q[1],
+                                  (1. - e.t) * p[2] + e.t * q[2]}};
+  };
+  auto length_of = [&](const std::vector<Edge_point<TriangleMesh> >& points) {
+    double l = 0.;
+    for(std::size_t i = 0; i + 1 < points.size(); ++i)
+    {
+      const std::array<double, 3> p = point_of(points[i]), q = point_of(points[i + 1]);
+      l += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    }
+    return l;
+  };
+  auto is_vertex_point = [](const Edge_point<TriangleMesh>& e) { return e.t <= 0. || e.t >= 1.; };
+  auto vertex_of = [&](const Edge_point<TriangleMesh>& e) { return e.t <= 0. ? source(e.halfedge, tm) : target(e.halfedge, tm); };
+  auto third_vertex = [&](halfedge_descriptor h) { return target(next(h, tm), tm); };
+
+  // Straightens the piece between vertex points first and last (indices into curve.points).
+  auto straighten_piece = [&](std::size_t first, std::size_t last, std::vector<Edge_point<TriangleMesh> >& out) {
+    const vertex_descriptor x = vertex_of(curve.points[first]), y = vertex_of(curve.points[last]);
+    std::vector<Portal> portals;
+    // The face before the first crossing holds x: the portal's halfedge in that face, then onwards.
+    face_descriptor before = GT::null_face();
+    Point_2d start, end;
+    for(std::size_t i = first + 1; i < last; ++i)
+    {
+      halfedge_descriptor g = curve.points[i].halfedge;
+      if(is_border(g, tm) || is_border(opposite(g, tm), tm)) return false;
+      if(before == GT::null_face())
+      {
+        if(third_vertex(g) != x) g = opposite(g, tm);
+        if(third_vertex(g) != x) return false;
+      }
+      else if(face(g, tm) != before)
+      {
+        g = opposite(g, tm);
+        if(face(g, tm) != before) return false;
+      }
+      Portal p;
+      p.h = g; // in the face before: from the right end to the left end
+      p.right_vertex = source(g, tm);
+      p.left_vertex = target(g, tm);
+      if(portals.empty())
+      {
+        p.right_position = {{0., 0.}};
+        p.left_position = {{distance(p.right_vertex, p.left_vertex), 0.}};
+        start = straightening_detail::place(p.right_position, p.left_position, distance(x, p.right_vertex),
+                                            distance(x, p.left_vertex));
+      }
+      else
+      {
+        // The previous portal's face beyond: (left, right, third) counterclockwise.
+        const Portal& q = portals.back();
+        const halfedge_descriptor back = opposite(q.h, tm);
+        const vertex_descriptor w = third_vertex(back);
+        const Point_2d pw = straightening_detail::place(q.left_position, q.right_position, distance(q.left_vertex, w),
+                                                        distance(q.right_vertex, w));
+        if(p.right_vertex == q.right_vertex && p.left_vertex == w) { p.right_position = q.right_position; p.left_position = pw; }
+        else if(p.left_vertex == q.left_vertex && p.right_vertex == w) { p.left_position = q.left_position; p.right_position = pw; }
+        else return false;
+      }
+      before = face(opposite(g, tm), tm);
+      portals.push_back(p);
+    }
+    {
+      const Portal& q = portals.back();
+      if(third_vertex(opposite(q.h, tm)) != y) return false;
+      end = straightening_detail::place(q.left_position, q.right_position, distance(q.left_vertex, y),
+                                        distance(q.right_vertex, y));
+    }
+    const double c = options.border_clearance;
+    for(Portal& p : portals)
+    {
+      // Parameter along h runs from the right end (0) to the left end (1).
+      p.lowest = is_border(p.right_vertex, tm) ? c : 0.;
+      p.highest = is_border(p.left_vertex, tm) ? 1. - c : 1.;
+      p.right = straightening_detail::lerp(p.right_position, p.left_position, p.lowest);
+      p.left = straightening_detail::lerp(p.right_position, p.left_position, p.highest);
+    }
+    const std::vector<straightening_detail::Corner> corners = straightening_detail::funnel(start, end, portals);
+    if(corners.empty()) return false;
+
+    // Crossings: a corner at an interior vertex is crossed by every portal of its fan; other portals
+    // are crossed where the segment between the corners around them meets them.
+    out.clear();
+    out.push_back(curve.points[first]);
+    std::size_t k = 0; // the path runs from corners[k] to corners[k + 1]
+    auto corner_vertex = [&](const straightening_detail::Corner& corner) {
+      if(corner.side < 0) return GT::null_vertex();
+      const Portal& p = portals[corner.portal];
+      if(corner.side == 0) return p.highest == 1. ? p.left_vertex : GT::null_vertex();
+      return p.lowest == 0. ? p.right_vertex : GT::null_vertex();
+    };
+    auto touches = [&](std::size_t i, const straightening_detail::Corner& corner) {
+      if(corner.side < 0) return false;
+      const vertex_descriptor v = corner_vertex(corner);
+      if(v == GT::null_vertex()) return corner.portal == i;
+      return portals[i].left_vertex == v || portals[i].right_vertex == v;
+    };
+    std::vector<bool> reached(corners.size(), false);
+    for(std::size_t i = 0; i < portals.size(); ++i)
+    {
+      while(k + 2 < corners.size() && reached[k + 1] && !touches(i, corners[k + 1])) ++k;
+      const Portal& p = portals[i];
+      const straightening_detail::Corner& next_corner = corners[k + 1];
+      if(touches(i, next_corner))
+      {
+        reached[k + 1] = true;
+        const vertex_descriptor v = corner_vertex(next_corner);
+        const double t = (v == GT::null_vertex()) ? (next_corner.side == 0 ? p.highest : p.lowest)
+                                                  : (v == p.left_vertex ? 1. : 0.);
+        out.push_back(Edge_point<TriangleMesh>{p.h, t});
+        continue;
+      }
+      const Point_2d d = minus(next_corner.position, corners[k].position);
+      const double denominator = cross(d, minus(p.left_position, p.right_position));
+      if(denominator == 0.) return false;
+      double t = cross(d, minus(corners[k].position, p.right_position)) / denominator;
+      // Through an interior vertex up to round-off (collinear corners): at the vertex itself.
+      const double at_vertex = 1e-9;
+      t = (std::max)(p.lowest, (std::min)(t, p.highest));
+      if(t < at_vertex) t = (p.lowest == 0.) ? 0. : at_vertex;
+      if(t > 1. - at_vertex) t = (p.highest == 1.) ? 1. : 1. - at_vertex;
+      out.push_back(Edge_point<TriangleMesh>{p.h, t});
+    }
+    out.push_back(curve.points[last]);
+    return true;
+  };
+
+  std::vector<Edge_point<TriangleMesh> > result(1, curve.points.front()), piece, old_piece;
+  bool changed = false;
+  if(!is_vertex_point(curve.points.front()) || !is_vertex_point(curve.points.back())) return false;
+  std::size_t first = 0;
+  for(std::size_t i = 1; i < curve.points.size(); ++i)
+  {
+    if(!is_vertex_point(curve.points[i])) continue;
+    old_piece.assign(curve.points.begin() + std::ptrdiff_t(first), curve.points.begin() + std::ptrdiff_t(i) + 1);
+    if(i > first + 1 && straighten_piece(first, i, piece) && length_of(piece) < length_of(old_piece))
+    {
+      result.insert(result.end(), piece.begin() + 1, piece.end());
+      changed = true;
+    }
+    else
+      result.insert(result.end(), old_piece.begin() + 1, old_piece.end());
+    first = i;
+  }
+  if(changed) curve.points.swap(result);
+  return changed;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_cut_graph
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_CURVE_STRAIGHTENING_H
