@@ -44,7 +44,9 @@ const char* cut_help =
   "  --schedule paper|single  re-embed after each link (paper) or embed once (single, default)\n"
   "  --unfold METHOD          parameterization of the disk: mean-value (default), symmetric-mean-value\n"
   "                           (Cholesky, about 2-4x faster on large meshes), tutte-barycentric,\n"
-  "                           discrete-conformal, discrete-authalic, lscm, arap\n"
+  "                           discrete-conformal, discrete-authalic, lscm, arap (from the mean-value\n"
+  "                           map, its last iterate without folds); a method whose map folds is\n"
+  "                           replaced by mean-value, which standard error, the summary and the report say\n"
   "  -o, --output OUT.obj     the refined surface as v, the unfolding as vt, faces as f v/vt (required)\n"
   "  --cut CUT.obj            the cut-graph as OBJ polylines (l)\n"
   "  --report REPORT.json     JSON report of every stage\n"
@@ -91,6 +93,14 @@ std::string abbreviated(const std::string& word)
   if(word.size() <= limit) return word;
   const std::size_t cut = word.rfind(' ', limit);
   return word.substr(0, cut == std::string::npos ? limit : cut) + " ... (the report has the whole word)";
+}
+
+// Says that the cotangent embedding folded and mean-value weights replaced it.
+template <class Statistics>
+std::string cotangent_fallback_note(const Statistics& statistics)
+{
+  return "the cotangent embedding folded " + std::to_string(statistics.cotangent_fallbacks) +
+         " time(s); mean-value weights were used instead";
 }
 
 Json topology_json(const SMCG::Mesh_topology& t)
@@ -219,6 +229,10 @@ int run_cut(const std::vector<std::string>& raw)
     std::cerr << "cut_graph: " << path << ": the unfolding failed: " << result.unfolding.message << "\n";
     return bad_input;
   }
+  if(result.unfolding.has_fallen_back())
+    std::cerr << "cut_graph: " << path << ": note: " << result.unfolding.fallback_reason << "\n";
+  if(result.cut_graph.statistics.cotangent_fallbacks > 0)
+    std::cerr << "cut_graph: " << path << ": note: " << cotangent_fallback_note(result.cut_graph.statistics) << "\n";
   const auto& reeb = family->reeb_graph();
   const auto& refined = result.cut_graph.refined_mesh;
   auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), refined);
@@ -238,6 +252,7 @@ int run_cut(const std::vector<std::string>& raw)
     settings["source_vertex"] = options.source_vertex;
   settings["weights"] = weights_name(options.weights);
   settings["schedule"] = SMCG::embedding_schedule_name(options.schedule);
+  settings["unfold"] = SMCG::parameterization_method_name(options.unfolding.method);
   settings["defaults_used"] = arguments.has("--function") && arguments.has("--join") ? "none" :
     "unset options take the defaults: height along the principal axis, 16 levels, shortest meridians, "
     "bifurcations, mean-value weights, single embedding, mean-value unfolding on the unit circle";
@@ -291,6 +306,7 @@ int run_cut(const std::vector<std::string>& raw)
   cut_graph["seam_edges"] = result.cut_graph.seam_edges.size();
   cut_graph["embedding_flipped_triangles"] = statistics.flipped_triangles;
   cut_graph["cotangent_fallbacks"] = statistics.cotangent_fallbacks;
+  cut_graph["cotangent_fallback"] = statistics.cotangent_fallbacks > 0 ? cotangent_fallback_note(statistics) : "";
   // Smoothness and slivers of the cut on the refined surface (measure_cut.h).
   const SMCG::Cut_measures measures = SMCG::measure_cut(refined, result.cut_graph.seam_edges);
   Json& cut_measures = report["cut_measures"] = Json::object();
@@ -315,6 +331,13 @@ int run_cut(const std::vector<std::string>& raw)
   disk["faces"] = result.disk_topology.faces;
   Json& parameterization = report["parameterization"] = Json::object();
   parameterization["method"] = SMCG::parameterization_method_name(result.unfolding.method);
+  parameterization["requested_method"] = SMCG::parameterization_method_name(result.unfolding.requested_method);
+  parameterization["fallback"] = result.unfolding.fallback_reason;
+  if(result.unfolding.has_fallen_back())
+  {
+    parameterization["rejected_l2_stretch"] = result.unfolding.rejected_distortion.l2_stretch;
+    parameterization["rejected_flipped_triangles"] = result.unfolding.rejected_distortion.flipped_triangles;
+  }
   parameterization["l2_stretch"] = result.unfolding.distortion.l2_stretch;
   parameterization["linf_stretch"] = result.unfolding.distortion.linf_stretch;
   parameterization["flipped_triangles"] = result.unfolding.distortion.flipped_triangles;
@@ -368,6 +391,8 @@ int run_cut(const std::vector<std::string>& raw)
               << "  unfolding (" << SMCG::parameterization_method_name(result.unfolding.method) << "): L2 stretch "
               << result.unfolding.distortion.l2_stretch << ", Linf stretch " << result.unfolding.distortion.linf_stretch
               << ", " << result.unfolding.distortion.flipped_triangles << " flipped triangles\n"
+              << (result.unfolding.has_fallen_back() ? "  note: " + result.unfolding.fallback_reason + "\n" : "")
+              << (statistics.cotangent_fallbacks > 0 ? "  note: " + cotangent_fallback_note(statistics) + "\n" : "")
               << (select ? "  selected member " + std::to_string(selected) + " of " + std::to_string(members.size()) +
                              " by " + SMCG::member_criterion_name(criterion) + " (" +
                              SMCG::to_string(options.meridian) + " meridians, " +

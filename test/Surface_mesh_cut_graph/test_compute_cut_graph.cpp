@@ -148,15 +148,6 @@ Check check_member(const TriangleMesh& tm, SMCG::Cut_graph_family<TriangleMesh, 
   return check;
 }
 
-// Members that are known not to hold yet (see the issue notes): they are run and reported, and the
-// test says when one starts to pass, but they do not fail the suite. Keep this list short and dated.
-const std::set<std::string>& known_failures()
-{
-  // (2026-12-12: "eight.off source" passes since the links start only at s and its link-cut copies.)
-  static const std::set<std::string> cases = {};
-  return cases;
-}
-
 template <class TriangleMesh>
 void check_all_variants(const TriangleMesh& tm, const std::string& name,
                         SMCG::Embedding_schedule schedule = SMCG::Embedding_schedule::single)
@@ -170,19 +161,10 @@ void check_all_variants(const TriangleMesh& tm, const std::string& name,
     const std::string key = name + " " + SMCG::link_variant_name(variant);
     std::string summary;
     const Check check = check_member(tm, family, variant, schedule, summary);
-    const bool known = known_failures().count(key) > 0;
     if(check.problems.empty())
-    {
-      std::cout << name << " " << summary << (known ? "  [known failure now passes: remove it]" : "") << "\n";
-      continue;
-    }
+      std::cout << name << " " << summary << "\n";
     for(const std::string& problem : check.problems)
-    {
-      if(known)
-        std::cout << "KNOWN FAILURE " << key << ": " << problem << "\n";
-      else
-        ADD_FAILURE() << key << ": " << problem;
-    }
+      ADD_FAILURE() << key << ": " << problem;
   }
 }
 
@@ -221,17 +203,29 @@ TEST(Compute_cut_graph, both_schedules_give_a_disk)
 
 TEST(Compute_cut_graph, every_accepted_mesh_of_the_data_set)
 {
-  std::size_t checked = 0;
+  // Rejected meshes (their checks are tested by test_cut_graph_info) and meshes over 60k vertices (for
+  // the suite's time) are skipped, each said with its reason.
+  std::size_t checked = 0, skipped = 0;
   for(const std::string& name : cgal_mesh_names())
   {
     Surface_mesh mesh;
-    if(!read_mesh(cgal_data_path(name), mesh) || !SMCG::check_mesh(mesh).empty())
-      continue; // rejected meshes are covered by test_cut_graph_info
-    if(num_vertices(mesh) > 60000)
+    std::string reason;
+    if(!read_mesh(cgal_data_path(name), mesh))
+      reason = "cannot be read as a polygon mesh";
+    else if(!SMCG::check_mesh(mesh).empty())
+      reason = "rejected: " + SMCG::check_mesh(mesh).front().message;
+    else if(num_vertices(mesh) > 60000)
+      reason = std::to_string(num_vertices(mesh)) + " vertices, over the 60000 of this test";
+    if(!reason.empty())
+    {
+      std::cout << "SKIPPED " << name << ": " << reason << "\n";
+      ++skipped;
       continue;
+    }
     ++checked;
     check_all_variants(mesh, name);
   }
+  std::cout << checked << " meshes checked, " << skipped << " skipped\n";
   EXPECT_GT(checked, 90u);
 }
 
@@ -250,4 +244,65 @@ TEST(Compute_cut_graph, facade_writes_the_refined_mesh_and_its_seam)
   EXPECT_GT(seam_edges, 0u);
   EXPECT_EQ(SMCG::compute_mesh_topology(refined).genus, 2);
   EXPECT_NEAR(PMP::area(refined), PMP::area(mesh), 1e-9 * PMP::area(mesh));
+}
+
+TEST(Compute_cut_graph, every_unfolding_method_on_a_pipeline_disk)
+{
+  // A folded map is never returned as a success: with Fold_policy::fail it is refused with a message,
+  // with the default policy it is replaced by mean-value and the result says so. The flips are
+  // counted here from the corner UVs, not taken from the distortion.
+  const SMCG::Parameterization_method methods[] = {
+    SMCG::Parameterization_method::mean_value, SMCG::Parameterization_method::symmetric_mean_value,
+    SMCG::Parameterization_method::tutte_barycentric, SMCG::Parameterization_method::discrete_conformal,
+    SMCG::Parameterization_method::discrete_authalic, SMCG::Parameterization_method::lscm,
+    SMCG::Parameterization_method::arap};
+  for(const std::string path : {std::string(SMCG_DEFAULT_MESH), cgal_data_path("eight.off")})
+  {
+    Surface_mesh mesh;
+    ASSERT_TRUE(read_mesh(path, mesh)) << path;
+    auto f = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+    SMCG::compute_scalar_function(mesh, "height", f);
+    SMCG::Cut_graph_family<Surface_mesh, decltype(f)> family(mesh, f);
+    for(SMCG::Parameterization_method method : methods)
+      for(SMCG::Fold_policy policy : {SMCG::Fold_policy::fail, SMCG::Fold_policy::fall_back_to_mean_value})
+      {
+        const std::string name = SMCG::parameterization_method_name(method);
+        SCOPED_TRACE(path + " " + name + (policy == SMCG::Fold_policy::fail ? " (fail)" : " (fall back)"));
+        SMCG::Cut_graph_options options;
+        options.unfolding.method = method;
+        options.unfolding.on_fold = policy;
+        SMCG::Cut_graph_result<Surface_mesh> result;
+        family.compute(options, result);
+        const SMCG::Unfolding_result& unfolding = result.unfolding;
+        EXPECT_EQ(unfolding.requested_method, method);
+        if(!unfolding.ok())
+        {
+          EXPECT_EQ(policy, SMCG::Fold_policy::fail) << unfolding.message;
+          EXPECT_EQ(unfolding.status, SMCG::Unfolding_status::not_one_to_one);
+          EXPECT_NE(unfolding.message.find(name + " unfolding folds"), std::string::npos) << unfolding.message;
+          std::cout << path << " " << name << ": refused: " << unfolding.message << "\n";
+          continue;
+        }
+        const Surface_mesh& refined = result.cut_graph.refined_mesh;
+        auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), refined);
+        result.copy_uv(uv);
+        std::size_t flipped = 0;
+        for(auto face : faces(refined))
+        {
+          const auto h = halfedge(face, refined);
+          if(CGAL::orientation(get(uv, h), get(uv, next(h, refined)), get(uv, next(next(h, refined), refined))) !=
+             CGAL::LEFT_TURN)
+            ++flipped;
+        }
+        EXPECT_EQ(flipped, 0u);
+        EXPECT_EQ(unfolding.has_fallen_back(), unfolding.method != method);
+        if(unfolding.has_fallen_back())
+        {
+          EXPECT_EQ(unfolding.method, SMCG::Parameterization_method::mean_value);
+          EXPECT_NE(unfolding.fallback_reason.find(name + " unfolding folds"), std::string::npos);
+        }
+        std::cout << path << " " << name << ": L2 stretch " << unfolding.distortion.l2_stretch
+                  << (unfolding.has_fallen_back() ? " (" + unfolding.fallback_reason + ")" : std::string()) << "\n";
+      }
+  }
 }

@@ -308,8 +308,13 @@ TYPED_TEST(Unfold, flat_patch_free_border_methods_reproduce_the_plane)
   // The identity has zero conformal and rigidity energy: LSCM and ARAP find it up to a similarity.
   for(Parameterization_method method : {Parameterization_method::lscm, Parameterization_method::arap})
   {
-    const Unfolding_result r = SMCG::unfold(grid.mesh, no_seam(grid.mesh), uv, with_method(method));
+    // ARAP's local/global steps converge linearly from the mean-value start: give it the iterations.
+    Unfolding_options options = with_method(method);
+    options.arap_iterations = 2000;
+    options.on_fold = SMCG::Fold_policy::fail;
+    const Unfolding_result r = SMCG::unfold(grid.mesh, no_seam(grid.mesh), uv, options);
     ASSERT_TRUE(r.ok()) << SMCG::parameterization_method_name(method) << ": " << r.message;
+    EXPECT_EQ(r.method, method);
     EXPECT_NEAR(r.distortion.l2_stretch, 1., 1e-6) << SMCG::parameterization_method_name(method);
     EXPECT_NEAR(r.distortion.linf_stretch, 1., 1e-5) << SMCG::parameterization_method_name(method);
     EXPECT_EQ(r.distortion.flipped_triangles, 0u);
@@ -457,6 +462,43 @@ TYPED_TEST(Unfold, torus_cut_along_meridian_and_longitude)
     EXPECT_EQ(r.distortion.flipped_triangles, 0u) << name;
     EXPECT_TRUE(std::isfinite(r.distortion.l2_stretch)) << name;
   }
+}
+
+TYPED_TEST(Unfold, arap_on_a_cut_torus_is_its_own_unfolded_map_and_stretches_less_than_mean_value)
+{
+  // ARAP starts from the mean-value map on the circle and keeps its last iterate without folds: on a
+  // cut torus it needs no fallback, and it lowers the stretch of its start.
+  const Grid<TypeParam> grid = make_torus<TypeParam>(40, 16);
+  auto seam = no_seam(grid.mesh);
+  for(int j = 0; j < 16; ++j) put(seam, grid.edge_between(0, j, 0, j + 1), true);
+  for(int i = 0; i < 40; ++i) put(seam, grid.edge_between(i, 0, i + 1, 0), true);
+  auto uv = corner_uv_map(grid.mesh);
+  Unfolding_options options = with_method(Parameterization_method::arap);
+  options.on_fold = SMCG::Fold_policy::fail;
+  const Unfolding_result arap = SMCG::unfold(grid.mesh, seam, uv, options);
+  ASSERT_TRUE(arap.ok()) << arap.message;
+  EXPECT_EQ(arap.method, Parameterization_method::arap);
+  EXPECT_FALSE(arap.has_fallen_back());
+  EXPECT_EQ(arap.distortion.flipped_triangles, 0u);
+  const Unfolding_result mean_value = SMCG::unfold(grid.mesh, seam, uv, with_method(Parameterization_method::mean_value));
+  ASSERT_TRUE(mean_value.ok());
+  EXPECT_LT(arap.distortion.l2_stretch, mean_value.distortion.l2_stretch);
+}
+
+TEST(Unfold_fold_check, simple_and_self_crossing_polygons)
+{
+  using Eigen::Vector2d;
+  EXPECT_TRUE(SMCG::internal::is_simple_polygon({Vector2d(0, 0), Vector2d(1, 0), Vector2d(1, 1), Vector2d(0, 1)}));
+  EXPECT_FALSE(SMCG::internal::is_simple_polygon({Vector2d(0, 0), Vector2d(1, 1), Vector2d(1, 0), Vector2d(0, 1)}));
+  // a long thin spiral whose last side comes back across the first ones
+  std::vector<Vector2d> spiral;
+  for(int i = 0; i < 200; ++i) spiral.emplace_back(std::cos(0.1 * i) * (1 + 0.01 * i), std::sin(0.1 * i) * (1 + 0.01 * i));
+  EXPECT_FALSE(SMCG::internal::is_simple_polygon(spiral));
+  std::vector<Vector2d> circle;
+  for(int i = 0; i < 500; ++i) circle.emplace_back(std::cos(0.002 * M_PI * i * 2), std::sin(0.002 * M_PI * i * 2));
+  EXPECT_TRUE(SMCG::internal::is_simple_polygon(circle));
+  // two sides touching at a vertex that is not their common one
+  EXPECT_FALSE(SMCG::internal::is_simple_polygon({Vector2d(0, 0), Vector2d(2, 0), Vector2d(1, 0), Vector2d(1, 1)}));
 }
 
 TYPED_TEST(Unfold, a_slit_ending_inside_the_surface)

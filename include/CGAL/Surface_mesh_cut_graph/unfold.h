@@ -22,7 +22,6 @@
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 
-#include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Discrete_authalic_parameterizer_3.h>
@@ -50,6 +49,7 @@
 #include <memory>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,7 +67,8 @@ enum class Parameterization_method
   discrete_conformal,  ///< Eck et al.'s discrete conformal map (cotangent weights), fixed border
   discrete_authalic,   ///< Desbrun et al.'s discrete authalic map, fixed border
   lscm,                ///< least-squares conformal maps, free border (two vertices pinned)
-  arap                 ///< as-rigid-as-possible, free border, LSCM initialisation
+  arap                 ///< as-rigid-as-possible (Liu et al. 2008), free border, local/global iterations
+                       ///< started from the mean-value map on the circle; the last iterate without folds
 };
 
 /// The name of a method as the report and the command line spell it.
@@ -109,6 +110,17 @@ enum class Border_shape
   square    ///< by arc length on a square, the first corner at the border vertex SMP starts from
 };
 
+/// What `unfold()` does when the chosen method gives a folded map: a triangle with a signed UV
+/// area <= 0, or (free-border methods) a border that crosses itself, or SMP's own "not one-to-one" or
+/// "non-convex border" failure.
+enum class Fold_policy
+{
+  fall_back_to_mean_value, ///< unfold again with mean-value on the circle (one-to-one) and say so in
+                           ///< `Unfolding_result::fallback_reason`
+  fail,                    ///< return `Unfolding_status::not_one_to_one`, `uv` untouched
+  keep                     ///< return the folded map with status `ok` (the fold count is in the distortion)
+};
+
 /// Options of `unfold()`.
 struct Unfolding_options
 {
@@ -118,10 +130,10 @@ struct Unfolding_options
   /// border on [0, 1]^2). When true, the result is mapped by uv -> 2 uv - (1, 1): the unit circle
   /// centred at the origin (the square [-1, 1]^2). Free-border results are left as they are.
   bool rescale_to_unit_circle = true;
-  /// Weight of the shape term of ARAP (CGAL's lambda; 0 is pure ARAP).
-  double arap_lambda = 1000.;
   /// Iterations of ARAP.
   unsigned int arap_iterations = 50;
+  /// What a folded map leads to.
+  Fold_policy on_fold = Fold_policy::fall_back_to_mean_value;
 };
 
 /// The outcome of `unfold()`. Codes from `not_a_disk` on are found before SMP is called;
@@ -181,10 +193,16 @@ struct Unfolding_result
   Unfolding_status status = Unfolding_status::ok;
   std::string message;                   ///< what went wrong, or "success"
   int parameterization_error_code = 0;   ///< CGAL's `Error_code` when SMP was called
-  Parameterization_method method = Parameterization_method::mean_value;
+  Parameterization_method method = Parameterization_method::mean_value;  ///< the method of the map in `uv`
+  Parameterization_method requested_method = Parameterization_method::mean_value; ///< `Unfolding_options::method`
+  /// Why the map in `uv` is not the requested method's (its folds), or empty.
+  std::string fallback_reason;
+  /// The distortion of the requested method's folded map, when it was measured before the fallback.
+  Distortion rejected_distortion;
   Unfolded_topology topology;
   Distortion distortion;
   bool ok() const { return status == Unfolding_status::ok; }
+  bool has_fallen_back() const { return !fallback_reason.empty(); }
 };
 
 /// Computes the Sander et al. stretch and the flipped triangles of a parameterization given per
@@ -735,6 +753,225 @@ int run_fixed_border(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::hal
   }
 }
 
+// Whether the closed polygon `cycle` (consecutive points, the last joined to the first) is simple: no
+// two non-adjacent sides meet. Sides are bucketed in a uniform grid of about one side per cell, so
+// the cost is O(n) for a polygon whose sides have similar lengths (O(n^2) at worst).
+inline bool is_simple_polygon(const std::vector<Eigen::Vector2d>& cycle)
+{
+  const std::size_t n = cycle.size();
+  if(n < 4) return n == 3;
+  Eigen::Vector2d low = cycle[0], high = cycle[0];
+  double perimeter = 0.;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    low = low.cwiseMin(cycle[i]);
+    high = high.cwiseMax(cycle[i]);
+    perimeter += (cycle[(i + 1) % n] - cycle[i]).norm();
+  }
+  const double cell = (std::max)(perimeter / double(n), 1e-300);
+  const long columns = long((high.x() - low.x()) / cell) + 1;
+  std::unordered_map<long long, std::vector<std::size_t> > grid;
+  auto cell_of = [&](const Eigen::Vector2d& p) {
+    return std::make_pair(long((p.x() - low.x()) / cell), long((p.y() - low.y()) / cell));
+  };
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const auto a = cell_of(cycle[i]), b = cell_of(cycle[(i + 1) % n]);
+    for(long x = (std::min)(a.first, b.first); x <= (std::max)(a.first, b.first); ++x)
+      for(long y = (std::min)(a.second, b.second); y <= (std::max)(a.second, b.second); ++y)
+        grid[(long long)y * columns + x].push_back(i);
+  }
+  auto orientation = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    const double d = (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+    return (d > 0.) - (d < 0.);
+  };
+  auto on_segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    return (std::min)(p.x(), q.x()) <= r.x() && r.x() <= (std::max)(p.x(), q.x()) &&
+           (std::min)(p.y(), q.y()) <= r.y() && r.y() <= (std::max)(p.y(), q.y());
+  };
+  auto meet = [&](std::size_t i, std::size_t j) {
+    const Eigen::Vector2d &p1 = cycle[i], &q1 = cycle[(i + 1) % n], &p2 = cycle[j], &q2 = cycle[(j + 1) % n];
+    const int o1 = orientation(p1, q1, p2), o2 = orientation(p1, q1, q2);
+    const int o3 = orientation(p2, q2, p1), o4 = orientation(p2, q2, q1);
+    if(o1 != o2 && o3 != o4) return true;
+    return (o1 == 0 && on_segment(p1, q1, p2)) || (o2 == 0 && on_segment(p1, q1, q2)) ||
+           (o3 == 0 && on_segment(p2, q2, p1)) || (o4 == 0 && on_segment(p2, q2, q1));
+  };
+  for(const auto& bucket : grid)
+  {
+    const std::vector<std::size_t>& sides = bucket.second;
+    for(std::size_t a = 0; a < sides.size(); ++a)
+      for(std::size_t b = a + 1; b < sides.size(); ++b)
+      {
+        const std::size_t i = sides[a], j = sides[b];
+        const bool adjacent = (i + 1) % n == j || (j + 1) % n == i;
+        if(!adjacent && meet(i, j)) return false;
+      }
+  }
+  return true;
+}
+
+// A triangle of the ARAP energy: its corners' indices, their isometric 2D coordinates, and the weight
+// of side (k+1, k+2), the cotangent at corner k (1 for a degenerate triangle, whose cotangents are
+// unbounded).
+struct Arap_triangle
+{
+  Eigen::Index v[3];
+  Eigen::Vector2d x[3];
+  double w[3];
+};
+
+template <class SeamMesh, class VertexIndexMap>
+std::vector<Arap_triangle> arap_triangles(SeamMesh& mesh, VertexIndexMap index)
+{
+  std::vector<Arap_triangle> triangles;
+  const auto points = get(CGAL::vertex_point, mesh);
+  for(auto f : faces(mesh))
+  {
+    Arap_triangle t;
+    Vector3d p[3];
+    auto h = halfedge(f, mesh);
+    for(int k = 0; k < 3; ++k, h = next(h, mesh))
+    {
+      t.v[k] = get(index, target(h, mesh));
+      p[k] = to_vector3d(get(points, target(h, mesh)));
+    }
+    const Vector3d e1 = sub3(p[1], p[0]), e2 = sub3(p[2], p[0]);
+    const double l1 = norm3(e1);
+    const double double_area = norm3(cross3(e1, e2));
+    t.x[0] = Eigen::Vector2d(0., 0.);
+    t.x[1] = Eigen::Vector2d(l1, 0.);
+    t.x[2] = Eigen::Vector2d(l1 > 0. ? dot3(e1, e2) / l1 : 0., l1 > 0. ? double_area / l1 : 0.);
+    const bool degenerate = !(double_area > 1e-12 * (dot3(e1, e1) + dot3(e2, e2)));
+    for(int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector2d a = t.x[(k + 1) % 3] - t.x[k], b = t.x[(k + 2) % 3] - t.x[k];
+      t.w[k] = degenerate ? 1. : a.dot(b) / std::abs(a.x() * b.y() - a.y() * b.x());
+    }
+    triangles.push_back(t);
+  }
+  return triangles;
+}
+
+// The cotangent Laplacian of the triangles with vertex 0 pinned (rows and columns 1..n-1): positive
+// definite for a connected mesh, since each triangle adds its own (semi-definite) Dirichlet energy.
+inline Sparse_matrix pinned_arap_laplacian(const std::vector<Arap_triangle>& triangles, Eigen::Index n)
+{
+  std::vector<Eigen::Triplet<double> > entries;
+  for(const Arap_triangle& t : triangles)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Eigen::Index i = t.v[(k + 1) % 3] - 1, j = t.v[(k + 2) % 3] - 1;
+      if(i >= 0) entries.emplace_back(int(i), int(i), t.w[k]);
+      if(j >= 0) entries.emplace_back(int(j), int(j), t.w[k]);
+      if(i >= 0 && j >= 0)
+      {
+        entries.emplace_back(int(i), int(j), -t.w[k]);
+        entries.emplace_back(int(j), int(i), -t.w[k]);
+      }
+    }
+  Sparse_matrix L(n - 1, n - 1);
+  L.setFromTriplets(entries.begin(), entries.end());
+  return L;
+}
+
+// One local/global iteration of ARAP on U (n x 2, row 0 pinned): the rotation closest to each
+// triangle's map, then the Poisson system of the factored `pinned_arap_laplacian`.
+// \throws Linear_solver_error when the solve fails.
+inline void arap_iteration(const std::vector<Arap_triangle>& triangles, const Symmetric_sparse_solver& solver,
+                           Eigen::MatrixXd& U)
+{
+  const Eigen::Index n = U.rows();
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, 2);
+  for(const Arap_triangle& t : triangles)
+  {
+    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    for(int k = 0; k < 3; ++k)
+    {
+      const Eigen::Index i = t.v[(k + 1) % 3], j = t.v[(k + 2) % 3];
+      S += t.w[k] * (U.row(i) - U.row(j)).transpose() * (t.x[(k + 1) % 3] - t.x[(k + 2) % 3]).transpose();
+    }
+    const double angle = std::atan2(S(1, 0) - S(0, 1), S(0, 0) + S(1, 1));
+    Eigen::Matrix2d R;
+    R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+    for(int k = 0; k < 3; ++k)
+    {
+      const Eigen::Index i = t.v[(k + 1) % 3], j = t.v[(k + 2) % 3];
+      const Eigen::Vector2d r = t.w[k] * (R * (t.x[(k + 1) % 3] - t.x[(k + 2) % 3]));
+      B.row(i) += r.transpose();
+      B.row(j) -= r.transpose();
+      // the pinned vertex's terms go to the right-hand side
+      if(i == 0 && j > 0) B.row(j) += t.w[k] * U.row(0);
+      if(j == 0 && i > 0) B.row(i) += t.w[k] * U.row(0);
+    }
+  }
+  const Eigen::MatrixXd solution = solver.solve(Eigen::MatrixXd(B.bottomRows(n - 1)));
+  if(!solution.allFinite()) throw Linear_solver_error("ARAP: the global step gave a non-finite solution");
+  U.bottomRows(n - 1) = solution;
+}
+
+// As-rigid-as-possible parameterization (Liu, Zhang, Xu, Gotsman, Gortler 2008), local/global, with
+// cotangent weights and one vertex pinned, started from the mean-value map of the disk on the
+// circle. SMP's ARAP_parameterizer_3 starts from a mean-value map too, but keeps its last iterate,
+// whose free border may cross itself on a cut disk (it then fails with "non-convex border"). Here
+// every iterate is checked and the last one with no flipped triangle and a simple border is kept.
+// Returns SMP's codes: OK, those of the mean-value start, ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, or
+// ERROR_NO_1_TO_1_MAPPING when no iterate is free of folds. Cost: one Cholesky factorization, then per
+// iteration an O(F) local step, two back-solves and an O(F) check.
+template <class SeamMesh, class UVMap>
+int run_arap(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::halfedge_descriptor bhd, UVMap uv,
+             unsigned int iterations)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef typename boost::graph_traits<SeamMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::property_traits<UVMap>::value_type Point_2;
+  const int start = run_fixed_border(mesh, bhd, uv, Parameterization_method::mean_value,
+                                     SMP::Circular_border_arc_length_parameterizer_3<SeamMesh>());
+  if(start != SMP::OK) return start;
+
+  Seam_vertex_array_map<SeamMesh, Eigen::Index> index(mesh, -1);
+  std::vector<vertex_descriptor> by_index;
+  for(vertex_descriptor v : vertices(mesh)) { put(index, v, Eigen::Index(by_index.size())); by_index.push_back(v); }
+  const Eigen::Index n = Eigen::Index(by_index.size());
+  const std::vector<Arap_triangle> triangles = arap_triangles(mesh, index);
+  std::vector<Eigen::Index> border;
+  for(auto h : CGAL::halfedges_around_face(bhd, mesh)) border.push_back(get(index, target(h, mesh)));
+  auto is_valid = [&](const Eigen::MatrixXd& X) {
+    for(const Arap_triangle& t : triangles)
+    {
+      const Eigen::Vector2d a = (X.row(t.v[1]) - X.row(t.v[0])).transpose();
+      const Eigen::Vector2d b = (X.row(t.v[2]) - X.row(t.v[0])).transpose();
+      if(!(a.x() * b.y() - a.y() * b.x() > 0.)) return false;
+    }
+    std::vector<Eigen::Vector2d> cycle;
+    for(Eigen::Index i : border) cycle.push_back(Eigen::Vector2d(X(i, 0), X(i, 1)));
+    return is_simple_polygon(cycle);
+  };
+
+  Eigen::MatrixXd U(n, 2), best;
+  for(Eigen::Index i = 0; i < n; ++i)
+  {
+    const Point_2 q = get(uv, by_index[std::size_t(i)]);
+    U(i, 0) = CGAL::to_double(q.x());
+    U(i, 1) = CGAL::to_double(q.y());
+  }
+  try
+  {
+    const Sparse_matrix L = pinned_arap_laplacian(triangles, n);
+    Symmetric_sparse_solver solver;
+    solver.compute(L);
+    for(unsigned int iteration = 0; iteration < iterations; ++iteration)
+    {
+      arap_iteration(triangles, solver, U);
+      if(is_valid(U)) best = U;
+    }
+  }
+  catch(const Linear_solver_error&) { return SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM; }
+  if(best.rows() == 0) return SMP::ERROR_NO_1_TO_1_MAPPING;
+  for(Eigen::Index i = 0; i < n; ++i) put(uv, by_index[std::size_t(i)], Point_2(best(i, 0), best(i, 1)));
+  return SMP::OK;
+}
+
 } // namespace internal
 
 /// Unfolds the mesh `tm` cut along the seam edges (`get(seam, e) == true`) into the plane with
@@ -748,6 +985,11 @@ int run_fixed_border(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::hal
 /// On success `uv` holds, for every halfedge `h` with a face, the UV of corner `target(h)` of
 /// `face(h)`: a vertex on the seam has one UV per side of the seam. On failure `uv` is left
 /// untouched and the status says why.
+///
+/// A folded map (a triangle of signed UV area <= 0, or a free border that crosses itself) is not a
+/// valid unfolding: by default (`Fold_policy::fall_back_to_mean_value`) the disk is unfolded again
+/// with mean-value on the circle, and `result.method`, `result.requested_method` and
+/// `result.fallback_reason` say so; `Fold_policy::fail` returns `not_one_to_one` instead.
 ///
 /// The parameterizers read the mesh's internal vertex point map (`get(CGAL::vertex_point, tm)`:
 /// SMP's mean-value weights cannot take another one), and so does the distortion measure here.
@@ -782,7 +1024,7 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
   typedef typename SGT::vertex_descriptor seam_vertex_descriptor;
 
   Unfolding_result result;
-  result.method = options.method;
+  result.method = result.requested_method = options.method;
   auto fail = [&](Unfolding_status status, const std::string& message) {
     result.status = status;
     result.message = message;
@@ -918,21 +1160,34 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
     code = SMP::parameterize(seam_mesh, SMP::LSCM_parameterizer_3<Seam_mesh>(), border_halfedge, seam_uv);
     break;
   case Parameterization_method::arap:
-  {
-    typedef SMP::ARAP_parameterizer_3<Seam_mesh> Arap;
-    code = SMP::parameterize(seam_mesh, Arap(typename Arap::Border_parameterizer(),
-                                             typename Arap::Solver_traits(), options.arap_lambda,
-                                             options.arap_iterations),
-                             border_halfedge, seam_uv);
+    code = internal::run_arap(seam_mesh, border_halfedge, seam_uv, options.arap_iterations);
     break;
   }
-  }
   result.parameterization_error_code = code;
+  // A folded map: the policy decides (mean-value on the circle is one-to-one, so it is the fallback).
+  auto fold = [&](const std::string& what) {
+    const std::string reason = std::string("the ") + parameterization_method_name(options.method) +
+                               " unfolding folds (" + what + ")";
+    if(options.on_fold == Fold_policy::fall_back_to_mean_value && options.method != Parameterization_method::mean_value)
+    {
+      Unfolding_options fallback = options;
+      fallback.method = Parameterization_method::mean_value;
+      Unfolding_result again = unfold(tm, seam, uv, fallback);
+      again.requested_method = options.method;
+      again.fallback_reason = reason + "; mean-value was used instead";
+      again.rejected_distortion = result.distortion;
+      return again;
+    }
+    return fail(Unfolding_status::not_one_to_one, reason);
+  };
+  if(code == SMP::ERROR_NO_1_TO_1_MAPPING || code == SMP::ERROR_NON_CONVEX_BORDER)
+    return fold(internal::smp_error_message(code));
   if(code != SMP::OK)
     return fail(internal::smp_status(code), internal::smp_error_message(code));
 
-  // Copy the UVs to every corner, checking they are finite.
+  // The UVs of every corner, checked finite, then measured before they are written to `uv`.
   const bool rescale = fixed_border && options.rescale_to_unit_circle;
+  Halfedge_uv_map corner_uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), tm);
   for(face_descriptor f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {
@@ -941,17 +1196,28 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
       if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())))
         return fail(Unfolding_status::non_finite_result, "the parameterizer produced a non-finite UV at vertex " +
                     std::to_string(get(vertex_index, target(h, tm))));
+      put(corner_uv, h, rescale ? Point_2(2 * p.x() - 1, 2 * p.y() - 1) : p);
     }
+  result.distortion = compute_distortion(tm, corner_uv);
+  if(options.on_fold != Fold_policy::keep)
+  {
+    if(result.distortion.flipped_triangles > 0)
+      return fold(std::to_string(result.distortion.flipped_triangles) + " flipped triangles");
+    if(!fixed_border)
+    {
+      std::vector<Eigen::Vector2d> cycle;
+      for(seam_halfedge_descriptor h : CGAL::halfedges_around_face(border_halfedge, seam_mesh))
+      {
+        const Point_2 p = get(halfedge_uv, target(h, seam_mesh).hd.tmhd);
+        cycle.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+      }
+      if(!internal::is_simple_polygon(cycle))
+        return fold("its border crosses itself");
+    }
+  }
   for(face_descriptor f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-    {
-      const seam_vertex_descriptor corner = target(seam_halfedge_descriptor(h), seam_mesh);
-      Point_2 p = get(halfedge_uv, corner.hd.tmhd);
-      if(rescale)
-        p = Point_2(2 * p.x() - 1, 2 * p.y() - 1);
-      put(uv, h, p);
-    }
-  result.distortion = compute_distortion(tm, uv);
+      put(uv, h, get(corner_uv, h));
   result.status = Unfolding_status::ok;
   result.message = "success";
   return result;

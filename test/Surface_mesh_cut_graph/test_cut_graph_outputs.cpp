@@ -1,0 +1,234 @@
+// The cut_graph program's outputs read back, and its sub-commands' options checked by their effects:
+// the SVG picture and the cut OBJ against the report, the whole pipeline run twice in separate
+// processes giving the same bytes, the `reeb` sub-command against the topology (loops = genus), and
+// `handles --snap` and `--meridian index:K` against what they promise.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef SMCG_CUT_GRAPH_EXECUTABLE
+// Configured without the tools (SMCG_BUILD_TOOLS=OFF): nothing to run.
+TEST(cut_graph_outputs, needs_the_cut_graph_program) { GTEST_SKIP() << "built without the cut_graph program"; }
+#else
+
+namespace {
+
+const std::string output_directory = SMCG_TEST_OUTPUT_DIR;
+const std::string data_directory = SMCG_CGAL_DATA_DIR;
+
+std::string read_text(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Runs cut_graph with `arguments`; returns its exit code, standard output in `out`.
+int run_cut_graph(const std::string& arguments, std::string* out = nullptr)
+{
+  const std::string out_file = output_directory + "/outputs_stdout.txt";
+  const std::string command = std::string("\"") + SMCG_CUT_GRAPH_EXECUTABLE + "\" " + arguments + " > \"" + out_file +
+                              "\" 2> \"" + output_directory + "/outputs_stderr.txt\"";
+  const int status = std::system(command.c_str());
+  if(out) *out = read_text(out_file);
+  return WEXITSTATUS(status);
+}
+
+double json_number(const std::string& json, const std::string& key, std::size_t from = 0)
+{
+  std::smatch match;
+  const std::string tail = json.substr(from);
+  if(!std::regex_search(tail, match, std::regex("\"" + key + "\": (-?[0-9.eE+-]+)")))
+    throw std::runtime_error("no number " + key + " in " + json.substr(0, 200));
+  return std::stod(match[1]);
+}
+
+std::vector<double> json_numbers(const std::string& json, const std::string& key)
+{
+  std::vector<double> values;
+  const std::regex pattern("\"" + key + "\": (-?[0-9.eE+-]+)");
+  for(std::sregex_iterator it(json.begin(), json.end(), pattern), end; it != end; ++it)
+    values.push_back(std::stod((*it)[1]));
+  return values;
+}
+
+std::size_t count(const std::string& text, const std::string& word)
+{
+  std::size_t n = 0;
+  for(std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
+  return n;
+}
+
+// The total length of the `l` polylines of an OBJ file, over its `v` lines.
+double polyline_length(const std::string& obj, std::size_t& polylines)
+{
+  std::istringstream in(obj);
+  std::vector<std::array<double, 3>> points;
+  std::string line;
+  double length = 0.;
+  polylines = 0;
+  while(std::getline(in, line))
+  {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if(tag == "v")
+    {
+      std::array<double, 3> p;
+      words >> p[0] >> p[1] >> p[2];
+      points.push_back(p);
+    }
+    else if(tag == "l")
+    {
+      ++polylines;
+      std::vector<std::size_t> chain;
+      std::size_t i;
+      while(words >> i) chain.push_back(i - 1);
+      for(std::size_t k = 0; k + 1 < chain.size(); ++k)
+      {
+        const auto &a = points.at(chain[k]), &b = points.at(chain[k + 1]);
+        length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      }
+    }
+  }
+  return length;
+}
+
+struct Pipeline_outputs { std::string obj, cut, svg, report; };
+
+Pipeline_outputs run_pipeline(const std::string& mesh, const std::string& options, const std::string& name)
+{
+  const std::string stem = output_directory + "/outputs_" + name;
+  for(const char* extension : {".obj", "_cut.obj", ".svg", ".json"}) std::remove((stem + extension).c_str());
+  EXPECT_EQ(run_cut_graph("\"" + mesh + "\" " + options + " -o \"" + stem + ".obj\" --cut \"" + stem + "_cut.obj\" --svg \"" +
+                          stem + ".svg\" --report \"" + stem + ".json\""), 0) << name;
+  return {read_text(stem + ".obj"), read_text(stem + "_cut.obj"), read_text(stem + ".svg"), read_text(stem + ".json")};
+}
+
+} // namespace
+
+TEST(cut_graph_outputs, svg_and_cut_agree_with_the_unfolding_and_the_report)
+{
+  for(const std::string mesh : {std::string(SMCG_DEFAULT_MESH), data_directory + "/mech-holes-shark.off"})
+  {
+    SCOPED_TRACE(mesh);
+    const Pipeline_outputs run = run_pipeline(mesh, "", "contents");
+    // The SVG: one polygon per triangle of the unfolding, inside the picture, and each seam edge
+    // drawn once on each of its two sides of the disk.
+    std::istringstream obj(run.obj);
+    std::size_t faces = 0;
+    for(std::string line; std::getline(obj, line);) faces += line.rfind("f ", 0) == 0 ? 1 : 0;
+    ASSERT_GT(faces, 0u);
+    EXPECT_EQ(count(run.svg, "<polygon"), faces);
+    EXPECT_EQ(count(run.svg, "<line stroke=\"#d62728\""), 2 * std::size_t(json_number(run.report, "seam_edges")));
+    std::smatch box;
+    ASSERT_TRUE(std::regex_search(run.svg, box, std::regex("viewBox=\"0 0 ([0-9.]+) ([0-9.]+)\"")));
+    const double width = std::stod(box[1]), height = std::stod(box[2]);
+    const std::regex coordinate("([-0-9.e]+),([-0-9.e]+)");
+    std::size_t outside = 0;
+    for(std::sregex_iterator it(run.svg.begin(), run.svg.end(), coordinate), end; it != end; ++it)
+    {
+      const double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
+      if(x < 0 || x > width || y < 0 || y > height) ++outside;
+    }
+    EXPECT_EQ(outside, 0u);
+    // The cut OBJ: polylines whose total length is the report's cut length.
+    std::size_t polylines = 0;
+    const double length = polyline_length(run.cut, polylines);
+    EXPECT_GT(polylines, 0u);
+    const double reported = json_number(run.report, "length", run.report.find("\"cut_graph\""));
+    EXPECT_NEAR(length, reported, 1e-6 * reported);
+  }
+}
+
+TEST(cut_graph_outputs, the_pipeline_gives_the_same_bytes_in_two_processes)
+{
+  // Everything but the timings: the unfolded mesh, the cut, the picture and the report.
+  const std::string options = "--function integral-geodesic:8 --select l2";
+  const Pipeline_outputs first = run_pipeline(std::string(SMCG_DEFAULT_MESH), options, "first");
+  const Pipeline_outputs second = run_pipeline(std::string(SMCG_DEFAULT_MESH), options, "second");
+  ASSERT_FALSE(first.obj.empty());
+  EXPECT_TRUE(first.obj == second.obj);
+  EXPECT_TRUE(first.cut == second.cut);
+  EXPECT_TRUE(first.svg == second.svg);
+  const std::regex timings("\"(milliseconds|timings_ms)\": (\\{[^}]*\\}|[-0-9.eE+]+)");
+  EXPECT_EQ(std::regex_replace(first.report, timings, ""), std::regex_replace(second.report, timings, ""));
+}
+
+TEST(cut_graph_outputs, reeb_has_genus_loops_and_a_connected_graph)
+{
+  for(const std::string mesh : {std::string(SMCG_DEFAULT_MESH), data_directory + "/eight.off", data_directory + "/sphere.off",
+                                data_directory + "/elephant-with-holes.off"})
+  {
+    SCOPED_TRACE(mesh);
+    std::string json;
+    ASSERT_EQ(run_cut_graph("reeb \"" + mesh + "\" --json --obj \"" + output_directory + "/reeb.obj\"", &json), 0);
+    const double genus = json_number(json, "genus");
+    const double loops = json_number(json, "loops");
+    const double nodes = double(count(json, "\"degree\""));
+    const double arcs = double(count(json, "\"on_cycle\""));
+    // Proposition 1: a closed surface gives g loops; a bordered one at most its first Betti number
+    // 2g + b - 1; the graph of one surface is connected: loops = arcs - nodes + 1.
+    const double boundaries = json_number(json, "boundaries");
+    if(boundaries == 0)
+      EXPECT_EQ(loops, genus);
+    else
+      EXPECT_LE(loops, 2 * genus + boundaries - 1);
+    EXPECT_EQ(loops, arcs - nodes + 1);
+    EXPECT_EQ(count(json, "\"on_cycle\": true") > 0, loops > 0);
+    // The OBJ: one vertex per node and one line per arc in the graph's group.
+    const std::string obj = read_text(output_directory + "/reeb.obj");
+    EXPECT_NE(obj.find("reeb_graph"), std::string::npos);
+    std::string text;
+    ASSERT_EQ(run_cut_graph("reeb \"" + mesh + "\"", &text), 0);
+    EXPECT_NE(text.find("loops " + std::to_string(int(loops))), std::string::npos) << text;
+  }
+  EXPECT_EQ(run_cut_graph("reeb \"" + std::string(SMCG_DEFAULT_MESH) + "\" --levels none"), 2);
+  EXPECT_EQ(run_cut_graph("reeb /nonexistent.off"), 1);
+}
+
+TEST(cut_graph_outputs, handles_meridian_index_and_snap_have_their_effect)
+{
+  const std::string mesh = std::string(SMCG_DEFAULT_MESH);
+  const std::string out = "\"" + output_directory + "/handles.off\"";
+  // --meridian index:K: every cut is the K-th contour of its path, clamped to the path.
+  for(int k : {0, 1, 5})
+  {
+    SCOPED_TRACE(k);
+    std::string json;
+    ASSERT_EQ(run_cut_graph("handles \"" + mesh + "\" --meridian index:" + std::to_string(k) + " --json -o " + out, &json),
+              0);
+    const std::vector<double> positions = json_numbers(json, "path_position");
+    const std::vector<double> sizes = json_numbers(json, "path_size");
+    ASSERT_EQ(positions.size(), 2u);
+    for(std::size_t i = 0; i < positions.size(); ++i)
+      EXPECT_EQ(positions[i], std::min<double>(k, sizes[i] - 1));
+    EXPECT_EQ(json_number(json, "genus", json.find("\"genus0\"")), 0);
+  }
+  // --snap T: crossings within T of a vertex land on it, so a larger T adds fewer vertices.
+  std::vector<double> added;
+  for(const char* t : {"0", "0.2", "0.45"})
+  {
+    std::string json;
+    ASSERT_EQ(run_cut_graph(std::string("handles \"") + mesh + "\" --snap " + t + " --json -o " + out, &json), 0) << t;
+    EXPECT_EQ(json_number(json, "genus", json.find("\"genus0\"")), 0) << t;
+    added.push_back(json_number(json, "vertices", json.find("\"genus0\"")) - json_number(json, "vertices"));
+  }
+  EXPECT_GT(added[0], added[1]);
+  EXPECT_GT(added[1], added[2]);
+  EXPECT_EQ(run_cut_graph("handles \"" + mesh + "\" --snap 0.7 -o " + out), 2);
+  EXPECT_EQ(run_cut_graph("handles \"" + mesh + "\" --meridian index:-1 -o " + out), 2);
+}
+
+#endif // SMCG_CUT_GRAPH_EXECUTABLE
