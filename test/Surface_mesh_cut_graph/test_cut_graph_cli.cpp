@@ -18,6 +18,11 @@
 #include <regex>
 #include <sstream>
 
+#ifndef SMCG_CUT_GRAPH_EXECUTABLE
+// Configured without the tools (SMCG_BUILD_TOOLS=OFF): nothing to run.
+TEST(cut_graph_main_job, needs_the_cut_graph_program) { GTEST_SKIP() << "built without the cut_graph program"; }
+#else
+
 using namespace Surface_mesh_cut_graph_test;
 namespace SMCG = CGAL::Surface_mesh_cut_graph;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -162,23 +167,164 @@ TEST(cut_graph_main_job, bundled_and_real_meshes_for_each_join_variant)
   }
 }
 
-TEST(cut_graph_main_job, other_options_work)
+namespace {
+
+std::string read_text(const std::string& path)
 {
-  const std::string out = output_directory + "/options.obj";
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string json_string(const std::string& json, const std::string& key)
+{
+  std::smatch match;
+  if(!std::regex_search(json, match, std::regex("\"" + key + "\": \"([^\"]*)\"")))
+    throw std::runtime_error("no " + key + " in the report");
+  return match[1];
+}
+
+// Triangles of the OBJ's faces over vt with a signed area <= 0.
+std::size_t flipped_triangles(const Unfolded_obj& obj)
+{
+  std::size_t flipped = 0;
+  for(const auto& f : obj.faces_vt)
+  {
+    const auto &a = obj.vt[f[0]], &b = obj.vt[f[1]], &c = obj.vt[f[2]];
+    if((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) <= 0) ++flipped;
+  }
+  return flipped;
+}
+
+// Runs the main job on the bundled mesh with `options`; returns the report and the unfolded OBJ.
+std::pair<std::string, Unfolded_obj> run_with(const std::string& options, const std::string& name)
+{
+  const std::string out = output_directory + "/options_" + name + ".obj";
+  const std::string report = output_directory + "/options_" + name + ".json";
+  std::remove(out.c_str());
+  std::remove(report.c_str());
   std::string err;
-  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function eigen --levels 24 --meridian middle "
-                          "--weights floater --schedule paper --unfold discrete-authalic -o \"" + out + "\"", &err), 0) << err;
-  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function harmonic --weights uniform -o \"" + out + "\"", &err), 0) << err;
-  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --weights symmetric-mean-value -o \"" + out + "\"", &err), 0)
-    << err;
-  const std::string report = output_directory + "/select.json";
-  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --select l2 -o \"" + out + "\" --report \"" +
-                          report + "\"", &err), 0)
-    << err;
-  std::ifstream in(report);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("\"family\""), std::string::npos);
-  EXPECT_NE(text.find("\"criterion\": \"l2\""), std::string::npos);
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" " + options + " -o \"" + out + "\" --report \"" +
+                          report + "\"", &err), 0) << options << ": " << err;
+  return {read_text(report), read_unfolded_obj(out)};
+}
+
+} // namespace
+
+TEST(cut_graph_main_job, other_options_are_recorded_and_change_the_result)
+{
+  // Each option is named in the report as given, changes the unfolding against the defaults, and
+  // every unfolding is free of folds. An option wired to nothing fails here.
+  const auto defaults = run_with("", "defaults");
+  ASSERT_EQ(flipped_triangles(defaults.second), 0u);
+  struct Case { std::string options, key, value; };
+  const std::vector<Case> cases = {
+    {"--function eigen", "function", "eigen"},
+    {"--function harmonic", "function", "harmonic"},
+    {"--levels 24 --meridian middle", "meridian", "middle"},
+    {"--weights floater", "weights", "floater"},
+    {"--weights uniform", "weights", "uniform"},
+    {"--weights symmetric-mean-value", "weights", "symmetric-mean-value"},
+    {"--schedule paper --join no-bifurcations", "schedule", "paper"},
+    {"--unfold discrete-authalic", "unfold", "discrete-authalic"},
+    {"--unfold tutte-barycentric", "unfold", "tutte-barycentric"}};
+  for(std::size_t i = 0; i < cases.size(); ++i)
+  {
+    SCOPED_TRACE(cases[i].options);
+    const auto run = run_with(cases[i].options, std::to_string(i));
+    EXPECT_EQ(json_string(run.first, cases[i].key), cases[i].value);
+    EXPECT_EQ(flipped_triangles(run.second), 0u);
+    EXPECT_EQ(json_integer(run.first, "flipped_triangles"), 0);
+    EXPECT_TRUE(run.second.vt != defaults.second.vt || run.second.v.size() != defaults.second.v.size())
+      << "the unfolding is the default one";
+  }
+  const auto levels = run_with("--levels 24", "levels");
+  EXPECT_EQ(json_integer(levels.first, "levels"), 24);
+
+  // --select: the family is reported, and the selected member is the best by its criterion.
+  for(const std::string criterion : {"length", "l2", "linf"})
+  {
+    SCOPED_TRACE(criterion);
+    const auto run = run_with("--select " + criterion, "select_" + criterion);
+    EXPECT_EQ(json_string(run.first, "criterion"), criterion);
+    const std::string key = criterion == "length" ? "length" : criterion + "_stretch";
+    const std::string members = run.first.substr(run.first.find("\"members\""));
+    std::vector<double> values;
+    const std::regex pattern("\"valid\": true,\\s*\"length\": ([-0-9.e+]+),\\s*\"l2_stretch\": ([-0-9.e+]+),\\s*"
+                             "\"linf_stretch\": ([-0-9.e+]+)");
+    const int group = criterion == "length" ? 1 : criterion == "l2" ? 2 : 3;
+    for(std::sregex_iterator it(members.begin(), members.end(), pattern), last; it != last; ++it)
+      values.push_back(std::stod((*it)[group]));
+    ASSERT_GE(values.size(), 2u) << members;
+    std::smatch selected;
+    ASSERT_TRUE(std::regex_search(run.first, selected, std::regex("\"selected\": ([0-9]+)")));
+    const double best = *std::min_element(values.begin(), values.end());
+    const std::string section = criterion == "length" ? "cut_graph" : "parameterization";
+    const std::string after = run.first.substr(run.first.find("\"" + section + "\""));
+    std::smatch chosen;
+    ASSERT_TRUE(std::regex_search(after, chosen, std::regex("\"" + key + "\": ([-0-9.e+]+)")));
+    EXPECT_NEAR(std::stod(chosen[1]), best, 1e-6 * (1 + best)) << "member " << selected[1];
+  }
+}
+
+namespace {
+
+// One line per `--unfold` method on a disk the pipeline cut: a valid, unflipped map of the method
+// itself, or the mean-value fallback named on standard error, in the summary and in the report.
+void check_every_unfolding_method(const std::string& mesh_path, const std::string& name)
+{
+  for(const std::string method : {"mean-value", "symmetric-mean-value", "tutte-barycentric", "discrete-conformal",
+                                  "discrete-authalic", "lscm", "arap"})
+  {
+    SCOPED_TRACE(name + " --unfold " + method);
+    const std::string out = output_directory + "/unfold_" + name + "_" + method + ".obj";
+    const std::string report = output_directory + "/unfold_" + name + "_" + method + ".json";
+    const std::string summary = output_directory + "/unfold_" + name + "_" + method + ".txt";
+    std::remove(out.c_str());
+    std::string err;
+    ASSERT_EQ(run_cut_graph("\"" + mesh_path + "\" --unfold " + method + " -o \"" + out + "\" --report \"" + report +
+                            "\" --svg \"" + output_directory + "/unfold.svg\"", &err), 0) << err;
+    const std::string json = read_text(report);
+    const Unfolded_obj obj = read_unfolded_obj(out);
+    EXPECT_EQ(flipped_triangles(obj), 0u);
+    EXPECT_EQ(json_integer(json, "flipped_triangles"), 0);
+    EXPECT_EQ(json_string(json, "requested_method"), method);
+    const std::string used = json_string(json, "method");
+    const std::string fallback = json_string(json, "fallback");
+    if(used == method)
+      EXPECT_EQ(fallback, "");
+    else
+    {
+      EXPECT_EQ(used, "mean-value");
+      EXPECT_NE(fallback.find(method + " unfolding folds"), std::string::npos) << fallback;
+      EXPECT_NE(err.find(fallback), std::string::npos) << err;
+    }
+    std::cout << name << " --unfold " << method << ": " << (used == method ? "itself" : fallback) << "\n";
+  }
+}
+
+} // namespace
+
+TEST(cut_graph_main_job, every_unfolding_method_on_a_pipeline_disk)
+{
+  check_every_unfolding_method(SMCG_DEFAULT_MESH, "genus2");
+  check_every_unfolding_method(cgal_data_path("eight.off"), "eight");
+}
+
+TEST(cut_graph_main_job, the_cotangent_fallback_is_said)
+{
+  const std::string out = output_directory + "/cotangent.obj";
+  const std::string report = output_directory + "/cotangent.json";
+  std::string err;
+  ASSERT_EQ(run_cut_graph("\"" + cgal_data_path("eight.off") + "\" --weights cotangent -o \"" + out + "\" --report \"" +
+                          report + "\"", &err), 0) << err;
+  const std::string json = read_text(report);
+  if(json_integer(json, "cotangent_fallbacks") > 0)
+  {
+    EXPECT_NE(err.find("the cotangent embedding folded"), std::string::npos) << err;
+    EXPECT_NE(json_string(json, "cotangent_fallback").find("mean-value weights were used"), std::string::npos);
+  }
+  else
+    EXPECT_EQ(err.find("cotangent"), std::string::npos) << err;
 }
 
 TEST(cut_graph_main_job, polygonal_faces_are_triangulated_and_said_so)
@@ -213,3 +359,5 @@ TEST(cut_graph_main_job, bad_input_and_usage_errors_write_nothing)
   EXPECT_NE(err.find("99999999"), std::string::npos) << err;
   EXPECT_FALSE(exists(out));
 }
+
+#endif // SMCG_CUT_GRAPH_EXECUTABLE

@@ -1239,6 +1239,18 @@ TEST(Scalar_functions, GeneratedSurfaceWithBoundary)
     auto f = get(CGAL::dynamic_vertex_property_t<double>(), tm);
     SMCG::compute_scalar_function(tm, spec, f);
     for(auto v : vertices(tm)) ASSERT_TRUE(std::isfinite(get(f, v))) << spec;
+    if(std::string(spec) != "harmonic") continue;
+    // the maximum principle: a harmonic field lies between its two boundary values, which it takes
+    double lowest = 1., highest = 0.;
+    for(auto v : vertices(tm))
+    {
+      lowest = (std::min)(lowest, get(f, v));
+      highest = (std::max)(highest, get(f, v));
+    }
+    EXPECT_GE(lowest, -1e-9);
+    EXPECT_LE(highest, 1. + 1e-9);
+    EXPECT_NEAR(lowest, 0., 1e-9);
+    EXPECT_NEAR(highest, 1., 1e-9);
   }
   SMCG::Laplacian_spectrum spectrum = SMCG::laplacian_spectrum(tm, 3);
   EXPECT_NEAR(spectrum.eigenvalues[0], 0, 1e-8); // Neumann: constant first eigenfunction with boundary too
