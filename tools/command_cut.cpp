@@ -247,6 +247,8 @@ int run_cut(const std::vector<std::string>& raw)
   settings["function"] = function;
   settings["levels"] = levels;
   settings["meridian"] = SMCG::to_string(options.meridian);
+  settings["link_paths"] = options.straighten_links ? "shortened" : "segment";
+  settings["snap_tolerance"] = options.snap_tolerance;
   settings["join"] = SMCG::link_variant_name(options.join);
   if(options.join == SMCG::Link_variant::source_point)
     settings["source_vertex"] = options.source_vertex;
@@ -302,6 +304,7 @@ int run_cut(const std::vector<std::string>& raw)
   cut_graph["bifurcations"] = statistics.bifurcations;
   cut_graph["embeddings"] = statistics.number_of_embeddings;
   cut_graph["reembeddings"] = statistics.reembeddings;
+  cut_graph["straightened_links"] = statistics.straightened_links;
   cut_graph["edge_path_fallbacks"] = statistics.edge_path_fallbacks;
   cut_graph["seam_edges"] = result.cut_graph.seam_edges.size();
   cut_graph["embedding_flipped_triangles"] = statistics.flipped_triangles;

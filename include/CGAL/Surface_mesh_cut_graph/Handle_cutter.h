@@ -548,6 +548,11 @@ private:
         (nodes[path[neighbour]].level < node.level ? lower : upper) = nodes[path[neighbour]].level;
     if(!search) search.reset(new Level_search(*work_, values_, get(CGAL::vertex_point, *work_)));
     std::tie(lower, upper) = search->regular_range(node.curve, node.level, lower, upper);
+    // Keep clear of the bounds: a contour next to a critical vertex passes closer to it than any
+    // snapping tolerance, and on both sides of it near a saddle.
+    const double margin = 0.1;
+    lower = std::isfinite(lower) ? lower + margin * (node.level - lower) : node.level;
+    upper = std::isfinite(upper) ? upper - margin * (upper - node.level) : node.level;
     if(!(lower < upper)) return choice;
     const std::pair<std::size_t, std::size_t> ends =
       node.is_closed ? std::make_pair(std::size_t(0), std::size_t(0))

@@ -116,8 +116,9 @@ public:
   /// The shortest contour, over the levels in [`lower`, `upper`], of the handle through the contour
   /// point `seed` (a point of the contour at some level in that range, on an edge whose ends lie on
   /// both sides of it). Only contours for which `accept(curve, is_closed)` holds compete.
-  /// Golden-section search on the length, bracketed by the chain's range; the result is the
-  /// shortest contour evaluated (`found` is false when none was accepted).
+  /// Golden-section search on the length, bracketed by the chain's range; the result is the contour
+  /// half-way between the values of f at the vertices nearest to the shortest one evaluated, so that
+  /// it passes no closer to a vertex than it must (`found` is false when none was accepted).
   template <class Accept>
   Searched_contour<TriangleMesh> shortest(halfedge_descriptor seed, double lower, double upper,
                                           const Accept& accept) const
@@ -143,6 +144,21 @@ public:
       if(l1 <= l2) { b = x2; x2 = x1; l2 = l1; x1 = b - ratio * (b - a); l1 = evaluate(x1); }
       else { a = x1; x1 = x2; l1 = l2; x2 = a + ratio * (b - a); l2 = evaluate(x2); }
     }
+    if(!best.found) return best;
+    // The length is smooth between the values of f at the vertices of the crossed edges and often
+    // least at one of them, where the contour would pass next to a vertex: take the level half-way
+    // between the nearest such values on either side, where it crosses the same edges.
+    double below = -std::numeric_limits<double>::infinity(), above = std::numeric_limits<double>::infinity();
+    for(const Edge_point<TriangleMesh>& p : best.curve.points)
+      for(vertex_descriptor v : {source(p.halfedge, tm_), target(p.halfedge, tm_)})
+      {
+        const double value = values_[flat_of_[get(vim_, v)]];
+        if(value < best.level) below = (std::max)(below, value);
+        else above = (std::min)(above, value);
+      }
+    Searched_contour<TriangleMesh> centred = contour_at(chain, 0.5 * (below + above), trace);
+    if(centred.found && accept(centred.curve, centred.curve.is_closed)) return centred;
+    best.found = false;
     return best;
   }
 
