@@ -8,7 +8,8 @@
 //   cut_quality [--remesh] [--write DIR] [mesh ...]
 //   --remesh     also cut two other meshings of each surface (isotropic remeshing at about the same
 //                vertex count, one Loop subdivision step) and print the distances between the cuts
-//   --write DIR  write every unfolding as DIR/NAME-METHOD[-MESHING].obj (v, vt, f v/vt)
+//   --write DIR  write every unfolding as DIR/NAME-METHOD[-MESHING].obj (v, vt, f v/vt), and with
+//                --remesh the other meshings as DIR/NAME-MESHING.off
 // Default meshes: CGAL data-set triangle meshes of genus >= 1 (1 to 133, polygon_mesh with 14 boundaries).
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
@@ -24,6 +25,7 @@
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/subdivision_method_3.h>
 
 #include <chrono>
@@ -257,6 +259,9 @@ int main(int argc, char** argv)
     for(const std::string meshing : {"isotropic", "loop"})
     {
       const Surface_mesh twin = meshing == "isotropic" ? isotropic_twin(mesh) : loop_twin(mesh);
+      if(!directory.empty())
+        CGAL::IO::write_polygon_mesh(directory + "/" + name + "-" + meshing + ".off", twin,
+                                     CGAL::parameters::stream_precision(17));
       const std::vector<Cut_run> runs = {run_package(twin, true), run_package(twin, false), run_tree_cotree(twin)};
       for(std::size_t k = 0; k < runs.size(); ++k)
       {

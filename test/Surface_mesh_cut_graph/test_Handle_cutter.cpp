@@ -18,8 +18,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
+#include <vector>
 
 namespace SMCG = CGAL::Surface_mesh_cut_graph;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -148,6 +150,38 @@ void cut_and_check(const TM& tm, const std::string& what, SMCG::Handle_cutter_op
   }
 }
 
+// The contour nodes of the path of degree-2 contour nodes through contour node `start`, from one end.
+template <class ReebGraph>
+std::vector<std::size_t> contour_path(const ReebGraph& reeb, std::size_t start)
+{
+  auto is_inner = [&](std::size_t n) { return reeb.node(n).has_contour && reeb.node(n).degree == 2; };
+  auto neighbours = [&](std::size_t n) {
+    std::vector<std::size_t> result;
+    for(const auto& arc : reeb.arcs())
+      if(arc.source == n) result.push_back(arc.target);
+      else if(arc.target == n) result.push_back(arc.source);
+    return result;
+  };
+  std::vector<std::size_t> sides[2];
+  const std::vector<std::size_t> first = neighbours(start);
+  for(std::size_t s = 0; s < first.size() && s < 2; ++s)
+  {
+    std::size_t previous = start, current = first[s];
+    while(current != start && is_inner(current))
+    {
+      sides[s].push_back(current);
+      const std::vector<std::size_t> next = neighbours(current);
+      const std::size_t following = next[0] == previous ? next[1] : next[0];
+      previous = current;
+      current = following;
+    }
+  }
+  std::vector<std::size_t> path(sides[0].rbegin(), sides[0].rend());
+  path.push_back(start);
+  path.insert(path.end(), sides[1].begin(), sides[1].end());
+  return path;
+}
+
 template <class TM>
 class Handle_cutter_test : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
@@ -182,14 +216,36 @@ TYPED_TEST(Handle_cutter_test, MeridianChoices)
     auto f = height(tm);
     SMCG::Reeb_graph_2_manifold<TypeParam, Height_map<TypeParam> > reeb(tm, f);
     SMCG::Handle_cutter<TypeParam, Height_map<TypeParam> > cutter(reeb, options);
+    ASSERT_FALSE(cutter.cuts().empty());
     for(const auto& cut : cutter.cuts())
     {
       EXPECT_EQ(cut.choice, choice);
-      EXPECT_LT(cut.path_position, cut.path_size);
-      if(choice == SMCG::Meridian_choice::shortest)
+      if(cut.round != 0) continue; // a rebuilt Reeb graph: its nodes are not `reeb`'s
+      // The path of contour nodes through the cut's node, in the order of either end.
+      const std::vector<std::size_t> path = contour_path(reeb, cut.reeb_node);
+      ASSERT_EQ(path.size(), cut.path_size);
+      ASSERT_LT(cut.path_position, path.size());
+      const bool forward = path[cut.path_position] == cut.reeb_node;
+      EXPECT_TRUE(forward || path[path.size() - 1 - cut.path_position] == cut.reeb_node);
+      double shortest = std::numeric_limits<double>::infinity();
+      for(std::size_t n : path) shortest = std::min(shortest, reeb.node(n).length);
+      const double inserted = cut.length, sliced = reeb.node(cut.reeb_node).length;
+      switch(choice)
       {
-        // No contour of its path is shorter (the path's contours are the Reeb graph's nodes).
-        EXPECT_GT(cut.length, 0.);
+        case SMCG::Meridian_choice::sliced_shortest: // the shortest node, inserted (snapping moves it a little)
+          EXPECT_EQ(cut.level, reeb.node(cut.reeb_node).level);
+          EXPECT_EQ(sliced, shortest);
+          EXPECT_NEAR(inserted, sliced, 0.05 * sliced);
+          break;
+        case SMCG::Meridian_choice::shortest: // never longer than the shortest node
+          EXPECT_EQ(sliced, shortest);
+          EXPECT_LE(inserted, 1.05 * shortest);
+          break;
+        case SMCG::Meridian_choice::middle:
+          EXPECT_EQ(cut.path_position, path.size() / 2);
+          break;
+        default:
+          EXPECT_EQ(cut.path_position, std::min<std::size_t>(1, path.size() - 1));
       }
     }
   }
