@@ -149,6 +149,187 @@ struct Straightening_options
   double border_clearance = 0.1;
 };
 
+namespace straightening_detail {
+
+// The straightening of one piece of a curve between two of its vertex points (see
+// `straighten_curve()`): the strip of faces unfolded into portals, the funnel, and the crossings.
+template <class TriangleMesh, class VertexPointMap>
+class Piece_straightener
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef Edge_point<TriangleMesh> Point;
+  typedef Portal<TriangleMesh> Portal_t;
+
+public:
+  Piece_straightener(const TriangleMesh& tm, VertexPointMap vpm, double clearance)
+    : tm_(tm), vpm_(vpm), clearance_(clearance) {}
+
+  static bool is_vertex_point(const Point& e) { return e.t <= 0. || e.t >= 1.; }
+
+  // 3D length of a polyline of edge points.
+  double length(const std::vector<Point>& points) const
+  {
+    double l = 0.;
+    for(std::size_t i = 0; i + 1 < points.size(); ++i)
+    {
+      const std::array<double, 3> p = position(points[i]), q = position(points[i + 1]);
+      l += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    }
+    return l;
+  }
+
+  // The shortest path through the strip of `points[first..last]` (vertex points at both ends),
+  // written to `out` with the same ends; false if the strip cannot be unfolded.
+  bool run(const std::vector<Point>& points, std::size_t first, std::size_t last, std::vector<Point>& out)
+  {
+    Point_2d start, end;
+    if(!unfold(points, first, last, start, end)) return false;
+    for(Portal_t& p : portals_)
+    {
+      // The parameter along h runs from the right end (0) to the left end (1).
+      p.lowest = is_border(p.right_vertex, tm_) ? clearance_ : 0.;
+      p.highest = is_border(p.left_vertex, tm_) ? 1. - clearance_ : 1.;
+      p.right = lerp(p.right_position, p.left_position, p.lowest);
+      p.left = lerp(p.right_position, p.left_position, p.highest);
+    }
+    const std::vector<Corner> corners = funnel(start, end, portals_);
+    if(corners.empty()) return false;
+    out.clear();
+    out.push_back(points[first]);
+    if(!crossings(corners, out)) return false;
+    out.push_back(points[last]);
+    return true;
+  }
+
+private:
+  std::array<double, 3> xyz(vertex_descriptor v) const
+  {
+    const auto& p = get(vpm_, v);
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+  double distance(vertex_descriptor a, vertex_descriptor b) const
+  {
+    const std::array<double, 3> p = xyz(a), q = xyz(b);
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  }
+  std::array<double, 3> position(const Point& e) const
+  {
+    const std::array<double, 3> p = xyz(source(e.halfedge, tm_)), q = xyz(target(e.halfedge, tm_));
+    return {{(1. - e.t) * p[0] + e.t * q[0], (1. - e.t) * p[1] + e.t * q[1], (1. - e.t) * p[2] + e.t * q[2]}};
+  }
+  vertex_descriptor vertex_of(const Point& e) const { return e.t <= 0. ? source(e.halfedge, tm_) : target(e.halfedge, tm_); }
+  vertex_descriptor third_vertex(halfedge_descriptor h) const { return target(next(h, tm_), tm_); }
+
+  // The portals of the strip, unfolded face by face (each face counterclockwise), and the two ends.
+  bool unfold(const std::vector<Point>& points, std::size_t first, std::size_t last, Point_2d& start, Point_2d& end)
+  {
+    const vertex_descriptor x = vertex_of(points[first]), y = vertex_of(points[last]);
+    portals_.clear();
+    face_descriptor before = GT::null_face(); // the face the curve leaves through the next portal
+    for(std::size_t i = first + 1; i < last; ++i)
+    {
+      halfedge_descriptor g = points[i].halfedge;
+      if(is_border(g, tm_) || is_border(opposite(g, tm_), tm_)) return false;
+      if(before == GT::null_face())
+      {
+        if(third_vertex(g) != x) g = opposite(g, tm_);
+        if(third_vertex(g) != x) return false;
+      }
+      else if(face(g, tm_) != before)
+      {
+        g = opposite(g, tm_);
+        if(face(g, tm_) != before) return false;
+      }
+      Portal_t p;
+      p.h = g; // in the face before: from the right end to the left end
+      p.right_vertex = source(g, tm_);
+      p.left_vertex = target(g, tm_);
+      if(portals_.empty())
+      {
+        p.right_position = {{0., 0.}};
+        p.left_position = {{distance(p.right_vertex, p.left_vertex), 0.}};
+        start = place(p.right_position, p.left_position, distance(x, p.right_vertex), distance(x, p.left_vertex));
+      }
+      else
+      {
+        // The previous portal's face beyond: (left, right, third) counterclockwise.
+        const Portal_t& q = portals_.back();
+        const vertex_descriptor w = third_vertex(opposite(q.h, tm_));
+        const Point_2d pw = place(q.left_position, q.right_position, distance(q.left_vertex, w), distance(q.right_vertex, w));
+        if(p.right_vertex == q.right_vertex && p.left_vertex == w) { p.right_position = q.right_position; p.left_position = pw; }
+        else if(p.left_vertex == q.left_vertex && p.right_vertex == w) { p.left_position = q.left_position; p.right_position = pw; }
+        else return false;
+      }
+      before = face(opposite(g, tm_), tm_);
+      portals_.push_back(p);
+    }
+    const Portal_t& q = portals_.back();
+    if(third_vertex(opposite(q.h, tm_)) != y) return false;
+    end = place(q.left_position, q.right_position, distance(q.left_vertex, y), distance(q.right_vertex, y));
+    return true;
+  }
+
+  // The vertex at a corner of the path, or null for an end or a point kept clear of a border vertex.
+  vertex_descriptor corner_vertex(const Corner& corner) const
+  {
+    if(corner.side < 0) return GT::null_vertex();
+    const Portal_t& p = portals_[corner.portal];
+    if(corner.side == 0) return p.highest == 1. ? p.left_vertex : GT::null_vertex();
+    return p.lowest == 0. ? p.right_vertex : GT::null_vertex();
+  }
+  bool touches(std::size_t i, const Corner& corner) const
+  {
+    if(corner.side < 0) return false;
+    const vertex_descriptor v = corner_vertex(corner);
+    if(v == GT::null_vertex()) return corner.portal == i;
+    return portals_[i].left_vertex == v || portals_[i].right_vertex == v;
+  }
+
+  // The crossing of every portal: a corner at an interior vertex is crossed by every portal of its
+  // fan; other portals are crossed where the segment between the corners around them meets them.
+  bool crossings(const std::vector<Corner>& corners, std::vector<Point>& out) const
+  {
+    std::size_t k = 0; // the path runs from corners[k] to corners[k + 1]
+    std::vector<bool> reached(corners.size(), false);
+    for(std::size_t i = 0; i < portals_.size(); ++i)
+    {
+      while(k + 2 < corners.size() && reached[k + 1] && !touches(i, corners[k + 1])) ++k;
+      const Portal_t& p = portals_[i];
+      const Corner& next_corner = corners[k + 1];
+      if(touches(i, next_corner))
+      {
+        reached[k + 1] = true;
+        const vertex_descriptor v = corner_vertex(next_corner);
+        const double t = (v == GT::null_vertex()) ? (next_corner.side == 0 ? p.highest : p.lowest)
+                                                  : (v == p.left_vertex ? 1. : 0.);
+        out.push_back(Point{p.h, t});
+        continue;
+      }
+      const Point_2d d = minus(next_corner.position, corners[k].position);
+      const double denominator = cross(d, minus(p.left_position, p.right_position));
+      if(denominator == 0.) return false;
+      double t = cross(d, minus(corners[k].position, p.right_position)) / denominator;
+      // Through an interior vertex up to round-off (collinear corners): at the vertex itself.
+      const double at_vertex = 1e-9;
+      t = (std::max)(p.lowest, (std::min)(t, p.highest));
+      if(t < at_vertex) t = (p.lowest == 0.) ? 0. : at_vertex;
+      if(t > 1. - at_vertex) t = (p.highest == 1.) ? 1. : 1. - at_vertex;
+      out.push_back(Point{p.h, t});
+    }
+    return true;
+  }
+
+  const TriangleMesh& tm_;
+  VertexPointMap vpm_;
+  double clearance_;
+  std::vector<Portal_t> portals_;
+};
+
+} // namespace straightening_detail
+
 /// Replaces the open curve `curve` of `tm` by the shortest curve through the same sequence of edges
 /// with the same ends (see the file comment). Vertex points of the curve (t == 0 or 1) stay where
 /// they are; between two of them the curve may come to pass through interior vertices, never through
@@ -163,163 +344,20 @@ template <class TriangleMesh, class VertexPointMap>
 bool straighten_curve(const TriangleMesh& tm, VertexPointMap vpm, Surface_curve<TriangleMesh>& curve,
                       const Straightening_options& options = Straightening_options())
 {
-  typedef boost::graph_traits<TriangleMesh> GT;
-  typedef typename GT::vertex_descriptor vertex_descriptor;
-  typedef typename GT::halfedge_descriptor halfedge_descriptor;
-  typedef typename GT::face_descriptor face_descriptor;
-  typedef straightening_detail::Point_2d Point_2d;
-  typedef straightening_detail::Portal<TriangleMesh> Portal;
-  using straightening_detail::cross;
-  using straightening_detail::minus;
-
+  typedef straightening_detail::Piece_straightener<TriangleMesh, VertexPointMap> Straightener;
   if(curve.is_closed || curve.points.size() < 3) return false;
-  auto xyz = [&](vertex_descriptor v) {
-    const auto& p = get(vpm, v);
-    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  };
-  auto distance = [&](vertex_descriptor a, vertex_descriptor b) {
-    const std::array<double, 3> p = xyz(a), q = xyz(b);
-    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-  };
-  auto point_of = [&](const Edge_point<TriangleMesh>& e) {
-    const std::array<double, 3> p = xyz(source(e.halfedge, tm)), q = xyz(target(e.halfedge, tm));
-    return std::array<double, 3>{{(1. - e.t) * p[0] + e.t * q[0], (1. - e.t) * p[1] + e.t * q[1],
-                                  (1. - e.t) * p[2] + e.t * q[2]}};
-  };
-  auto length_of = [&](const std::vector<Edge_point<TriangleMesh> >& points) {
-    double l = 0.;
-    for(std::size_t i = 0; i + 1 < points.size(); ++i)
-    {
-      const std::array<double, 3> p = point_of(points[i]), q = point_of(points[i + 1]);
-      l += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-    }
-    return l;
-  };
-  auto is_vertex_point = [](const Edge_point<TriangleMesh>& e) { return e.t <= 0. || e.t >= 1.; };
-  auto vertex_of = [&](const Edge_point<TriangleMesh>& e) { return e.t <= 0. ? source(e.halfedge, tm) : target(e.halfedge, tm); };
-  auto third_vertex = [&](halfedge_descriptor h) { return target(next(h, tm), tm); };
-
-  // Straightens the piece between vertex points first and last (indices into curve.points).
-  auto straighten_piece = [&](std::size_t first, std::size_t last, std::vector<Edge_point<TriangleMesh> >& out) {
-    const vertex_descriptor x = vertex_of(curve.points[first]), y = vertex_of(curve.points[last]);
-    std::vector<Portal> portals;
-    // The face before the first crossing holds x: the portal's halfedge in that face, then onwards.
-    face_descriptor before = GT::null_face();
-    Point_2d start, end;
-    for(std::size_t i = first + 1; i < last; ++i)
-    {
-      halfedge_descriptor g = curve.points[i].halfedge;
-      if(is_border(g, tm) || is_border(opposite(g, tm), tm)) return false;
-      if(before == GT::null_face())
-      {
-        if(third_vertex(g) != x) g = opposite(g, tm);
-        if(third_vertex(g) != x) return false;
-      }
-      else if(face(g, tm) != before)
-      {
-        g = opposite(g, tm);
-        if(face(g, tm) != before) return false;
-      }
-      Portal p;
-      p.h = g; // in the face before: from the right end to the left end
-      p.right_vertex = source(g, tm);
-      p.left_vertex = target(g, tm);
-      if(portals.empty())
-      {
-        p.right_position = {{0., 0.}};
-        p.left_position = {{distance(p.right_vertex, p.left_vertex), 0.}};
-        start = straightening_detail::place(p.right_position, p.left_position, distance(x, p.right_vertex),
-                                            distance(x, p.left_vertex));
-      }
-      else
-      {
-        // The previous portal's face beyond: (left, right, third) counterclockwise.
-        const Portal& q = portals.back();
-        const halfedge_descriptor back = opposite(q.h, tm);
-        const vertex_descriptor w = third_vertex(back);
-        const Point_2d pw = straightening_detail::place(q.left_position, q.right_position, distance(q.left_vertex, w),
-                                                        distance(q.right_vertex, w));
-        if(p.right_vertex == q.right_vertex && p.left_vertex == w) { p.right_position = q.right_position; p.left_position = pw; }
-        else if(p.left_vertex == q.left_vertex && p.right_vertex == w) { p.left_position = q.left_position; p.right_position = pw; }
-        else return false;
-      }
-      before = face(opposite(g, tm), tm);
-      portals.push_back(p);
-    }
-    {
-      const Portal& q = portals.back();
-      if(third_vertex(opposite(q.h, tm)) != y) return false;
-      end = straightening_detail::place(q.left_position, q.right_position, distance(q.left_vertex, y),
-                                        distance(q.right_vertex, y));
-    }
-    const double c = options.border_clearance;
-    for(Portal& p : portals)
-    {
-      // Parameter along h runs from the right end (0) to the left end (1).
-      p.lowest = is_border(p.right_vertex, tm) ? c : 0.;
-      p.highest = is_border(p.left_vertex, tm) ? 1. - c : 1.;
-      p.right = straightening_detail::lerp(p.right_position, p.left_position, p.lowest);
-      p.left = straightening_detail::lerp(p.right_position, p.left_position, p.highest);
-    }
-    const std::vector<straightening_detail::Corner> corners = straightening_detail::funnel(start, end, portals);
-    if(corners.empty()) return false;
-
-    // Crossings: a corner at an interior vertex is crossed by every portal of its fan; other portals
-    // are crossed where the segment between the corners around them meets them.
-    out.clear();
-    out.push_back(curve.points[first]);
-    std::size_t k = 0; // the path runs from corners[k] to corners[k + 1]
-    auto corner_vertex = [&](const straightening_detail::Corner& corner) {
-      if(corner.side < 0) return GT::null_vertex();
-      const Portal& p = portals[corner.portal];
-      if(corner.side == 0) return p.highest == 1. ? p.left_vertex : GT::null_vertex();
-      return p.lowest == 0. ? p.right_vertex : GT::null_vertex();
-    };
-    auto touches = [&](std::size_t i, const straightening_detail::Corner& corner) {
-      if(corner.side < 0) return false;
-      const vertex_descriptor v = corner_vertex(corner);
-      if(v == GT::null_vertex()) return corner.portal == i;
-      return portals[i].left_vertex == v || portals[i].right_vertex == v;
-    };
-    std::vector<bool> reached(corners.size(), false);
-    for(std::size_t i = 0; i < portals.size(); ++i)
-    {
-      while(k + 2 < corners.size() && reached[k + 1] && !touches(i, corners[k + 1])) ++k;
-      const Portal& p = portals[i];
-      const straightening_detail::Corner& next_corner = corners[k + 1];
-      if(touches(i, next_corner))
-      {
-        reached[k + 1] = true;
-        const vertex_descriptor v = corner_vertex(next_corner);
-        const double t = (v == GT::null_vertex()) ? (next_corner.side == 0 ? p.highest : p.lowest)
-                                                  : (v == p.left_vertex ? 1. : 0.);
-        out.push_back(Edge_point<TriangleMesh>{p.h, t});
-        continue;
-      }
-      const Point_2d d = minus(next_corner.position, corners[k].position);
-      const double denominator = cross(d, minus(p.left_position, p.right_position));
-      if(denominator == 0.) return false;
-      double t = cross(d, minus(corners[k].position, p.right_position)) / denominator;
-      // Through an interior vertex up to round-off (collinear corners): at the vertex itself.
-      const double at_vertex = 1e-9;
-      t = (std::max)(p.lowest, (std::min)(t, p.highest));
-      if(t < at_vertex) t = (p.lowest == 0.) ? 0. : at_vertex;
-      if(t > 1. - at_vertex) t = (p.highest == 1.) ? 1. : 1. - at_vertex;
-      out.push_back(Edge_point<TriangleMesh>{p.h, t});
-    }
-    out.push_back(curve.points[last]);
-    return true;
-  };
-
+  if(!Straightener::is_vertex_point(curve.points.front()) || !Straightener::is_vertex_point(curve.points.back()))
+    return false;
+  Straightener straightener(tm, vpm, options.border_clearance);
   std::vector<Edge_point<TriangleMesh> > result(1, curve.points.front()), piece, old_piece;
   bool changed = false;
-  if(!is_vertex_point(curve.points.front()) || !is_vertex_point(curve.points.back())) return false;
   std::size_t first = 0;
   for(std::size_t i = 1; i < curve.points.size(); ++i)
   {
-    if(!is_vertex_point(curve.points[i])) continue;
+    if(!Straightener::is_vertex_point(curve.points[i])) continue;
     old_piece.assign(curve.points.begin() + std::ptrdiff_t(first), curve.points.begin() + std::ptrdiff_t(i) + 1);
-    if(i > first + 1 && straighten_piece(first, i, piece) && length_of(piece) < length_of(old_piece))
+    if(i > first + 1 && straightener.run(curve.points, first, i, piece) &&
+       straightener.length(piece) < straightener.length(old_piece))
     {
       result.insert(result.end(), piece.begin() + 1, piece.end());
       changed = true;
