@@ -5,6 +5,7 @@
 #include "Command_registry.h"
 #include "Json.h"
 #include "Mesh_input.h"
+#include "Peak_memory.h"
 
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/measure_cut.h>
@@ -13,6 +14,7 @@
 #include <CGAL/Surface_mesh_cut_graph/IO/internal/Atomic_file.h>
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -180,6 +182,7 @@ int run_cut(const std::vector<std::string>& raw)
     std::cerr << "cut_graph: " << error << "\n";
     return bad_input;
   }
+  const double read_ms = SMCG::internal::milliseconds_since(start);
   if(triangulated > 0 && !arguments.has("--quiet"))
     std::cerr << "cut_graph: " << path << ": note: " << triangulated << " faces with more than three sides were "
               << "triangulated\n";
@@ -346,6 +349,7 @@ int run_cut(const std::vector<std::string>& raw)
   parameterization["flipped_triangles"] = result.unfolding.distortion.flipped_triangles;
   parameterization["unfolded_is_disk"] = result.unfolding.topology.is_disk();
   Json& timings = report["timings_ms"] = Json::object();
+  timings["read_input"] = read_ms;
   timings["function"] = field_ms;
   timings["reeb_graph"] = result.timings.reeb_graph;
   timings["handle_cuts"] = result.timings.handle_cuts;
@@ -355,6 +359,7 @@ int run_cut(const std::vector<std::string>& raw)
   timings["total"] = SMCG::internal::milliseconds_since(start);
 
   // Outputs, each written atomically, only now that every stage succeeded.
+  const auto write_start = std::chrono::steady_clock::now();
   try
   {
     SMCG::IO::write_unfolded_obj(arguments.value("--output"), refined, uv);
@@ -362,6 +367,11 @@ int run_cut(const std::vector<std::string>& raw)
       SMCG::IO::write_polylines_obj(arguments.value("--cut"), result.cut_graph.polylines);
     if(arguments.has("--svg"))
       SMCG::IO::write_unfolding_svg(arguments.value("--svg"), refined, uv);
+    report["timings_ms"]["write_outputs"] = SMCG::internal::milliseconds_since(write_start);
+    // The peak of the whole run but for the report's own write.
+    report["memory"]["peak_resident_bytes"] = peak_resident_bytes();
+    report["memory"]["peak_bytes_per_input_vertex"] =
+      double(peak_resident_bytes()) / double(std::max<std::size_t>(1, result.input_topology.vertices));
     if(arguments.has("--report"))
       SMCG::internal::write_file_atomically(arguments.value("--report"),
                                             [&](std::ostream& out) { out << report.dump() << "\n"; });

@@ -154,7 +154,7 @@ TEST(cut_graph_outputs, svg_and_cut_agree_with_the_unfolding_and_the_report)
 
 TEST(cut_graph_outputs, the_pipeline_gives_the_same_bytes_in_two_processes)
 {
-  // Everything but the timings: the unfolded mesh, the cut, the picture and the report.
+  // Everything but the timings and the peak memory: the unfolded mesh, the cut, the picture and the report.
   const std::string options = "--function integral-geodesic:8 --select l2";
   const Pipeline_outputs first = run_pipeline(std::string(SMCG_DEFAULT_MESH), options, "first");
   const Pipeline_outputs second = run_pipeline(std::string(SMCG_DEFAULT_MESH), options, "second");
@@ -162,7 +162,7 @@ TEST(cut_graph_outputs, the_pipeline_gives_the_same_bytes_in_two_processes)
   EXPECT_TRUE(first.obj == second.obj);
   EXPECT_TRUE(first.cut == second.cut);
   EXPECT_TRUE(first.svg == second.svg);
-  const std::regex timings("\"(milliseconds|timings_ms)\": (\\{[^}]*\\}|[-0-9.eE+]+)");
+  const std::regex timings("\"(milliseconds|timings_ms|memory)\": (\\{[^}]*\\}|[-0-9.eE+]+)");
   EXPECT_EQ(std::regex_replace(first.report, timings, ""), std::regex_replace(second.report, timings, ""));
 }
 
