@@ -1,6 +1,7 @@
 // IO/write_unfolded_obj.h: the buffered writers give byte for byte what std::ostream gives (the
-// format other programs read), at the stream's precision, for a mesh with a seam (several vt per
-// vertex), for meshes larger than the writer's buffer, and for the polylines.
+// format other programs read) at the stream's precision below 17, and at 17 the same text with each
+// number in its shortest form that reads back to the same double; for a mesh with a seam (several vt
+// per vertex), for meshes larger than the writer's buffer, and for the polylines.
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 #include <Surface_mesh_cut_graph_test/reference_io.h>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,6 +41,34 @@ Uv_map seamed_uv(Surface_mesh& mesh)
   return uv;
 }
 
+// The same text but for numbers, which read back to the same doubles and are no longer in `text`
+// than in `reference` (tokens split at blanks and '/').
+void expect_same_text_and_values(const std::string& text, const std::string& reference)
+{
+  auto tokens = [](const std::string& s) {
+    std::vector<std::string> result(1);
+    for(char c : s)
+      if(c == ' ' || c == '\n' || c == '/') { result.push_back(std::string(1, c)); result.emplace_back(); }
+      else result.back() += c;
+    return result;
+  };
+  const std::vector<std::string> a = tokens(text), b = tokens(reference);
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t differing = 0;
+  for(std::size_t i = 0; i < a.size(); ++i)
+  {
+    if(a[i] == b[i]) continue;
+    ++differing;
+    char* end_a = nullptr;
+    char* end_b = nullptr;
+    const double x = std::strtod(a[i].c_str(), &end_a), y = std::strtod(b[i].c_str(), &end_b);
+    ASSERT_TRUE(*end_a == '\0' && *end_b == '\0') << a[i] << " against " << b[i];
+    EXPECT_EQ(x, y) << a[i] << " against " << b[i];
+    EXPECT_LE(a[i].size(), b[i].size());
+  }
+  EXPECT_GT(differing, std::size_t(0)); // some numbers need fewer than 17 digits
+}
+
 } // namespace
 
 TEST(write_unfolded_obj, same_bytes_as_the_stream_writer_at_every_precision)
@@ -56,7 +86,10 @@ TEST(write_unfolded_obj, same_bytes_as_the_stream_writer_at_every_precision)
       SMCG_IO::write_unfolded_obj(buffered, mesh, uv);
       write_unfolded_obj_with_streams(streams, mesh, uv);
       EXPECT_GT(buffered.str().size(), resolution > 10 ? std::size_t(1 << 16) : std::size_t(0));
-      EXPECT_EQ(buffered.str(), streams.str());
+      if(precision < 17)
+        EXPECT_EQ(buffered.str(), streams.str());
+      else
+        expect_same_text_and_values(buffered.str(), streams.str());
     }
   }
 }
@@ -76,5 +109,5 @@ TEST(write_unfolded_obj, polylines_and_special_values_as_streams_write_them)
     for(const Point_3& p : polyline)
       streams << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   streams << "l 1 2 3\nl 5 6\n";
-  EXPECT_EQ(buffered.str(), streams.str());
+  expect_same_text_and_values(buffered.str(), streams.str());
 }

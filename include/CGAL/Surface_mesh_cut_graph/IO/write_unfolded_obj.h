@@ -10,6 +10,7 @@
 /// buffer with std::to_chars (no allocation per element).
 
 #include <CGAL/Surface_mesh_cut_graph/IO/internal/Atomic_file.h>
+#include <CGAL/Surface_mesh_cut_graph/IO/internal/Buffered_text_writer.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -19,10 +20,8 @@
 
 #include <boost/graph/graph_traits.hpp>
 
-#include <charconv>
 #include <cstddef>
-#include <ios>
-#include <memory>
+#include <cstring>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -32,72 +31,11 @@ namespace CGAL {
 namespace Surface_mesh_cut_graph {
 namespace internal {
 
-// Text output into a fixed 64 KiB buffer handed to an std::ostream block by block; numbers are
-// formatted with std::to_chars in the stream's floatfield and precision (the same characters as
-// `out << value`). No allocation per element. The caller calls flush() at the end.
-class Buffered_text_writer
+// Equal UVs, or the same bits (so that a NaN UV is found again).
+inline bool is_same_uv(const std::pair<double, double>& a, const std::pair<double, double>& b)
 {
-public:
-  explicit Buffered_text_writer(std::ostream& out)
-    : out_(out), precision_(static_cast<int>(out.precision())), buffer_(new char[capacity])
-  {
-    const std::ios_base::fmtflags field = out.flags() & std::ios_base::floatfield;
-    format_ = field == std::ios_base::fixed ? std::chars_format::fixed
-            : field == std::ios_base::scientific ? std::chars_format::scientific
-            : field == (std::ios_base::fixed | std::ios_base::scientific) ? std::chars_format::hex
-            : std::chars_format::general;
-  }
-  Buffered_text_writer(const Buffered_text_writer&) = delete;
-  Buffered_text_writer& operator=(const Buffered_text_writer&) = delete;
-
-  Buffered_text_writer& operator<<(char c)
-  {
-    make_room(1);
-    buffer_[size_++] = c;
-    return *this;
-  }
-  Buffered_text_writer& operator<<(const char* text)
-  {
-    for(; *text != '\0'; ++text) *this << *text;
-    return *this;
-  }
-  Buffered_text_writer& operator<<(double value)
-  {
-    make_room(max_number_length);
-    const auto result = format_ == std::chars_format::hex
-      ? std::to_chars(buffer_.get() + size_, buffer_.get() + capacity, value, format_)
-      : std::to_chars(buffer_.get() + size_, buffer_.get() + capacity, value, format_, precision_);
-    size_ = static_cast<std::size_t>(result.ptr - buffer_.get());
-    return *this;
-  }
-  Buffered_text_writer& operator<<(std::size_t value)
-  {
-    make_room(max_number_length);
-    size_ = static_cast<std::size_t>(std::to_chars(buffer_.get() + size_, buffer_.get() + capacity, value).ptr - buffer_.get());
-    return *this;
-  }
-  void flush()
-  {
-    out_.write(buffer_.get(), static_cast<std::streamsize>(size_));
-    size_ = 0;
-  }
-
-private:
-  static constexpr std::size_t capacity = 1 << 16;
-  // Longest double in any format with a precision up to 17 digits, or a 64-bit integer.
-  static constexpr std::size_t max_number_length = 400;
-
-  void make_room(std::size_t n)
-  {
-    if(size_ + n > capacity) flush();
-  }
-
-  std::ostream& out_;
-  int precision_;
-  std::chars_format format_;
-  std::size_t size_ = 0;
-  std::unique_ptr<char[]> buffer_;
-};
+  return a == b || std::memcmp(&a, &b, sizeof(a)) == 0;
+}
 
 template <class Point>
 void write_obj_vertex(Buffered_text_writer& out, const Point& p)
@@ -113,9 +51,11 @@ namespace IO {
 /// UVs as `vt u v` (one per vertex and distinct UV value, so a vertex on the seam has one `vt`
 /// per side of the seam), and each face as `f v/vt v/vt v/vt` (1-based, in the face's order).
 /// The faces read over `v` give back the surface; read over `vt` they give the disk.
-/// Numbers are written as `out << value` writes them (its precision and floatfield).
+/// Numbers are written as `out << value` writes them (its precision and floatfield), but for a
+/// precision of 17 or more at the default floatfield: then in the shortest form that reads back to
+/// the same double (`std::to_chars` without a precision).
 /// Cost: O(n k) for k distinct UVs per vertex (1, or 2 to 3 on the seam), through a buffer;
-/// memory O(n).
+/// memory: a number per vertex and per distinct UV (no number per corner).
 ///
 /// \tparam CornerUVMap readable property map, key `halfedge_descriptor`, value a 2D point: the UV
 ///         of corner `target(h)` of `face(h)` (what `unfold()` fills).
@@ -141,36 +81,39 @@ void write_unfolded_obj(std::ostream& out, const TriangleMesh& tm, CornerUVMap u
     put(vertex_number, v, ++count);
   }
   // One vt per (vertex, UV value), numbered in the order of first use: the vts of a vertex form
-  // a chain (first_texture[vertex], then next_texture), searched for an equal UV.
+  // a chain (first_texture[vertex], then next_texture), searched for an equal UV. The face pass
+  // searches the chains again instead of keeping a number per corner.
   const std::size_t none = 0;
   std::vector<std::size_t> first_texture(count + 1, none), next_texture(1, none);
   std::vector<std::pair<double, double> > texture(1);
   next_texture.reserve(count + count / 4);
   texture.reserve(count + count / 4);
-  auto corner_number = get(CGAL::dynamic_halfedge_property_t<std::size_t>(), tm);
+  auto texture_of = [&](halfedge_descriptor h, std::size_t vertex) {
+    const auto p = get(uv, h);
+    const std::pair<double, double> value(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+    std::size_t t = first_texture[vertex];
+    while(t != none && !internal::is_same_uv(texture[t], value)) t = next_texture[t];
+    if(t == none)
+    {
+      t = texture.size();
+      texture.push_back(value);
+      next_texture.push_back(first_texture[vertex]);
+      first_texture[vertex] = t;
+      writer << "vt " << value.first << ' ' << value.second << '\n';
+    }
+    return t;
+  };
   for(auto f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-    {
-      const auto p = get(uv, h);
-      const std::pair<double, double> value(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-      const std::size_t vertex = get(vertex_number, target(h, tm));
-      std::size_t t = first_texture[vertex];
-      while(t != none && texture[t] != value) t = next_texture[t];
-      if(t == none)
-      {
-        t = texture.size();
-        texture.push_back(value);
-        next_texture.push_back(first_texture[vertex]);
-        first_texture[vertex] = t;
-        writer << "vt " << value.first << ' ' << value.second << '\n';
-      }
-      put(corner_number, h, t);
-    }
+      texture_of(h, get(vertex_number, target(h, tm)));
   for(auto f : faces(tm))
   {
     writer << 'f';
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-      writer << ' ' << get(vertex_number, target(h, tm)) << '/' << get(corner_number, h);
+    {
+      const std::size_t vertex = get(vertex_number, target(h, tm));
+      writer << ' ' << vertex << '/' << texture_of(h, vertex);
+    }
     writer << '\n';
   }
   writer.flush();

@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
 #include <CGAL/Surface_mesh_cut_graph/IO/internal/Atomic_file.h>
+#include <CGAL/Surface_mesh_cut_graph/IO/internal/Buffered_text_writer.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -79,7 +80,8 @@ struct Seam_edge_colours
 /// (`get(uv, h)` is the UV of corner `target(h)` of `face(h)`), scaled to fit the picture with
 /// its aspect ratio kept (v grows upwards), flipped triangles (signed UV area <= 0) filled in
 /// red, then each halfedge `h` with a face for which `edge_colour(h)` is not empty drawn on top
-/// with that colour. Cost: O(F).
+/// with that colour. Numbers are written as `out << value` writes them (see write_unfolded_obj.h),
+/// through a buffer. Cost: O(F).
 ///
 /// \tparam EdgeColour a functor `std::string(halfedge_descriptor)`.
 template <class TriangleMesh, class CornerUVMap, class EdgeColour>
@@ -101,7 +103,8 @@ void write_unfolding_svg(std::ostream& out, const TriangleMesh& tm, CornerUVMap 
   auto x_of = [&](double u) { return options.margin + (u - min_u) * scale; };
   auto y_of = [&](double v) { return options.size - options.margin - (v - min_v) * scale; };
 
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+  internal::Buffered_text_writer writer(out);
+  writer << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << options.size << "\" height=\"" << options.size
       << "\" viewBox=\"0 0 " << options.size << ' ' << options.size << "\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
@@ -122,23 +125,24 @@ void write_unfolding_svg(std::ostream& out, const TriangleMesh& tm, CornerUVMap 
     if(k < 3) continue;
     const double area = (corners[1][0] - corners[0][0]) * (corners[2][1] - corners[0][1]) -
                         (corners[2][0] - corners[0][0]) * (corners[1][1] - corners[0][1]);
-    out << "<polygon fill=\"" << (area <= 0 ? options.flipped_face_fill : options.face_fill) << "\" points=\"";
+    writer << "<polygon fill=\"" << (area <= 0 ? options.flipped_face_fill : options.face_fill) << "\" points=\"";
     for(int i = 0; i < 3; ++i)
-      out << (i ? " " : "") << x_of(corners[i][0]) << ',' << y_of(corners[i][1]);
-    out << "\"/>\n";
+      writer << (i ? " " : "") << x_of(corners[i][0]) << ',' << y_of(corners[i][1]);
+    writer << "\"/>\n";
   }
-  out << "</g>\n<g fill=\"none\" stroke-width=\"" << options.highlight_width << "\" stroke-linecap=\"round\">\n";
+  writer << "</g>\n<g fill=\"none\" stroke-width=\"" << options.highlight_width << "\" stroke-linecap=\"round\">\n";
   for(auto f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {
       const std::string colour = edge_colour(h);
       if(colour.empty()) continue;
       const auto a = get(uv, prev(h, tm)), b = get(uv, h);
-      out << "<line stroke=\"" << colour << "\" x1=\"" << x_of(CGAL::to_double(a.x())) << "\" y1=\""
+      writer << "<line stroke=\"" << colour << "\" x1=\"" << x_of(CGAL::to_double(a.x())) << "\" y1=\""
           << y_of(CGAL::to_double(a.y())) << "\" x2=\"" << x_of(CGAL::to_double(b.x())) << "\" y2=\""
           << y_of(CGAL::to_double(b.y())) << "\"/>\n";
     }
-  out << "</g>\n</svg>\n";
+  writer << "</g>\n</svg>\n";
+  writer.flush();
 }
 
 /// Makes the default edge colours (`Seam_edge_colours`) of a mesh and its corner UVs.
