@@ -724,6 +724,15 @@ private:
     visitor.self = this;
     internal::Surgery_options surgery_options;
     surgery_options.snap_tolerance = options_.snap_tolerance;
+    // Room for what the surgery adds per crossing (a vertex and an edge where an edge is split, an
+    // edge and a face per split face, a vertex and an edge for the cut's second side), so that the
+    // mesh's arrays grow once to that size instead of doubling (Surface_mesh keeps the capacity).
+    std::size_t crossings = 0;
+    for(const auto& curve : curves) crossings += curve.points.size() + 1;
+    typedef boost::graph_traits<TriangleMesh> Traits;
+    reserve(tm, static_cast<typename Traits::vertices_size_type>(num_vertices(tm) + 2 * crossings),
+            static_cast<typename Traits::edges_size_type>(num_edges(tm) + 4 * crossings),
+            static_cast<typename Traits::faces_size_type>(num_faces(tm) + 2 * crossings));
     const std::vector<std::vector<halfedge_descriptor> > chains =
       internal::insert_curves(tm, curves, vpm, surgery_options, visitor);
     std::vector<edge_descriptor> edges_to_cut;

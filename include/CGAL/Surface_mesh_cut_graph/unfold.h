@@ -614,6 +614,7 @@ solve_inner_vertices(SeamMesh& mesh, VertexUVMap uvmap, VertexIndexMap vimap, Ve
   for(Eigen::Index i = 0; i < m; ++i) entries.emplace_back(int(i), int(i), diagonal[i]);
   internal::Sparse_matrix A(m, m);
   A.setFromTriplets(entries.begin(), entries.end());
+  std::vector<Eigen::Triplet<double> >().swap(entries); // freed before the factorization, the peak
   Eigen::MatrixXd x;
   try
   {
