@@ -17,3 +17,11 @@ target_include_directories(cut_quality PRIVATE ${PROJECT_SOURCE_DIR}/test/Surfac
 target_link_libraries(cut_quality PRIVATE CGAL::Surface_mesh_cut_graph)
 target_compile_definitions(cut_quality PRIVATE NDEBUG CGAL_NDEBUG SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}")
 target_compile_options(cut_quality PRIVATE -O3)
+
+# bench_table1 --whole-run runs the cut_graph program on files, as a user does.
+if(TARGET cut_graph)
+  target_compile_definitions(bench_table1 PRIVATE SMCG_CUT_GRAPH_EXECUTABLE="$<TARGET_FILE:cut_graph>")
+  add_dependencies(bench_table1 cut_graph)
+else()
+  target_compile_definitions(bench_table1 PRIVATE SMCG_CUT_GRAPH_EXECUTABLE="cut_graph")
+endif()
