@@ -12,7 +12,7 @@
 namespace cut_graph_tool {
 
 /// Exit codes of the program.
-enum Exit_code { success = 0, bad_input = 1, usage_error = 2 };
+enum Exit_code { success = 0, bad_input = 1, usage_error = 2, could_not_write = 3 };
 
 struct Command
 {

@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
+#include "Arguments.h"
 #include "Polygon_soup_checks.h"
 #include "Polygon_soup_reader.h"
 
@@ -27,12 +28,26 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point_3;
 typedef CGAL::Surface_mesh<Point_3> Surface_mesh;
 
+/// What the reading may change on request.
+struct Input_options
+{
+  /// Merge the points at the same position (`weld_tolerance` 0) or closer than `weld_tolerance`
+  /// times the bounding-box diagonal, before the topology is read (weld_points).
+  bool weld = false;
+  double weld_tolerance = 0.;
+};
+
 /// What was noticed while reading, beside the mesh itself.
 struct Input_notes
 {
   std::size_t unreferenced_vertices = 0;   // dropped: used by no face
   std::size_t split_non_manifold_vertices = 0; // pinched vertices given one copy per fan of faces
   bool reoriented = false;
+  std::size_t welded_points = 0;           // with Input_options::weld: point records merged into another
+  std::size_t collapsed_faces = 0;         // with Input_options::weld: faces removed as two vertices merged
+  std::size_t triangulated_faces = 0;      // read_pipeline_mesh: faces of more than three sides triangulated
+  /// Boundary vertices of different components at the same point (coincident_boundary_points), or empty.
+  std::string coincident_boundaries;
 };
 
 inline std::string file_extension(const std::string& path)
@@ -108,7 +123,7 @@ inline void build_surface_mesh(const Flat_polygon_soup& soup, const Soup_edges& 
 /// Reads, checks and repairs `path` into a flat soup ready for build_surface_mesh, with its edges.
 /// On failure returns false and sets `error` to "<path>: <problem>". Cost: O(n).
 inline bool read_checked_soup(const std::string& path, Flat_polygon_soup& soup, Soup_edges& edges,
-                              std::string& error, Input_notes& notes)
+                              std::string& error, Input_notes& notes, const Input_options& options = Input_options())
 {
   const std::string extension = file_extension(path);
   if(extension != "off" && extension != "obj" && extension != "ply" && extension != "stl")
@@ -130,7 +145,23 @@ inline bool read_checked_soup(const std::string& path, Flat_polygon_soup& soup, 
     return false;
   }
   std::string().swap(data);
+  std::vector<std::uint32_t> file_index;
+  if(options.weld)
+  {
+    const Weld_notes weld = weld_points(soup, options.weld_tolerance, file_index);
+    notes.welded_points = weld.merged_points;
+    notes.collapsed_faces = weld.collapsed_faces;
+    if(soup.number_of_faces() == 0)
+    {
+      error = path + ": the mesh is empty after the weld (every face had two vertices merged)";
+      return false;
+    }
+  }
   notes.unreferenced_vertices = remove_unreferenced_points(soup, original_index);
+  if(options.weld) // the messages name the points of the file
+  {
+    for(std::uint32_t& i : original_index) i = file_index[i];
+  }
   if(!build_soup_edges(soup, original_index, edges, problem))
   {
     error = path + ": " + problem;
@@ -144,6 +175,7 @@ inline bool read_checked_soup(const std::string& path, Flat_polygon_soup& soup, 
   }
   if(notes.reoriented)
     build_soup_edges(soup, original_index, edges, problem); // cannot fail: the same edges
+  notes.coincident_boundaries = coincident_boundary_points(soup, edges, original_index);
   return true;
 }
 
@@ -153,12 +185,12 @@ inline bool read_checked_soup(const std::string& path, Flat_polygon_soup& soup, 
 /// used by no face are dropped, pinched vertices are split (one copy per fan of faces), faces are
 /// reoriented consistently when needed. Cost: O(n) time, flat arrays (no node-based containers).
 inline bool read_input_mesh(const std::string& path, Surface_mesh& mesh, std::string& error,
-                            Input_notes* notes = nullptr)
+                            Input_notes* notes = nullptr, const Input_options& options = Input_options())
 {
   Flat_polygon_soup soup;
   Soup_edges edges;
   Input_notes found;
-  if(!read_checked_soup(path, soup, edges, error, found))
+  if(!read_checked_soup(path, soup, edges, error, found, options))
     return false;
   build_surface_mesh(soup, edges, mesh);
   if(notes)
@@ -166,35 +198,67 @@ inline bool read_input_mesh(const std::string& path, Surface_mesh& mesh, std::st
   return true;
 }
 
-/// Checks that `mesh` can go through the cut-graph pipeline (triangles only, manifold vertices,
-/// no degenerate faces, one connected component). On failure returns false and sets `error`.
-inline bool check_pipeline_input(const std::string& path, const Surface_mesh& mesh, std::string& error)
+/// What keeps the main job from taking `mesh` (as read_input_mesh gave it, with its `notes`), at most
+/// `maximum` messages: boundary vertices of two components at the same point (a CAD export of
+/// patches: the message proposes --weld, since without the weld the atlas would tear the surface
+/// apart), then what check_mesh finds, each component on its own (manifold vertices, no degenerate
+/// faces), once the faces of more than three sides are triangulated in place (PMP::triangulate_faces,
+/// each face in its best-fitting plane; counted in `notes.triangulated_faces`).
+inline std::vector<std::string> pipeline_problems(Surface_mesh& mesh, Input_notes& notes, std::size_t maximum)
 {
-  const auto problems = CGAL::Surface_mesh_cut_graph::check_mesh(mesh, true, 3);
-  if(problems.empty())
-    return true;
-  error = path + ": ";
-  for(std::size_t i = 0; i < problems.size(); ++i)
-    error += (i > 0 ? "; " : "") + problems[i].message;
-  return false;
-}
-
-/// Reads and checks a mesh for the pipeline: read_input_mesh, then faces with more than three sides
-/// are triangulated (PMP::triangulate_faces, each face in its best-fitting plane; `triangulated`
-/// receives how many), then check_pipeline_input (a face that could not be triangulated is reported
-/// there).
-inline bool read_pipeline_mesh(const std::string& path, Surface_mesh& mesh, std::string& error,
-                               std::size_t* triangulated = nullptr)
-{
-  if(!read_input_mesh(path, mesh, error))
-    return false;
+  std::vector<std::string> problems;
+  if(!notes.coincident_boundaries.empty())
+    problems.push_back(notes.coincident_boundaries);
   std::size_t polygons = 0;
   for(Surface_mesh::Face_index f : faces(mesh))
     if(mesh.degree(f) > 3) ++polygons;
   if(polygons > 0)
     CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
-  if(triangulated) *triangulated = polygons;
-  return check_pipeline_input(path, mesh, error);
+  notes.triangulated_faces = polygons;
+  for(const auto& problem : CGAL::Surface_mesh_cut_graph::check_mesh(mesh, false, maximum))
+    if(problems.size() < maximum)
+      problems.push_back(problem.message);
+  return problems;
+}
+
+/// Reads a mesh for the main job: read_input_mesh (with `options`), then pipeline_problems; on a
+/// problem returns false and sets `error` to "<path>: <problems>".
+inline bool read_pipeline_mesh(const std::string& path, Surface_mesh& mesh, std::string& error,
+                               const Input_options& options = Input_options(), Input_notes* notes = nullptr)
+{
+  Input_notes found;
+  if(!read_input_mesh(path, mesh, error, &found, options))
+    return false;
+  const std::vector<std::string> problems = pipeline_problems(mesh, found, 3);
+  if(notes) *notes = found;
+  if(problems.empty())
+    return true;
+  error = path + ": ";
+  for(std::size_t i = 0; i < problems.size(); ++i)
+    error += (i > 0 ? "; " : "") + problems[i];
+  return false;
+}
+
+/// Takes --weld or --weld=TOLERANCE out of `arguments` into `options` (Arguments has no option
+/// with an optional value). \throws Usage_error for a tolerance outside [0, 1).
+inline void take_weld_option(std::vector<std::string>& arguments, Input_options& options)
+{
+  for(auto it = arguments.begin(); it != arguments.end();)
+  {
+    if(*it != "--weld" && it->rfind("--weld=", 0) != 0) { ++it; continue; }
+    options.weld = true;
+    if(it->size() > 7)
+    {
+      const std::string text = it->substr(7);
+      std::size_t used = 0;
+      double t = -1.;
+      try { t = std::stod(text, &used); } catch(const std::exception&) {}
+      if(used != text.size() || !(t >= 0. && t < 1.))
+        throw Usage_error("--weld=TOLERANCE needs a number in [0, 1), not '" + text + "'");
+      options.weld_tolerance = t;
+    }
+    it = arguments.erase(it);
+  }
 }
 
 } // namespace cut_graph_tool

@@ -8,6 +8,7 @@
 #include "Polygon_soup_reader.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -270,6 +271,188 @@ inline std::size_t split_non_manifold_points(Flat_polygon_soup& soup, const Soup
     vertex = fan_vertex[root];
   }
   return copies;
+}
+
+namespace internal {
+
+// The points of `soup` sorted by their coordinates (lexicographically), or by the cell of a grid
+// of step `cell` holding them when `cell` > 0.
+inline std::vector<std::uint32_t> points_sorted_by_position(const Flat_polygon_soup& soup, double cell,
+                                                            std::vector<std::array<double, 3> >& keys)
+{
+  const std::size_t n = soup.number_of_points();
+  keys.resize(n);
+  for(std::size_t p = 0; p < n; ++p)
+    for(int k = 0; k < 3; ++k)
+      keys[p][k] = cell > 0. ? std::floor(soup.coordinates[3 * p + k] / cell) : soup.coordinates[3 * p + k];
+  std::vector<std::uint32_t> order(n);
+  for(std::size_t p = 0; p < n; ++p) order[p] = static_cast<std::uint32_t>(p);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return keys[a] < keys[b] || (keys[a] == keys[b] && a < b);
+  });
+  return order;
+}
+
+// Unites the points closer than `distance` (> 0), through the grid of that step: each point meets
+// the points of the 27 cells around its own. Cost: O(n log n) for evenly spread points.
+inline void unite_close_points(const Flat_polygon_soup& soup, double distance, std::vector<std::uint32_t>& parent)
+{
+  std::vector<std::array<double, 3> > cells;
+  const std::vector<std::uint32_t> order = points_sorted_by_position(soup, distance, cells);
+  const double squared = distance * distance;
+  auto squared_distance = [&](std::uint32_t a, std::uint32_t b) {
+    double d = 0.;
+    for(int k = 0; k < 3; ++k)
+    {
+      const double x = soup.coordinates[3 * std::size_t(a) + k] - soup.coordinates[3 * std::size_t(b) + k];
+      d += x * x;
+    }
+    return d;
+  };
+  auto cell_less = [&](std::uint32_t a, const std::array<double, 3>& c) { return cells[a] < c; };
+  for(std::uint32_t p : order)
+    for(int dx = -1; dx <= 1; ++dx)
+      for(int dy = -1; dy <= 1; ++dy)
+        for(int dz = -1; dz <= 1; ++dz)
+        {
+          const std::array<double, 3> c{{cells[p][0] + dx, cells[p][1] + dy, cells[p][2] + dz}};
+          for(auto it = std::lower_bound(order.begin(), order.end(), c, cell_less);
+              it != order.end() && cells[*it] == c; ++it)
+            if(*it < p && squared_distance(*it, p) <= squared)
+              unite(parent, *it, p);
+        }
+}
+
+} // namespace internal
+
+/// What `weld_points` changed.
+struct Weld_notes
+{
+  std::size_t merged_points = 0;   // point records merged into another
+  std::size_t collapsed_faces = 0; // faces removed because two of their vertices were merged
+};
+
+/// Merges the points of `soup` (which passed check_faces_and_points) that are at the same position,
+/// or closer than `tolerance` times the diagonal of the bounding box when `tolerance` > 0 (and the
+/// chains of such points): each group keeps its first point. Faces whose vertices merge are
+/// removed. `file_index` receives, for each point kept, its index before the weld. Returns what
+/// was changed. Cost: O(n log n) (a sort of the points by position or by grid cell).
+inline Weld_notes weld_points(Flat_polygon_soup& soup, double tolerance, std::vector<std::uint32_t>& file_index)
+{
+  const std::size_t n = soup.number_of_points();
+  std::vector<std::uint32_t> parent(n);
+  for(std::size_t p = 0; p < n; ++p) parent[p] = static_cast<std::uint32_t>(p);
+  if(tolerance > 0.)
+  {
+    double low[3] = {1e300, 1e300, 1e300}, high[3] = {-1e300, -1e300, -1e300};
+    for(std::size_t p = 0; p < n; ++p)
+      for(int k = 0; k < 3; ++k)
+      {
+        low[k] = std::min(low[k], soup.coordinates[3 * p + k]);
+        high[k] = std::max(high[k], soup.coordinates[3 * p + k]);
+      }
+    const double diagonal = std::sqrt((high[0] - low[0]) * (high[0] - low[0]) + (high[1] - low[1]) * (high[1] - low[1]) +
+                                      (high[2] - low[2]) * (high[2] - low[2]));
+    if(diagonal > 0.)
+      internal::unite_close_points(soup, tolerance * diagonal, parent);
+  }
+  else
+  {
+    std::vector<std::array<double, 3> > positions;
+    const std::vector<std::uint32_t> order = internal::points_sorted_by_position(soup, 0., positions);
+    for(std::size_t i = 1; i < order.size(); ++i)
+      if(positions[order[i]] == positions[order[i - 1]])
+        internal::unite(parent, order[i - 1], order[i]);
+  }
+  // The root of a group is its smallest point (unite keeps the smaller root).
+  Weld_notes notes;
+  const std::uint32_t unset = Flat_polygon_soup::out_of_range_index;
+  std::vector<std::uint32_t> new_index(n, unset);
+  file_index.clear();
+  for(std::size_t p = 0; p < n; ++p)
+  {
+    const std::uint32_t root = internal::find_root(parent, static_cast<std::uint32_t>(p));
+    if(root == p)
+    {
+      new_index[p] = static_cast<std::uint32_t>(file_index.size());
+      std::copy_n(soup.coordinates.begin() + 3 * p, 3, soup.coordinates.begin() + 3 * file_index.size());
+      file_index.push_back(static_cast<std::uint32_t>(p));
+    }
+    else
+      ++notes.merged_points;
+  }
+  soup.coordinates.resize(3 * file_index.size());
+  // Faces renumbered in place; a face with a repeated vertex after the weld is dropped.
+  std::vector<std::uint32_t> scratch;
+  std::size_t write = 0, kept_faces = 0;
+  for(std::size_t f = 0; f < soup.number_of_faces(); ++f)
+  {
+    const std::size_t start = write;
+    for(std::size_t c = soup.face_start[f]; c < soup.face_start[f + 1]; ++c)
+      soup.indices[write++] = new_index[internal::find_root(parent, soup.indices[c])];
+    std::uint32_t repeated;
+    if(internal::has_repeated_vertex(soup.indices.data() + start, soup.indices.data() + write, scratch, repeated))
+    {
+      write = start;
+      ++notes.collapsed_faces;
+      continue;
+    }
+    soup.face_start[++kept_faces] = write;
+  }
+  soup.indices.resize(write);
+  soup.face_start.resize(kept_faces + 1);
+  return notes;
+}
+
+/// Finds the boundary points of different connected components (through shared edges) that are at
+/// the same position while being different points of the file (`original_index`; the copies made
+/// by split_non_manifold_points are one point of the file). Returns an empty string if there are
+/// none, else a message naming two such points, how many there are, and proposing --weld.
+/// Cost: O(n) plus a sort of the boundary points.
+inline std::string coincident_boundary_points(const Flat_polygon_soup& soup, const Soup_edges& edges,
+                                              const std::vector<std::uint32_t>& original_index)
+{
+  const std::vector<std::uint32_t>& v = soup.indices;
+  std::vector<std::uint32_t> boundary;
+  for(std::size_t e = 0; e < edges.number_of_edges(); ++e)
+    if(edges.edge_corner[2 * e + 1] == Soup_edges::no_corner)
+    {
+      const std::uint32_t c = edges.edge_corner[2 * e];
+      boundary.push_back(v[c]);
+      boundary.push_back(v[edges.next_corner[c]]);
+    }
+  if(boundary.empty())
+    return std::string();
+  // Components of points, through the corners of each face.
+  std::vector<std::uint32_t> component(soup.number_of_points());
+  for(std::size_t p = 0; p < component.size(); ++p) component[p] = static_cast<std::uint32_t>(p);
+  for(std::size_t f = 0; f < soup.number_of_faces(); ++f)
+    for(std::size_t c = soup.face_start[f] + 1; c < soup.face_start[f + 1]; ++c)
+      internal::unite(component, v[soup.face_start[f]], v[c]);
+  const double* x = soup.coordinates.data();
+  auto less = [&](std::uint32_t a, std::uint32_t b) {
+    return std::lexicographical_compare(x + 3 * std::size_t(a), x + 3 * std::size_t(a) + 3, x + 3 * std::size_t(b),
+                                        x + 3 * std::size_t(b) + 3);
+  };
+  std::sort(boundary.begin(), boundary.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return less(a, b) || (!less(b, a) && a < b);
+  });
+  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
+  std::size_t coincidences = 0;
+  std::uint32_t first = 0, second = 0;
+  for(std::size_t i = 1; i < boundary.size(); ++i)
+  {
+    const std::uint32_t a = boundary[i - 1], b = boundary[i];
+    if(less(a, b) || original_index[a] == original_index[b] ||
+       internal::find_root(component, a) == internal::find_root(component, b))
+      continue;
+    if(coincidences++ == 0) { first = a; second = b; }
+  }
+  if(coincidences == 0)
+    return std::string();
+  return "boundary vertices " + std::to_string(original_index[first]) + " and " + std::to_string(original_index[second]) +
+         " of two connected components are at the same point (" + std::to_string(coincidences) +
+         " such pairs): the components are probably patches of one surface; --weld merges coincident points";
 }
 
 /// Orients the faces consistently by a breadth-first search over faces through shared edges,

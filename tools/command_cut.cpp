@@ -5,17 +5,20 @@
 #include "Command_registry.h"
 #include "Json.h"
 #include "Mesh_input.h"
+#include "Output_files.h"
 #include "Peak_memory.h"
 
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
+#include <CGAL/Surface_mesh_cut_graph/compute_cut_graph_atlas.h>
 #include <CGAL/Surface_mesh_cut_graph/measure_cut.h>
 #include <CGAL/Surface_mesh_cut_graph/IO/write_unfolded_obj.h>
 #include <CGAL/Surface_mesh_cut_graph/IO/write_unfolding_svg.h>
-#include <CGAL/Surface_mesh_cut_graph/IO/internal/Atomic_file.h>
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cstring>
 #include <iostream>
 
 namespace cut_graph_tool {
@@ -56,9 +59,18 @@ const char* cut_help =
   "  --select length|l2|linf  compute a family of members (both meridian choices x bifurcations with the\n"
   "                           single and paper schedules, no bifurcations; and the source point if given)\n"
   "                           and keep the one with the shortest cut or the least L2 / Linf stretch\n"
+  "  --weld[=TOLERANCE]       merge the points at the same position (closer than TOLERANCE times the\n"
+  "                           bounding-box diagonal when given) before the topology is read: CAD\n"
+  "                           exports with every patch apart; faces whose vertices merge are dropped\n"
+  "  --margin M               several components: each is cut and unfolded on its own, and the charts\n"
+  "                           are packed into the unit square scaled to their 3D areas, M apart and\n"
+  "                           from the sides (default 0.01); the report lists each under \"components\"\n"
+  "  --timings                put the stage times and the peak memory in the report (without it, the\n"
+  "                           same input and options give the same bytes in every output)\n"
   "  --quiet                  no summary on standard output\n"
   "Exit codes: 0 success, 1 bad input or a stage that cannot be done (the message says why),\n"
-  "2 usage error. Outputs are written only when every stage succeeded.\n";
+  "2 usage error, 3 an output could not be written. The outputs are one set, written only when\n"
+  "every stage succeeded: all of them, or none.\n";
 
 SMCG::Link_variant parse_join(const std::string& text, std::size_t& source)
 {
@@ -117,38 +129,44 @@ Json topology_json(const SMCG::Mesh_topology& t)
   return j;
 }
 
-int run_cut(const std::vector<std::string>& raw)
+// Everything the command line asks of one run.
+struct Cut_job
 {
-  Arguments arguments(raw,
-                      {"--function", "--levels", "--meridian", "--link-paths", "--snap", "--join", "--weights",
-                       "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select"},
-                      {"--quiet"}, {{"-o", "--output"}});
-  if(arguments.positional().size() != 1)
-    throw Usage_error("expected one mesh file");
-  if(!arguments.has("--output"))
-    throw Usage_error("the output file -o OUT.obj is required");
-  const std::string path = arguments.positional()[0];
-  const std::string function = arguments.value("--function", "height");
-  const long levels = arguments.integer("--levels", 16);
-  if(levels < 1)
-    throw Usage_error("--levels needs a positive number");
-
+  std::string path, function;
+  long levels = 16;
   SMCG::Cut_graph_options options;
+  bool select = false, quiet = false, timings = false;
+  SMCG::Member_criterion criterion = SMCG::Member_criterion::cut_length;
+  Input_options input;
+  double margin = 0.01;
+  std::string output, cut, report, svg;
+  bool function_and_join_given = false; // the report's defaults_used
+  double read_ms = 0.;                   // the time the input took to read (set by run_cut)
+};
+
+double number_option(const Arguments& arguments, const std::string& name, double fallback, double low, double high)
+{
+  if(!arguments.has(name)) return fallback;
+  const std::string text = arguments.value(name);
+  std::size_t used = 0;
+  double t = low - 1.;
+  try { t = std::stod(text, &used); } catch(const std::exception&) {}
+  if(used != text.size() || !(t >= low && t < high))
+    throw Usage_error(name + " needs a number in [" + std::to_string(low) + ", " + std::to_string(high) + "), not '" +
+                      text + "'");
+  return t;
+}
+
+// The options of the cut-graph family's member (--meridian ... --select).
+void parse_member_options(const Arguments& arguments, Cut_job& job)
+{
+  SMCG::Cut_graph_options& options = job.options;
   const std::string meridian = arguments.value("--meridian", "shortest");
   if(meridian == "shortest") options.meridian = SMCG::Meridian_choice::shortest;
   else if(meridian == "sliced") options.meridian = SMCG::Meridian_choice::sliced_shortest;
   else if(meridian == "middle") options.meridian = SMCG::Meridian_choice::middle;
   else throw Usage_error("--meridian must be shortest, sliced or middle, not '" + meridian + "'");
-  if(arguments.has("--snap"))
-  {
-    const std::string text = arguments.value("--snap");
-    std::size_t used = 0;
-    double t = -1.;
-    try { t = std::stod(text, &used); } catch(const std::exception&) {}
-    if(used != text.size() || !(t >= 0. && t < 0.5))
-      throw Usage_error("--snap needs a number in [0, 0.5), not '" + text + "'");
-    options.snap_tolerance = t;
-  }
+  options.snap_tolerance = number_option(arguments, "--snap", options.snap_tolerance, 0., 0.5);
   const std::string link_paths = arguments.value("--link-paths", "shortened");
   if(link_paths == "segment") options.straighten_links = false;
   else if(link_paths != "shortened")
@@ -161,94 +179,52 @@ int run_cut(const std::vector<std::string>& raw)
   else throw Usage_error("--schedule must be paper or single, not '" + schedule + "'");
   try { options.unfolding.method = SMCG::parameterization_method_from_name(arguments.value("--unfold", "mean-value")); }
   catch(const std::invalid_argument& e) { throw Usage_error(e.what()); }
-  const bool select = arguments.has("--select");
-  SMCG::Member_criterion criterion = SMCG::Member_criterion::cut_length;
-  if(select)
+  job.select = arguments.has("--select");
+  if(job.select)
   {
     const std::string name = arguments.value("--select");
     bool known = false;
     for(SMCG::Member_criterion c : {SMCG::Member_criterion::cut_length, SMCG::Member_criterion::l2_stretch,
                                     SMCG::Member_criterion::linf_stretch})
-      if(name == SMCG::member_criterion_name(c)) { criterion = c; known = true; }
+      if(name == SMCG::member_criterion_name(c)) { job.criterion = c; known = true; }
     if(!known) throw Usage_error("--select must be length, l2 or linf, not '" + name + "'");
   }
+}
 
-  const auto start = std::chrono::steady_clock::now();
-  Surface_mesh mesh;
-  std::string error;
-  std::size_t triangulated = 0;
-  if(!read_pipeline_mesh(path, mesh, error, &triangulated))
-  {
-    std::cerr << "cut_graph: " << error << "\n";
-    return bad_input;
-  }
-  const double read_ms = SMCG::internal::milliseconds_since(start);
-  if(triangulated > 0 && !arguments.has("--quiet"))
-    std::cerr << "cut_graph: " << path << ": note: " << triangulated << " faces with more than three sides were "
-              << "triangulated\n";
+Cut_job parse_cut_job(std::vector<std::string> raw)
+{
+  Cut_job job;
+  take_weld_option(raw, job.input);
+  Arguments arguments(raw,
+                      {"--function", "--levels", "--meridian", "--link-paths", "--snap", "--join", "--weights",
+                       "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select", "--margin"},
+                      {"--quiet", "--timings"}, {{"-o", "--output"}});
+  if(arguments.positional().size() != 1)
+    throw Usage_error("expected one mesh file");
+  if(!arguments.has("--output"))
+    throw Usage_error("the output file -o OUT.obj is required");
+  job.path = arguments.positional()[0];
+  job.function = arguments.value("--function", "height");
+  job.levels = arguments.integer("--levels", 16);
+  if(job.levels < 1)
+    throw Usage_error("--levels needs a positive number");
+  parse_member_options(arguments, job);
+  job.margin = number_option(arguments, "--margin", job.margin, 0., 0.25);
+  job.quiet = arguments.has("--quiet");
+  job.timings = arguments.has("--timings");
+  job.output = arguments.value("--output");
+  job.cut = arguments.value("--cut");
+  job.report = arguments.value("--report");
+  job.svg = arguments.value("--svg");
+  job.function_and_join_given = arguments.has("--function") && arguments.has("--join");
+  return job;
+}
 
-  // 1. The scalar field.
-  auto field_start = std::chrono::steady_clock::now();
-  auto f = mesh.add_property_map<Surface_mesh::Vertex_index, double>("v:cut_graph_function", 0.).first;
-  try { SMCG::compute_scalar_function(mesh, function, f); }
-  catch(const std::exception& e)
-  {
-    std::cerr << "cut_graph: " << path << ": the function " << function << " cannot be computed: " << e.what() << "\n";
-    return bad_input;
-  }
-  const double field_ms = SMCG::internal::milliseconds_since(field_start);
-
-  // 2-5. Reeb graph, handle cuts, link paths, schema, unfolding.
-  SMCG::Reeb_graph_options reeb_options;
-  reeb_options.number_of_levels = static_cast<std::size_t>(levels);
-  typedef decltype(f) Function_map;
-  std::unique_ptr<SMCG::Cut_graph_family<Surface_mesh, Function_map> > family;
-  SMCG::Cut_graph_result<Surface_mesh> result;
-  std::vector<SMCG::Member_summary> members;
-  std::size_t selected = 0;
-  try
-  {
-    family.reset(new SMCG::Cut_graph_family<Surface_mesh, Function_map>(mesh, f, reeb_options));
-    if(select)
-    {
-      selected = family->compute_best(SMCG::standard_family_members(options), criterion, result, &members);
-      options = members[selected].options;
-    }
-    else
-      family->compute(options, result);
-  }
-  catch(const SMCG::No_handle_cut_error& e)
-  {
-    std::cerr << "cut_graph: " << path << ": " << e.what() << "\n";
-    return bad_input;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "cut_graph: " << path << ": " << e.what() << "\n";
-    return bad_input;
-  }
-  if(result.unfolding.status != SMCG::Unfolding_status::ok)
-  {
-    std::cerr << "cut_graph: " << path << ": the unfolding failed: " << result.unfolding.message << "\n";
-    return bad_input;
-  }
-  if(result.unfolding.has_fallen_back())
-    std::cerr << "cut_graph: " << path << ": note: " << result.unfolding.fallback_reason << "\n";
-  if(result.cut_graph.statistics.cotangent_fallbacks > 0)
-    std::cerr << "cut_graph: " << path << ": note: " << cotangent_fallback_note(result.cut_graph.statistics) << "\n";
-  const auto& reeb = family->reeb_graph();
-  const auto& refined = result.cut_graph.refined_mesh;
-  auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), refined);
-  result.copy_uv(uv);
-
-  // The report.
-  Json report = Json::object();
-  report["file"] = path;
-  report["input"] = topology_json(result.input_topology);
-  report["input"]["triangulated_faces"] = triangulated;
-  Json& settings = report["options"] = Json::object();
-  settings["function"] = function;
-  settings["levels"] = levels;
+Json options_json(const Cut_job& job, const SMCG::Cut_graph_options& options)
+{
+  Json settings = Json::object();
+  settings["function"] = job.function;
+  settings["levels"] = job.levels;
   settings["meridian"] = SMCG::to_string(options.meridian);
   settings["link_paths"] = options.straighten_links ? "shortened" : "segment";
   settings["snap_tolerance"] = options.snap_tolerance;
@@ -258,30 +234,45 @@ int run_cut(const std::vector<std::string>& raw)
   settings["weights"] = weights_name(options.weights);
   settings["schedule"] = SMCG::embedding_schedule_name(options.schedule);
   settings["unfold"] = SMCG::parameterization_method_name(options.unfolding.method);
-  settings["defaults_used"] = arguments.has("--function") && arguments.has("--join") ? "none" :
+  if(job.input.weld)
+    settings["weld_tolerance"] = job.input.weld_tolerance;
+  settings["defaults_used"] = job.function_and_join_given ? "none" :
     "unset options take the defaults: height along the principal axis, 16 levels, shortest meridians, "
     "bifurcations, mean-value weights, single embedding, mean-value unfolding on the unit circle";
-  if(select)
+  return settings;
+}
+
+Json family_json(SMCG::Member_criterion criterion, std::size_t selected, const std::vector<SMCG::Member_summary>& members,
+                 bool timings)
+{
+  Json family = Json::object();
+  family["criterion"] = SMCG::member_criterion_name(criterion);
+  family["selected"] = selected;
+  Json& list = family["members"] = Json::array();
+  for(const SMCG::Member_summary& m : members)
   {
-    Json& family_json = report["family"] = Json::object();
-    family_json["criterion"] = SMCG::member_criterion_name(criterion);
-    family_json["selected"] = selected;
-    Json& list = family_json["members"] = Json::array();
-    for(const SMCG::Member_summary& m : members)
-    {
-      Json j = Json::object();
-      j["meridian"] = SMCG::to_string(m.options.meridian);
-      j["join"] = SMCG::link_variant_name(m.options.join);
-      j["schedule"] = SMCG::embedding_schedule_name(m.options.schedule);
-      j["valid"] = m.valid;
-      if(!m.valid) j["error"] = m.error;
-      j["length"] = m.cut_length;
-      j["l2_stretch"] = m.l2_stretch;
-      j["linf_stretch"] = m.linf_stretch;
-      j["milliseconds"] = m.milliseconds;
-      list.push_back(j);
-    }
+    Json j = Json::object();
+    j["meridian"] = SMCG::to_string(m.options.meridian);
+    j["join"] = SMCG::link_variant_name(m.options.join);
+    j["schedule"] = SMCG::embedding_schedule_name(m.options.schedule);
+    j["valid"] = m.valid;
+    if(!m.valid) j["error"] = m.error;
+    j["length"] = m.cut_length;
+    j["l2_stretch"] = m.l2_stretch;
+    j["linf_stretch"] = m.linf_stretch;
+    if(timings) j["milliseconds"] = m.milliseconds;
+    list.push_back(j);
   }
+  return family;
+}
+
+typedef SMCG::Cut_graph_result<Surface_mesh> Result;
+
+// The stages of one member (one component) into `report`: Reeb graph, handle cuts, M*, cut-graph,
+// cut measures, schema, disk, unfolding.
+template <class ReebGraph>
+void add_member_json(Json& report, const ReebGraph& reeb, const Result& result, const SMCG::Cut_measures& measures)
+{
   Json& reeb_json = report["reeb_graph"] = Json::object();
   reeb_json["nodes"] = reeb.number_of_nodes();
   reeb_json["arcs"] = reeb.number_of_arcs();
@@ -313,8 +304,6 @@ int run_cut(const std::vector<std::string>& raw)
   cut_graph["embedding_flipped_triangles"] = statistics.flipped_triangles;
   cut_graph["cotangent_fallbacks"] = statistics.cotangent_fallbacks;
   cut_graph["cotangent_fallback"] = statistics.cotangent_fallbacks > 0 ? cotangent_fallback_note(statistics) : "";
-  // Smoothness and slivers of the cut on the refined surface (measure_cut.h).
-  const SMCG::Cut_measures measures = SMCG::measure_cut(refined, result.cut_graph.seam_edges);
   Json& cut_measures = report["cut_measures"] = Json::object();
   cut_measures["length"] = measures.length;
   cut_measures["turning_per_diagonal"] = measures.turning_per_diagonal;
@@ -348,46 +337,150 @@ int run_cut(const std::vector<std::string>& raw)
   parameterization["linf_stretch"] = result.unfolding.distortion.linf_stretch;
   parameterization["flipped_triangles"] = result.unfolding.distortion.flipped_triangles;
   parameterization["unfolded_is_disk"] = result.unfolding.topology.is_disk();
-  Json& timings = report["timings_ms"] = Json::object();
-  timings["read_input"] = read_ms;
+}
+
+Json timings_json(const Result& result, double field_ms)
+{
+  Json timings = Json::object();
   timings["function"] = field_ms;
   timings["reeb_graph"] = result.timings.reeb_graph;
   timings["handle_cuts"] = result.timings.handle_cuts;
   timings["cut_graph"] = result.timings.cut_graph;
   timings["schema"] = result.timings.schema;
   timings["unfolding"] = result.timings.unfolding;
-  timings["total"] = SMCG::internal::milliseconds_since(start);
+  return timings;
+}
 
-  // Outputs, each written atomically, only now that every stage succeeded.
-  const auto write_start = std::chrono::steady_clock::now();
-  try
+// The notes of the reading, in the report's "input".
+void add_input_notes(Json& input, const Input_notes& notes, const Input_options& options)
+{
+  input["triangulated_faces"] = notes.triangulated_faces;
+  if(options.weld)
   {
-    SMCG::IO::write_unfolded_obj(arguments.value("--output"), refined, uv);
-    if(arguments.has("--cut"))
-      SMCG::IO::write_polylines_obj(arguments.value("--cut"), result.cut_graph.polylines);
-    if(arguments.has("--svg"))
-      SMCG::IO::write_unfolding_svg(arguments.value("--svg"), refined, uv);
+    input["welded_points"] = notes.welded_points;
+    input["collapsed_faces"] = notes.collapsed_faces;
+  }
+}
+
+// Notes on standard error: triangulation, weld, fallbacks of one member.
+void print_member_notes(const std::string& where, const Result& result)
+{
+  if(result.unfolding.has_fallen_back())
+    std::cerr << "cut_graph: " << where << ": note: " << result.unfolding.fallback_reason << "\n";
+  if(result.cut_graph.statistics.cotangent_fallbacks > 0)
+    std::cerr << "cut_graph: " << where << ": note: " << cotangent_fallback_note(result.cut_graph.statistics) << "\n";
+}
+
+void print_input_notes(const Cut_job& job, const Input_notes& notes)
+{
+  if(job.quiet) return;
+  if(notes.triangulated_faces > 0)
+    std::cerr << "cut_graph: " << job.path << ": note: " << notes.triangulated_faces
+              << " faces with more than three sides were triangulated\n";
+  if(job.input.weld)
+    std::cerr << "cut_graph: " << job.path << ": note: --weld merged " << notes.welded_points << " points"
+              << (notes.collapsed_faces > 0 ? " and dropped " + std::to_string(notes.collapsed_faces) +
+                                                " faces whose vertices merged" : std::string()) << "\n";
+}
+
+// Writes the outputs as one set (Output_files); throws Output_error. With --timings, the report
+// gets the time of the other outputs' writes and the peak memory of the run but for its own write.
+template <class UVMap, class Polylines>
+void write_outputs(const Cut_job& job, const Surface_mesh& refined, UVMap uv, const Polylines& polylines, Json report,
+                   std::size_t input_vertices)
+{
+  const auto write_start = std::chrono::steady_clock::now();
+  Output_files files;
+  files.write(job.output, [&](std::ostream& out) { SMCG::IO::write_unfolded_obj(out, refined, uv); });
+  if(!job.cut.empty())
+    files.write(job.cut, [&](std::ostream& out) { SMCG::IO::write_polylines_obj(out, polylines); });
+  if(!job.svg.empty())
+    files.write(job.svg, [&](std::ostream& out) { SMCG::IO::write_unfolding_svg(out, refined, uv); }, 6);
+  if(job.timings)
+  {
+    report["timings_ms"]["read_input"] = job.read_ms;
     report["timings_ms"]["write_outputs"] = SMCG::internal::milliseconds_since(write_start);
-    // The peak of the whole run but for the report's own write.
     report["memory"]["peak_resident_bytes"] = peak_resident_bytes();
     report["memory"]["peak_bytes_per_input_vertex"] =
-      double(peak_resident_bytes()) / double(std::max<std::size_t>(1, result.input_topology.vertices));
-    if(arguments.has("--report"))
-      SMCG::internal::write_file_atomically(arguments.value("--report"),
-                                            [&](std::ostream& out) { out << report.dump() << "\n"; });
+      double(peak_resident_bytes()) / double(std::max<std::size_t>(1, input_vertices));
+  }
+  if(!job.report.empty())
+    files.write(job.report, [&](std::ostream& out) { out << report.dump() << "\n"; });
+  files.commit();
+}
+
+// One connected component: the cut-graph family of the whole mesh, one disk.
+int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
+               std::chrono::steady_clock::time_point start)
+{
+  SMCG::Cut_graph_options options = job.options;
+  const std::string& path = job.path;
+  auto field_start = std::chrono::steady_clock::now();
+  auto f = mesh.add_property_map<Surface_mesh::Vertex_index, double>("v:cut_graph_function", 0.).first;
+  try { SMCG::compute_scalar_function(mesh, job.function, f); }
+  catch(const std::exception& e)
+  {
+    std::cerr << "cut_graph: " << path << ": the function " << job.function << " cannot be computed: " << e.what() << "\n";
+    return bad_input;
+  }
+  const double field_ms = SMCG::internal::milliseconds_since(field_start);
+  SMCG::Reeb_graph_options reeb_options;
+  reeb_options.number_of_levels = static_cast<std::size_t>(job.levels);
+  typedef decltype(f) Function_map;
+  std::unique_ptr<SMCG::Cut_graph_family<Surface_mesh, Function_map> > family;
+  Result result;
+  std::vector<SMCG::Member_summary> members;
+  std::size_t selected = 0;
+  try
+  {
+    family.reset(new SMCG::Cut_graph_family<Surface_mesh, Function_map>(mesh, f, reeb_options));
+    if(job.select)
+    {
+      selected = family->compute_best(SMCG::standard_family_members(options), job.criterion, result, &members);
+      options = members[selected].options;
+    }
+    else
+      family->compute(options, result);
   }
   catch(const std::exception& e)
   {
-    std::cerr << "cut_graph: cannot write the outputs: " << e.what() << "\n";
+    std::cerr << "cut_graph: " << path << ": " << e.what() << "\n";
     return bad_input;
   }
+  if(result.unfolding.status != SMCG::Unfolding_status::ok)
+  {
+    std::cerr << "cut_graph: " << path << ": the unfolding failed: " << result.unfolding.message << "\n";
+    return bad_input;
+  }
+  print_member_notes(path, result);
+  const auto& refined = result.cut_graph.refined_mesh;
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), refined);
+  result.copy_uv(uv);
+  const SMCG::Cut_measures measures = SMCG::measure_cut(refined, result.cut_graph.seam_edges);
 
-  if(!arguments.has("--quiet"))
+  Json report = Json::object();
+  report["file"] = path;
+  report["input"] = topology_json(result.input_topology);
+  add_input_notes(report["input"], notes, job.input);
+  report["options"] = options_json(job, options);
+  if(job.select)
+    report["family"] = family_json(job.criterion, selected, members, job.timings);
+  add_member_json(report, family->reeb_graph(), result, measures);
+  if(job.timings)
+  {
+    report["timings_ms"] = timings_json(result, field_ms);
+    report["timings_ms"]["total"] = SMCG::internal::milliseconds_since(start);
+  }
+  write_outputs(job, refined, uv, result.cut_graph.polylines, report, result.input_topology.vertices);
+
+  if(!job.quiet)
   {
     const auto& in = result.input_topology;
+    const auto& reeb = family->reeb_graph();
+    const auto& statistics = result.cut_graph.statistics;
     std::cout << path << ": " << in.vertices << " vertices, genus " << in.genus << ", " << in.boundaries
               << " boundaries\n"
-              << "  f = " << function << "; Reeb graph: " << reeb.number_of_nodes() << " nodes, "
+              << "  f = " << job.function << "; Reeb graph: " << reeb.number_of_nodes() << " nodes, "
               << reeb.number_of_arcs() << " arcs, " << reeb.number_of_loops() << " loops\n"
               << "  " << result.handle_cuts.size() << " handle cuts -> M*: genus " << result.genus0_topology.genus
               << ", " << result.genus0_topology.boundaries << " boundaries\n"
@@ -406,14 +499,154 @@ int run_cut(const std::vector<std::string>& raw)
               << ", " << result.unfolding.distortion.flipped_triangles << " flipped triangles\n"
               << (result.unfolding.has_fallen_back() ? "  note: " + result.unfolding.fallback_reason + "\n" : "")
               << (statistics.cotangent_fallbacks > 0 ? "  note: " + cotangent_fallback_note(statistics) + "\n" : "")
-              << (select ? "  selected member " + std::to_string(selected) + " of " + std::to_string(members.size()) +
-                             " by " + SMCG::member_criterion_name(criterion) + " (" +
-                             SMCG::to_string(options.meridian) + " meridians, " +
-                             SMCG::embedding_schedule_name(options.schedule) + " schedule)\n"
-                         : std::string())
+              << (job.select ? "  selected member " + std::to_string(selected) + " of " + std::to_string(members.size()) +
+                                 " by " + SMCG::member_criterion_name(job.criterion) + " (" +
+                                 SMCG::to_string(options.meridian) + " meridians, " +
+                                 SMCG::embedding_schedule_name(options.schedule) + " schedule)\n"
+                             : std::string())
               << "  total " << SMCG::internal::milliseconds_since(start) << " ms\n";
   }
   return success;
+}
+
+// A field specification that names vertices of the whole mesh (geodesic:I..., harmonic:MAX,MIN).
+bool names_vertices(const std::string& function)
+{
+  for(const char* kind : {"geodesic:", "harmonic:"})
+  {
+    const std::size_t n = std::strlen(kind);
+    if(function.compare(0, n, kind) == 0 && function.size() > n && std::isdigit(static_cast<unsigned char>(function[n])))
+      return true;
+  }
+  return false;
+}
+
+Json chart_json(const SMCG::Cut_graph_chart<Surface_mesh>& chart, const Cut_job& job)
+{
+  Json j = Json::object();
+  j["input"] = topology_json(chart.result.input_topology);
+  if(job.select)
+    j["family"] = family_json(job.criterion, chart.selected_member, chart.members, job.timings);
+  const SMCG::Cut_measures measures =
+    SMCG::measure_cut(chart.result.cut_graph.refined_mesh, chart.result.cut_graph.seam_edges);
+  add_member_json(j, chart.family->reeb_graph(), chart.result, measures);
+  Json& packing = j["chart"] = Json::object();
+  packing["area"] = chart.area;
+  packing["unfolded_area"] = chart.uv_area;
+  packing["scale"] = chart.scale;
+  packing["rotated"] = chart.rotated;
+  packing["translation"] = Json::array();
+  packing["translation"].push_back(chart.translation.x());
+  packing["translation"].push_back(chart.translation.y());
+  if(job.timings)
+    j["timings_ms"] = timings_json(chart.result, 0.);
+  return j;
+}
+
+// Several connected components: each cut and unfolded on its own, the charts packed (the atlas).
+int run_atlas(const Cut_job& job, const Surface_mesh& mesh, const SMCG::Mesh_topology& topology,
+              const Input_notes& notes, std::chrono::steady_clock::time_point start)
+{
+  const std::string& path = job.path;
+  const std::string components = std::to_string(topology.components) + " connected components";
+  if(names_vertices(job.function) || job.options.join == SMCG::Link_variant::source_point)
+  {
+    std::cerr << "cut_graph: " << path << ": the mesh has " << components << ", each cut on its own: "
+              << "vertex indices in --function or --join source: would name a vertex of one component only "
+              << "(use the defaults, or --function file:PATH with one value per vertex)\n";
+    return bad_input;
+  }
+  // file:PATH gives one value per vertex of the whole mesh: read once, each component takes its own.
+  std::vector<double> whole_field;
+  if(job.function.rfind("file:", 0) == 0)
+  {
+    auto f = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+    try { SMCG::compute_scalar_function(mesh, job.function, f); }
+    catch(const std::exception& e)
+    {
+      std::cerr << "cut_graph: " << path << ": the function " << job.function << " cannot be computed: " << e.what() << "\n";
+      return bad_input;
+    }
+    for(auto v : vertices(mesh)) whole_field.push_back(get(f, v));
+  }
+  auto field = [&](const Surface_mesh& component, auto f, const std::vector<std::size_t>& input_vertices) {
+    if(whole_field.empty())
+      SMCG::compute_scalar_function(component, job.function, f);
+    else
+    {
+      std::size_t k = 0;
+      for(auto v : vertices(component)) put(f, v, whole_field[input_vertices[k++]]);
+    }
+  };
+  SMCG::Cut_graph_atlas_options options;
+  options.cut = job.options;
+  options.reeb.number_of_levels = static_cast<std::size_t>(job.levels);
+  if(job.select) { options.members = SMCG::standard_family_members(job.options); options.criterion = job.criterion; }
+  options.margin = job.margin;
+  SMCG::Cut_graph_atlas<Surface_mesh> atlas;
+  try { SMCG::compute_cut_graph_atlas(mesh, field, atlas, options); }
+  catch(const std::exception& e)
+  {
+    std::cerr << "cut_graph: " << path << " (" << components << "): " << e.what() << "\n";
+    return bad_input;
+  }
+  for(std::size_t c = 0; c < atlas.charts.size(); ++c)
+    print_member_notes(path + " component " + std::to_string(c), atlas.charts[c]->result);
+
+  Json report = Json::object();
+  report["file"] = path;
+  report["input"] = topology_json(topology);
+  add_input_notes(report["input"], notes, job.input);
+  report["options"] = options_json(job, job.options);
+  Json& atlas_json = report["atlas"] = Json::object();
+  atlas_json["charts"] = atlas.charts.size();
+  atlas_json["margin"] = job.margin;
+  Json& list = report["components"] = Json::array();
+  for(const auto& chart : atlas.charts)
+    list.push_back(chart_json(*chart, job));
+  if(job.timings)
+    report["timings_ms"]["total"] = SMCG::internal::milliseconds_since(start);
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), atlas.refined_mesh);
+  atlas.copy_uv(uv);
+  write_outputs(job, atlas.refined_mesh, uv, atlas.polylines, report, topology.vertices);
+
+  if(!job.quiet)
+  {
+    std::cout << path << ": " << topology.vertices << " vertices, " << components << ": an atlas of "
+              << atlas.charts.size() << " charts in the unit square (margin " << job.margin << ")\n";
+    for(std::size_t c = 0; c < atlas.charts.size(); ++c)
+    {
+      const Result& r = atlas.charts[c]->result;
+      std::cout << "  component " << c << ": " << r.input_topology.faces << " faces, genus " << r.input_topology.genus
+                << ", " << r.input_topology.boundaries << " boundaries; " << r.handle_cuts.size()
+                << " handle cuts, cut length " << r.cut_graph.statistics.cut_length << ", schema ("
+                << r.schema.number_of_sides() << " sides) " << abbreviated(r.schema.to_string()) << "; L2 stretch "
+                << r.unfolding.distortion.l2_stretch << ", " << r.unfolding.distortion.flipped_triangles
+                << " flipped triangles\n";
+    }
+    std::cout << "  total " << SMCG::internal::milliseconds_since(start) << " ms\n";
+  }
+  return success;
+}
+
+int run_cut(const std::vector<std::string>& raw)
+{
+  Cut_job job = parse_cut_job(raw);
+  const auto start = std::chrono::steady_clock::now();
+  Surface_mesh mesh;
+  std::string error;
+  Input_notes notes;
+  if(!read_pipeline_mesh(job.path, mesh, error, job.input, &notes))
+  {
+    std::cerr << "cut_graph: " << error << "\n";
+    return bad_input;
+  }
+  job.read_ms = SMCG::internal::milliseconds_since(start);
+  print_input_notes(job, notes);
+  const SMCG::Mesh_topology topology = SMCG::compute_mesh_topology(mesh);
+  if(topology.components > 1)
+    return run_atlas(job, mesh, topology, notes, start);
+  return run_single(job, mesh, notes, start);
 }
 
 Command_registration registration("cut", {"cut MESH open along a cut-graph and unfold it (the main job; "

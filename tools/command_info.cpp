@@ -11,18 +11,23 @@ namespace cut_graph_tool {
 namespace {
 
 const char* info_help =
-  "Usage: cut_graph info MESH [--json]\n"
+  "Usage: cut_graph info MESH [--json] [--weld[=TOLERANCE]]\n"
   "Prints the topology of MESH: vertices V, edges E, faces F, Euler characteristic V - E + F,\n"
   "boundary components b, connected components, genus (per component and in all), and the\n"
-  "problems that keep the cut-graph pipeline from taking it (non-triangle faces, non-manifold\n"
-  "vertices, degenerate faces, several components).\n"
-  "  --json   print a JSON object instead of text\n"
+  "problems that keep the main job (cut_graph MESH) from taking it: non-manifold vertices, degenerate\n"
+  "faces, boundary vertices of two components at the same point (propose --weld). Faces of more\n"
+  "than three sides are counted; the main job triangulates them.\n"
+  "  --json               print a JSON object instead of text\n"
+  "  --weld[=TOLERANCE]   merge coincident points first, as the main job's --weld does\n"
   "Exit codes: 0 success, 1 the file cannot be read as an oriented 2-manifold (the message says why),\n"
   "2 usage error.\n";
 
 int run_info(const std::vector<std::string>& raw)
 {
-  Arguments arguments(raw, {}, {"--json"});
+  std::vector<std::string> rest = raw;
+  Input_options options;
+  take_weld_option(rest, options);
+  Arguments arguments(rest, {}, {"--json"});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
   const std::string path = arguments.positional()[0];
@@ -30,13 +35,15 @@ int run_info(const std::vector<std::string>& raw)
   Surface_mesh mesh;
   std::string error;
   Input_notes notes;
-  if(!read_input_mesh(path, mesh, error, &notes))
+  if(!read_input_mesh(path, mesh, error, &notes, options))
   {
     std::cerr << "cut_graph info: " << error << "\n";
     return bad_input;
   }
   const auto topology = CGAL::Surface_mesh_cut_graph::compute_mesh_topology(mesh);
-  const auto problems = CGAL::Surface_mesh_cut_graph::check_mesh(mesh, true, 10);
+  // The main job's verdict, on a copy that it would triangulate.
+  Surface_mesh triangulated = mesh;
+  const std::vector<std::string> problems = pipeline_problems(triangulated, notes, 10);
 
   if(arguments.has("--json"))
   {
@@ -55,10 +62,16 @@ int run_info(const std::vector<std::string>& raw)
     report["unreferenced_vertices"] = notes.unreferenced_vertices;
     report["split_non_manifold_vertices"] = notes.split_non_manifold_vertices;
     report["reoriented"] = notes.reoriented;
+    report["faces_to_triangulate"] = notes.triangulated_faces;
+    if(options.weld)
+    {
+      report["welded_points"] = notes.welded_points;
+      report["collapsed_faces"] = notes.collapsed_faces;
+    }
     report["suitable_for_cut_graph"] = problems.empty();
     Json& list = report["problems"] = Json::array();
     for(const auto& problem : problems)
-      list.push_back(problem.message);
+      list.push_back(problem);
     std::cout << report.dump() << "\n";
   }
   else
@@ -83,11 +96,18 @@ int run_info(const std::vector<std::string>& raw)
                 << " copies of pinched (non-manifold) vertices were made, one per extra fan of faces\n";
     if(notes.reoriented)
       std::cout << "  faces were reoriented consistently\n";
+    if(options.weld)
+      std::cout << "  --weld merged " << notes.welded_points << " points and dropped " << notes.collapsed_faces
+                << " faces whose vertices merged\n";
+    if(notes.triangulated_faces > 0)
+      std::cout << "  " << notes.triangulated_faces << " faces have more than three sides (the main job "
+                << "triangulates them)\n";
     if(problems.empty())
-      std::cout << "  suitable for the cut-graph pipeline\n";
+      std::cout << "  suitable for the cut-graph pipeline" << (topology.components > 1 ? " (one chart per component)" : "")
+                << "\n";
     else
       for(const auto& problem : problems)
-        std::cout << "  not suitable: " << problem.message << "\n";
+        std::cout << "  not suitable: " << problem << "\n";
   }
   return success;
 }

@@ -1,10 +1,11 @@
 // cut_graph: the command-line program of Surface_mesh_cut_graph.
 //   cut_graph MESH [options]          the main job (sub-command "cut"): unfold MESH along a cut-graph
 //   cut_graph SUBCOMMAND [arguments]  info, reeb, handles, ...
-// Exit codes: 0 success, 1 bad input, 2 usage error.
+// Exit codes: 0 success, 1 bad input, 2 usage error, 3 an output could not be written.
 
 #include "Arguments.h"
 #include "Command_registry.h"
+#include "Output_files.h"
 
 #include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
 
@@ -25,7 +26,8 @@ void print_usage(std::ostream& out)
     out << "  " << entry.first << std::string(entry.first.size() < 10 ? 10 - entry.first.size() : 1, ' ')
         << entry.second.summary << "\n";
   out << "\nMeshes: any file CGAL reads (.off, .obj, .ply, .stl).\n"
-         "Exit codes: 0 success, 1 bad input (the message names the file and the problem), 2 usage error.\n";
+         "Exit codes: 0 success, 1 bad input (the message names the file and the problem), 2 usage error,\n"
+         "3 an output could not be written (none of the outputs is left).\n";
 }
 
 } // namespace
@@ -74,6 +76,11 @@ int main(int argc, char** argv)
   {
     std::cerr << "cut_graph " << name << ": " << e.what() << "\n" << commands()[name].help;
     return usage_error;
+  }
+  catch(const Output_error& e)
+  {
+    std::cerr << "cut_graph " << name << ": cannot write the outputs: " << e.what() << "\n";
+    return could_not_write;
   }
   catch(const std::invalid_argument& e)
   {

@@ -9,3 +9,23 @@ foreach(source ${SMCG_EXAMPLE_SOURCES})
     add_test(NAME example_${name} COMMAND ${name} ${SMCG_DEFAULT_MESH})
   endif()
 endforeach()
+# Meshes an example cannot take end with the message and EXIT_FAILURE, never an uncaught exception:
+# several components, quads, zero-area faces; and the atlas of several components.
+if(SMCG_BUILD_TESTS)
+  foreach(case "compute_cut_graph_example;blobby_3cc.off;components"
+                "compute_cut_graph_example;cube_quad.off;not a triangle"
+                "compute_cut_graph_example;degtri_sliding.off;degenerate"
+                "compute_cut_graph_polyhedron_example;blobby_3cc.off;components"
+                "compute_cut_graph_atlas_example;cube_quad.off;not a triangle")
+    list(GET case 0 name)
+    list(GET case 1 mesh)
+    list(GET case 2 message)
+    add_test(NAME example_${name}_refuses_${mesh} COMMAND ${name} ${SMCG_CGAL_DATA_DIR}/${mesh})
+    set_tests_properties(example_${name}_refuses_${mesh} PROPERTIES
+      PASS_REGULAR_EXPRESSION "error: .*${message}" FAIL_REGULAR_EXPRESSION "terminate called")
+  endforeach()
+  add_test(NAME example_compute_cut_graph_atlas_example_blobby_3cc
+           COMMAND compute_cut_graph_atlas_example ${SMCG_CGAL_DATA_DIR}/blobby_3cc.off)
+  set_tests_properties(example_compute_cut_graph_atlas_example_blobby_3cc PROPERTIES
+    PASS_REGULAR_EXPRESSION "3 charts")
+endif()

@@ -8,6 +8,8 @@
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 
+#include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <string>
 
@@ -24,23 +26,29 @@ int main(int argc, char** argv)
   if(!CGAL::IO::read_polygon_mesh(filename, mesh))
   {
     std::cerr << filename << ": cannot read the mesh\n";
-    return 1;
+    return EXIT_FAILURE;
   }
 
   auto height = mesh.add_property_map<vertex_descriptor, double>("v:height", 0.).first;
-  SMCG::height_function(mesh, height);
-
   Surface_mesh refined; // the input refined along the cut-graph
   auto seam = refined.add_property_map<edge_descriptor, bool>("e:seam", false).first;
-  const SMCG::Cut_graph_result<Surface_mesh> result = SMCG::compute_cut_graph(mesh, height, refined, seam);
-
-  std::cout << filename << ": genus " << result.input_topology.genus << ", "
-            << result.input_topology.boundaries << " boundaries\n"
-            << "  " << result.handle_cuts.size() << " meridians, "
-            << result.cut_graph.statistics.link_paths << " link paths, cut length "
-            << result.cut_graph.statistics.cut_length << "\n"
-            << "  polygonal schema: " << result.schema.to_string() << "\n"
-            << "  unfolding: L2 stretch " << result.unfolding.distortion.l2_stretch << ", "
-            << result.unfolding.distortion.flipped_triangles << " flipped triangles\n";
-  return result.disk_topology.is_disk() ? 0 : 1;
+  try
+  {
+    SMCG::height_function(mesh, height);
+    const SMCG::Cut_graph_result<Surface_mesh> result = SMCG::compute_cut_graph(mesh, height, refined, seam);
+    std::cout << filename << ": genus " << result.input_topology.genus << ", "
+              << result.input_topology.boundaries << " boundaries\n"
+              << "  " << result.handle_cuts.size() << " meridians, "
+              << result.cut_graph.statistics.link_paths << " link paths, cut length "
+              << result.cut_graph.statistics.cut_length << "\n"
+              << "  polygonal schema: " << result.schema.to_string() << "\n"
+              << "  unfolding: L2 stretch " << result.unfolding.distortion.l2_stretch << ", "
+              << result.unfolding.distortion.flipped_triangles << " flipped triangles\n";
+    return result.disk_topology.is_disk() ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
+  catch(const std::exception& e) // a mesh the pipeline cannot take: quads, several components, ...
+  {
+    std::cerr << filename << ": error: " << e.what() << "\n";
+    return EXIT_FAILURE;
+  }
 }

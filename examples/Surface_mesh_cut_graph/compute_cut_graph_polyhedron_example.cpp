@@ -9,6 +9,8 @@
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 
+#include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <string>
 
@@ -23,24 +25,31 @@ int main(int argc, char** argv)
   if(!CGAL::IO::read_polygon_mesh(filename, mesh))
   {
     std::cerr << filename << ": cannot read the mesh\n";
-    return 1;
+    return EXIT_FAILURE;
   }
 
-  auto height = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
-  SMCG::height_function(mesh, height);
-
-  SMCG::Cut_graph_family<Polyhedron, decltype(height)> family(mesh, height);
-  for(SMCG::Meridian_choice choice : {SMCG::Meridian_choice::shortest, SMCG::Meridian_choice::middle})
+  try
   {
-    SMCG::Cut_graph_options options;
-    options.meridian = choice;
-    SMCG::Cut_graph_result<Polyhedron> result;
-    family.compute(options, result);
-    std::cout << SMCG::to_string(choice) << " meridians: cut length " << result.cut_graph.statistics.cut_length
-              << ", L2 stretch " << result.unfolding.distortion.l2_stretch << ", schema "
-              << result.schema.number_of_sides() << " sides\n";
-    if(!result.disk_topology.is_disk())
-      return 1;
+    auto height = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+    SMCG::height_function(mesh, height);
+    SMCG::Cut_graph_family<Polyhedron, decltype(height)> family(mesh, height);
+    for(SMCG::Meridian_choice choice : {SMCG::Meridian_choice::shortest, SMCG::Meridian_choice::middle})
+    {
+      SMCG::Cut_graph_options options;
+      options.meridian = choice;
+      SMCG::Cut_graph_result<Polyhedron> result;
+      family.compute(options, result);
+      std::cout << SMCG::to_string(choice) << " meridians: cut length " << result.cut_graph.statistics.cut_length
+                << ", L2 stretch " << result.unfolding.distortion.l2_stretch << ", schema "
+                << result.schema.number_of_sides() << " sides\n";
+      if(!result.disk_topology.is_disk())
+        return EXIT_FAILURE;
+    }
   }
-  return 0;
+  catch(const std::exception& e) // a mesh the pipeline cannot take: quads, several components, ...
+  {
+    std::cerr << filename << ": error: " << e.what() << "\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
 }

@@ -6,6 +6,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -20,7 +21,7 @@ int main(int argc, char** argv)
   if(!CGAL::IO::read_polygon_mesh(filename, mesh))
   {
     std::cerr << filename << ": cannot read the mesh\n";
-    return 1;
+    return EXIT_FAILURE;
   }
 
   const SMCG::Mesh_topology topology = SMCG::compute_mesh_topology(mesh);
@@ -31,5 +32,5 @@ int main(int argc, char** argv)
 
   for(const SMCG::Mesh_problem& problem : SMCG::check_mesh(mesh))
     std::cout << "  not suitable for the pipeline: " << problem.message << "\n";
-  return 0;
+  return EXIT_SUCCESS;
 }

@@ -224,3 +224,47 @@ TEST(Mesh_input, repairs_are_reported)
   EXPECT_EQ(topology.boundaries, 0u);
   EXPECT_EQ(topology.genus, 0);
 }
+
+TEST(Mesh_input, weld_merges_coincident_points_and_without_it_the_message_proposes_it)
+{
+  // Two squares of two triangles each, side by side, every patch with its own vertex records (a CAD
+  // export): the shared side has two coincident pairs; point 9 lies 1e-7 from point 1.
+  const std::string text = "OFF\n10 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n1 0 0\n2 0 0\n2 1 0\n1 1 0\n9 9 9\n"
+                           "1.0000001 0 0\n3 0 1 2\n3 0 2 3\n3 4 5 6\n3 4 6 7\n";
+  const std::string path = write_file("patches.off", text);
+  cut_graph_tool::Surface_mesh mesh;
+  std::string error;
+  cut_graph_tool::Input_notes notes;
+  ASSERT_TRUE(read_input_mesh(path, mesh, error, &notes)) << error;
+  EXPECT_EQ(SMCG::compute_mesh_topology(mesh).components, 2u);
+  EXPECT_NE(notes.coincident_boundaries.find("at the same point (2 such pairs)"), std::string::npos)
+    << notes.coincident_boundaries;
+  EXPECT_NE(notes.coincident_boundaries.find("--weld"), std::string::npos);
+  EXPECT_FALSE(cut_graph_tool::read_pipeline_mesh(path, mesh, error));
+  EXPECT_EQ(error.rfind(path + ": boundary vertices ", 0), 0u) << error;
+
+  cut_graph_tool::Input_options weld;
+  weld.weld = true;
+  ASSERT_TRUE(cut_graph_tool::read_pipeline_mesh(path, mesh, error, weld, &notes)) << error;
+  SMCG::Mesh_topology topology = SMCG::compute_mesh_topology(mesh);
+  EXPECT_EQ(topology.components, 1u);
+  EXPECT_EQ(topology.vertices, 6u);
+  EXPECT_EQ(topology.boundaries, 1u);
+  EXPECT_EQ(notes.welded_points, 2u);
+  EXPECT_TRUE(notes.coincident_boundaries.empty());
+
+  // A face whose vertices merge under a tolerance is dropped; the point 1e-7 away is merged.
+  const std::string sliver = write_file("sliver.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1.0000001 0 0\n"
+                                                      "3 0 1 2\n3 1 3 2\n");
+  weld.weld_tolerance = 1e-6;
+  ASSERT_TRUE(read_input_mesh(sliver, mesh, error, &notes, weld)) << error;
+  EXPECT_EQ(notes.welded_points, 1u);
+  EXPECT_EQ(notes.collapsed_faces, 1u);
+  topology = SMCG::compute_mesh_topology(mesh);
+  EXPECT_EQ(topology.faces, 1u);
+  EXPECT_EQ(topology.vertices, 3u);
+  weld.weld_tolerance = 0.;
+  ASSERT_TRUE(read_input_mesh(sliver, mesh, error, &notes, weld)) << error;
+  EXPECT_EQ(notes.welded_points, 0u);
+  EXPECT_EQ(SMCG::compute_mesh_topology(mesh).faces, 2u);
+}

@@ -146,7 +146,7 @@ void check_main_job(const std::string& mesh_path, const std::string& join, const
   buffer << report_in.rdbuf();
   const std::string json = buffer.str();
   for(const char* key : {"\"input\"", "\"reeb_graph\"", "\"handle_cuts\"", "\"genus0\"", "\"cut_graph\"",
-                         "\"polygonal_schema\"", "\"disk\"", "\"parameterization\"", "\"timings_ms\""})
+                         "\"polygonal_schema\"", "\"disk\"", "\"parameterization\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_EQ(json_integer(json, "glued_genus"), topology.genus);
   EXPECT_EQ(json_integer(json, "flipped_triangles"), 0);
@@ -352,8 +352,8 @@ TEST(cut_graph_main_job, bad_input_and_usage_errors_write_nothing)
   // Bad input: exit code 1, a message naming the file, no output.
   EXPECT_EQ(run_cut_graph("/nonexistent.off -o \"" + out + "\"", &err), 1);
   EXPECT_NE(err.find("/nonexistent.off"), std::string::npos);
-  EXPECT_EQ(run_cut_graph("\"" + cgal_data_path("blobby_3cc.off") + "\" -o \"" + out + "\"", &err), 1);
-  EXPECT_NE(err.find("components"), std::string::npos) << err;
+  EXPECT_EQ(run_cut_graph("\"" + cgal_data_path("quads_to_stitch.off") + "\" -o \"" + out + "\"", &err), 1);
+  EXPECT_NE(err.find("--weld"), std::string::npos) << err;
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --function file:/nonexistent.txt -o \"" + out + "\"", &err), 1);
   EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --join source:99999999 -o \"" + out + "\"", &err), 1);
   EXPECT_NE(err.find("99999999"), std::string::npos) << err;

@@ -154,7 +154,8 @@ TEST(cut_graph_outputs, svg_and_cut_agree_with_the_unfolding_and_the_report)
 
 TEST(cut_graph_outputs, the_pipeline_gives_the_same_bytes_in_two_processes)
 {
-  // Everything but the timings and the peak memory: the unfolded mesh, the cut, the picture and the report.
+  // The unfolded mesh, the cut, the picture and the report (without --timings, it has no times and
+  // no peak memory).
   const std::string options = "--function integral-geodesic:8 --select l2";
   const Pipeline_outputs first = run_pipeline(std::string(SMCG_DEFAULT_MESH), options, "first");
   const Pipeline_outputs second = run_pipeline(std::string(SMCG_DEFAULT_MESH), options, "second");
@@ -162,8 +163,9 @@ TEST(cut_graph_outputs, the_pipeline_gives_the_same_bytes_in_two_processes)
   EXPECT_TRUE(first.obj == second.obj);
   EXPECT_TRUE(first.cut == second.cut);
   EXPECT_TRUE(first.svg == second.svg);
-  const std::regex timings("\"(milliseconds|timings_ms|memory)\": (\\{[^}]*\\}|[-0-9.eE+]+)");
-  EXPECT_EQ(std::regex_replace(first.report, timings, ""), std::regex_replace(second.report, timings, ""));
+  EXPECT_TRUE(first.report == second.report);
+  EXPECT_EQ(first.report.find("milliseconds"), std::string::npos);
+  EXPECT_EQ(first.report.find("peak_resident_bytes"), std::string::npos);
 }
 
 TEST(cut_graph_outputs, reeb_has_genus_loops_and_a_connected_graph)
