@@ -8,6 +8,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
@@ -16,6 +17,7 @@
 #include "Polygon_soup_reader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +37,9 @@ struct Input_options
   /// times the bounding-box diagonal, before the topology is read (weld_points).
   bool weld = false;
   double weld_tolerance = 0.;
+  /// Split the non-manifold edges (build_soup_edges) and remove the degenerate and needle faces
+  /// (pipeline_problems) instead of refusing them.
+  bool repair = false;
 };
 
 /// What was noticed while reading, beside the mesh itself.
@@ -46,6 +51,8 @@ struct Input_notes
   std::size_t welded_points = 0;           // with Input_options::weld: point records merged into another
   std::size_t collapsed_faces = 0;         // with Input_options::weld: faces removed as two vertices merged
   std::size_t triangulated_faces = 0;      // read_pipeline_mesh: faces of more than three sides triangulated
+  std::size_t split_non_manifold_edges = 0; // with Input_options::repair: edges of more than two faces split
+  std::size_t removed_faces = 0;           // with Input_options::repair: degenerate and needle faces removed
   /// Boundary vertices of different components at the same point (coincident_boundary_points), or empty.
   std::string coincident_boundaries;
 };
@@ -162,7 +169,8 @@ inline bool read_checked_soup(const std::string& path, Flat_polygon_soup& soup, 
   {
     for(std::uint32_t& i : original_index) i = file_index[i];
   }
-  if(!build_soup_edges(soup, original_index, edges, problem))
+  std::size_t* split_edges = options.repair ? &notes.split_non_manifold_edges : nullptr;
+  if(!build_soup_edges(soup, original_index, edges, problem, split_edges))
   {
     error = path + ": " + problem;
     return false;
@@ -174,7 +182,10 @@ inline bool read_checked_soup(const std::string& path, Flat_polygon_soup& soup, 
     return false;
   }
   if(notes.reoriented)
-    build_soup_edges(soup, original_index, edges, problem); // cannot fail: the same edges
+  {
+    std::size_t again = 0; // cannot fail: the same edges, split the same way
+    build_soup_edges(soup, original_index, edges, problem, options.repair ? &again : nullptr);
+  }
   notes.coincident_boundaries = coincident_boundary_points(soup, edges, original_index);
   return true;
 }
@@ -198,14 +209,33 @@ inline bool read_input_mesh(const std::string& path, Surface_mesh& mesh, std::st
   return true;
 }
 
+/// Removes the faces of zero area (PMP::remove_degenerate_faces) and the needles and caps (the
+/// experimental PMP::remove_almost_degenerate_faces: edges 1000 times shorter than the longest of
+/// their face, or an angle above 179.9 degrees), then compacts the mesh. Returns how many faces
+/// went. Cost: about O(n log n).
+inline std::size_t remove_degenerate_and_needle_faces(Surface_mesh& mesh)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const std::size_t before = mesh.number_of_faces();
+  PMP::remove_degenerate_faces(mesh);
+  mesh.collect_garbage();
+  PMP::experimental::remove_almost_degenerate_faces(mesh, std::cos(179.9 * CGAL_PI / 180.), 1000., 0.);
+  mesh.collect_garbage();
+  return before - std::min(before, std::size_t(mesh.number_of_faces()));
+}
+
 /// What keeps the main job from taking `mesh` (as read_input_mesh gave it, with its `notes`), at most
 /// `maximum` messages: boundary vertices of two components at the same point (a CAD export of
 /// patches: the message proposes --weld, since without the weld the atlas would tear the surface
 /// apart), then what check_mesh finds, each component on its own (manifold vertices, no degenerate
 /// faces), once the faces of more than three sides are triangulated in place (PMP::triangulate_faces,
-/// each face in its best-fitting plane; counted in `notes.triangulated_faces`).
-inline std::vector<std::string> pipeline_problems(Surface_mesh& mesh, Input_notes& notes, std::size_t maximum)
+/// each face in its best-fitting plane; counted in `notes.triangulated_faces`). With `options.repair`
+/// the degenerate and needle faces are removed first (remove_degenerate_and_needle_faces, counted in
+/// `notes.removed_faces`); without it, a degenerate face gets a message proposing --repair.
+inline std::vector<std::string> pipeline_problems(Surface_mesh& mesh, Input_notes& notes, std::size_t maximum,
+                                                  const Input_options& options = Input_options())
 {
+  namespace PMP = CGAL::Polygon_mesh_processing;
   std::vector<std::string> problems;
   if(!notes.coincident_boundaries.empty())
     problems.push_back(notes.coincident_boundaries);
@@ -213,11 +243,19 @@ inline std::vector<std::string> pipeline_problems(Surface_mesh& mesh, Input_note
   for(Surface_mesh::Face_index f : faces(mesh))
     if(mesh.degree(f) > 3) ++polygons;
   if(polygons > 0)
-    CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
+    PMP::triangulate_faces(mesh);
   notes.triangulated_faces = polygons;
+  if(options.repair)
+    notes.removed_faces = remove_degenerate_and_needle_faces(mesh);
+  bool degenerate = false;
   for(const auto& problem : CGAL::Surface_mesh_cut_graph::check_mesh(mesh, false, maximum))
+  {
+    degenerate = degenerate || problem.kind == CGAL::Surface_mesh_cut_graph::Mesh_problem::degenerate_face;
     if(problems.size() < maximum)
       problems.push_back(problem.message);
+  }
+  if(degenerate && !options.repair)
+    problems.push_back("--repair removes degenerate faces");
   return problems;
 }
 
@@ -229,7 +267,7 @@ inline bool read_pipeline_mesh(const std::string& path, Surface_mesh& mesh, std:
   Input_notes found;
   if(!read_input_mesh(path, mesh, error, &found, options))
     return false;
-  const std::vector<std::string> problems = pipeline_problems(mesh, found, 3);
+  const std::vector<std::string> problems = pipeline_problems(mesh, found, 3, options);
   if(notes) *notes = found;
   if(problems.empty())
     return true;

@@ -156,10 +156,13 @@ inline std::size_t remove_unreferenced_points(Flat_polygon_soup& soup, std::vect
 
 /// Groups the corners of `soup` (whose faces passed check_faces_and_points) by undirected edge:
 /// a counting sort by the smaller end, then a small sort by the larger end within each bucket.
-/// Returns false and sets `error` if an edge has more than two faces; its ends are given as
-/// `original_index` of the points. Cost: O(n) plus O(d log d) per vertex of d edges.
+/// An edge of more than two faces (non-manifold) is refused: returns false and sets `error`, its
+/// ends given as `original_index` of the points, unless `split_edges` is given: then the edge keeps
+/// its first two corners (in corner order, so the same on a second call) and each other corner
+/// gets a boundary edge of its own, and `*split_edges` counts such edges; the pinched vertices this
+/// leaves are split by split_non_manifold_points. Cost: O(n) plus O(d log d) per vertex of d edges.
 inline bool build_soup_edges(const Flat_polygon_soup& soup, const std::vector<std::uint32_t>& original_index,
-                             Soup_edges& edges, std::string& error)
+                             Soup_edges& edges, std::string& error, std::size_t* split_edges = nullptr)
 {
   const std::size_t corners = soup.indices.size(), points = soup.number_of_points();
   const std::vector<std::uint32_t>& v = soup.indices;
@@ -199,17 +202,26 @@ inline bool build_soup_edges(const Flat_polygon_soup& soup, const std::vector<st
     {
       auto group_end = it + 1;
       while(group_end != last && (*group_end >> 32) == (*it >> 32)) ++group_end;
-      if(group_end - it > 2)
+      if(group_end - it > 2 && split_edges == nullptr)
       {
         error = "edge (" + std::to_string(original_index[p]) + ", " + std::to_string(original_index[*it >> 32]) +
-                ") is shared by more than two faces (non-manifold edge)";
+                ") is shared by " + std::to_string(group_end - it) +
+                " faces (non-manifold edge); --repair splits non-manifold edges";
         return false;
       }
+      if(group_end - it > 2) ++*split_edges;
+      const auto paired_end = group_end - it > 2 ? it + 2 : group_end;
       const std::uint32_t e = static_cast<std::uint32_t>(edges.number_of_edges());
       edges.edge_corner.push_back(static_cast<std::uint32_t>(*it));
-      edges.edge_corner.push_back(group_end - it == 2 ? static_cast<std::uint32_t>(*(it + 1)) : Soup_edges::no_corner);
-      for(auto c = it; c != group_end; ++c)
+      edges.edge_corner.push_back(paired_end - it == 2 ? static_cast<std::uint32_t>(*(it + 1)) : Soup_edges::no_corner);
+      for(auto c = it; c != paired_end; ++c)
         edges.edge_of_corner[static_cast<std::uint32_t>(*c)] = e;
+      for(auto c = paired_end; c != group_end; ++c)
+      {
+        edges.edge_of_corner[static_cast<std::uint32_t>(*c)] = static_cast<std::uint32_t>(edges.number_of_edges());
+        edges.edge_corner.push_back(static_cast<std::uint32_t>(*c));
+        edges.edge_corner.push_back(Soup_edges::no_corner);
+      }
       it = group_end;
     }
   }

@@ -62,6 +62,9 @@ const char* cut_help =
   "  --weld[=TOLERANCE]       merge the points at the same position (closer than TOLERANCE times the\n"
   "                           bounding-box diagonal when given) before the topology is read: CAD\n"
   "                           exports with every patch apart; faces whose vertices merge are dropped\n"
+  "  --repair                 split the non-manifold edges (each face beyond two gets its own copy of the\n"
+  "                           edge), remove the degenerate and needle faces (PMP::remove_degenerate_faces,\n"
+  "                           remove_almost_degenerate_faces); the report says what was changed\n"
   "  --margin M               several components: each is cut and unfolded on its own, and the charts\n"
   "                           are packed into the unit square scaled to their 3D areas, M apart and\n"
   "                           from the sides (default 0.01); the report lists each under \"components\"\n"
@@ -198,7 +201,7 @@ Cut_job parse_cut_job(std::vector<std::string> raw)
   Arguments arguments(raw,
                       {"--function", "--levels", "--meridian", "--link-paths", "--snap", "--join", "--weights",
                        "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select", "--margin"},
-                      {"--quiet", "--timings"}, {{"-o", "--output"}});
+                      {"--quiet", "--timings", "--repair"}, {{"-o", "--output"}});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
   if(!arguments.has("--output"))
@@ -210,6 +213,7 @@ Cut_job parse_cut_job(std::vector<std::string> raw)
     throw Usage_error("--levels needs a positive number");
   parse_member_options(arguments, job);
   job.margin = number_option(arguments, "--margin", job.margin, 0., 0.25);
+  job.input.repair = arguments.has("--repair");
   job.quiet = arguments.has("--quiet");
   job.timings = arguments.has("--timings");
   job.output = arguments.value("--output");
@@ -360,6 +364,12 @@ void add_input_notes(Json& input, const Input_notes& notes, const Input_options&
     input["welded_points"] = notes.welded_points;
     input["collapsed_faces"] = notes.collapsed_faces;
   }
+  if(options.repair)
+  {
+    input["split_non_manifold_edges"] = notes.split_non_manifold_edges;
+    input["split_non_manifold_vertices"] = notes.split_non_manifold_vertices;
+    input["removed_degenerate_faces"] = notes.removed_faces;
+  }
 }
 
 // Notes on standard error: triangulation, weld, fallbacks of one member.
@@ -381,6 +391,10 @@ void print_input_notes(const Cut_job& job, const Input_notes& notes)
     std::cerr << "cut_graph: " << job.path << ": note: --weld merged " << notes.welded_points << " points"
               << (notes.collapsed_faces > 0 ? " and dropped " + std::to_string(notes.collapsed_faces) +
                                                 " faces whose vertices merged" : std::string()) << "\n";
+  if(job.input.repair)
+    std::cerr << "cut_graph: " << job.path << ": note: --repair split " << notes.split_non_manifold_edges
+              << " non-manifold edges and " << notes.split_non_manifold_vertices << " pinched vertices, removed "
+              << notes.removed_faces << " degenerate or needle faces\n";
 }
 
 // Writes the outputs as one set (Output_files); throws Output_error. With --timings, the report

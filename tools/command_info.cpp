@@ -11,7 +11,7 @@ namespace cut_graph_tool {
 namespace {
 
 const char* info_help =
-  "Usage: cut_graph info MESH [--json] [--weld[=TOLERANCE]]\n"
+  "Usage: cut_graph info MESH [--json] [--weld[=TOLERANCE]] [--repair]\n"
   "Prints the topology of MESH: vertices V, edges E, faces F, Euler characteristic V - E + F,\n"
   "boundary components b, connected components, genus (per component and in all), and the\n"
   "problems that keep the main job (cut_graph MESH) from taking it: non-manifold vertices, degenerate\n"
@@ -19,6 +19,8 @@ const char* info_help =
   "than three sides are counted; the main job triangulates them.\n"
   "  --json               print a JSON object instead of text\n"
   "  --weld[=TOLERANCE]   merge coincident points first, as the main job's --weld does\n"
+  "  --repair             split non-manifold edges, remove degenerate and needle faces, as the main\n"
+  "                       job's --repair does (the topology is then the repaired mesh's)\n"
   "Exit codes: 0 success, 1 the file cannot be read as an oriented 2-manifold (the message says why),\n"
   "2 usage error.\n";
 
@@ -27,7 +29,8 @@ int run_info(const std::vector<std::string>& raw)
   std::vector<std::string> rest = raw;
   Input_options options;
   take_weld_option(rest, options);
-  Arguments arguments(rest, {}, {"--json"});
+  Arguments arguments(rest, {}, {"--json", "--repair"});
+  options.repair = arguments.has("--repair");
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
   const std::string path = arguments.positional()[0];
@@ -40,10 +43,10 @@ int run_info(const std::vector<std::string>& raw)
     std::cerr << "cut_graph info: " << error << "\n";
     return bad_input;
   }
-  const auto topology = CGAL::Surface_mesh_cut_graph::compute_mesh_topology(mesh);
-  // The main job's verdict, on a copy that it would triangulate.
+  // The main job's verdict, on a copy that it would triangulate (and repair).
   Surface_mesh triangulated = mesh;
-  const std::vector<std::string> problems = pipeline_problems(triangulated, notes, 10);
+  const std::vector<std::string> problems = pipeline_problems(triangulated, notes, 10, options);
+  const auto topology = CGAL::Surface_mesh_cut_graph::compute_mesh_topology(options.repair ? triangulated : mesh);
 
   if(arguments.has("--json"))
   {
@@ -63,6 +66,11 @@ int run_info(const std::vector<std::string>& raw)
     report["split_non_manifold_vertices"] = notes.split_non_manifold_vertices;
     report["reoriented"] = notes.reoriented;
     report["faces_to_triangulate"] = notes.triangulated_faces;
+    if(options.repair)
+    {
+      report["split_non_manifold_edges"] = notes.split_non_manifold_edges;
+      report["removed_degenerate_faces"] = notes.removed_faces;
+    }
     if(options.weld)
     {
       report["welded_points"] = notes.welded_points;
@@ -99,6 +107,9 @@ int run_info(const std::vector<std::string>& raw)
     if(options.weld)
       std::cout << "  --weld merged " << notes.welded_points << " points and dropped " << notes.collapsed_faces
                 << " faces whose vertices merged\n";
+    if(options.repair)
+      std::cout << "  --repair split " << notes.split_non_manifold_edges << " non-manifold edges and removed "
+                << notes.removed_faces << " degenerate or needle faces\n";
     if(notes.triangulated_faces > 0)
       std::cout << "  " << notes.triangulated_faces << " faces have more than three sides (the main job "
                 << "triangulates them)\n";

@@ -268,3 +268,39 @@ TEST(Mesh_input, weld_merges_coincident_points_and_without_it_the_message_propos
   EXPECT_EQ(notes.welded_points, 0u);
   EXPECT_EQ(SMCG::compute_mesh_topology(mesh).faces, 2u);
 }
+
+TEST(Mesh_input, repair_splits_non_manifold_edges_and_removes_degenerate_faces)
+{
+  // Three triangles on the edge (0, 1): refused, proposing --repair; repaired, the third triangle
+  // gets its own copy of the edge (and of its two ends, pinched then).
+  const std::string fin = write_file("fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n"
+                                                "3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  cut_graph_tool::Surface_mesh mesh;
+  std::string error;
+  cut_graph_tool::Input_notes notes;
+  EXPECT_FALSE(read_input_mesh(fin, mesh, error, &notes));
+  EXPECT_NE(error.find("edge (0, 1) is shared by 3 faces (non-manifold edge); --repair"), std::string::npos) << error;
+  cut_graph_tool::Input_options repair;
+  repair.repair = true;
+  ASSERT_TRUE(cut_graph_tool::read_pipeline_mesh(fin, mesh, error, repair, &notes)) << error;
+  EXPECT_EQ(notes.split_non_manifold_edges, 1u);
+  EXPECT_EQ(notes.split_non_manifold_vertices, 2u);
+  EXPECT_TRUE(mesh.is_valid(false));
+  SMCG::Mesh_topology topology = SMCG::compute_mesh_topology(mesh);
+  EXPECT_EQ(topology.faces, 3u);
+  EXPECT_EQ(topology.vertices, 7u);
+  EXPECT_EQ(topology.components, 2u);
+
+  // A strip of two triangles and a zero-area one on its border: refused, proposing --repair; repaired,
+  // the degenerate face goes and the rest is kept.
+  const std::string flat = write_file("flat.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0 0\n"
+                                                 "3 0 1 2\n3 0 2 3\n3 1 0 4\n");
+  EXPECT_FALSE(cut_graph_tool::read_pipeline_mesh(flat, mesh, error));
+  EXPECT_NE(error.find("is degenerate (zero area); --repair removes degenerate faces"), std::string::npos) << error;
+  ASSERT_TRUE(cut_graph_tool::read_pipeline_mesh(flat, mesh, error, repair, &notes)) << error;
+  EXPECT_GE(notes.removed_faces, 1u);
+  topology = SMCG::compute_mesh_topology(mesh);
+  EXPECT_EQ(topology.faces, 3u - notes.removed_faces);
+  EXPECT_EQ(topology.components, 1u);
+  EXPECT_TRUE(SMCG::check_mesh(mesh, false).empty());
+}

@@ -93,6 +93,22 @@ TEST(cut_graph_components, touching_patches_are_refused_with_weld_proposed_and_w
   EXPECT_EQ(json_integer(info.out, "genus"), 10);
 }
 
+TEST(cut_graph_components, zero_area_faces_are_refused_with_repair_proposed_and_removed_with_it)
+{
+  const std::string path = cgal_data_path("degtri_sliding.off");
+  const Program_run refused = run_cut_graph(quoted(path) + " -o " + quoted(output_directory + "/refused.obj"));
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("degenerate (zero area)"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--repair removes degenerate faces"), std::string::npos) << refused.err;
+  // info says the same, and with --repair agrees that the main job takes it.
+  const Program_run info = run_cut_graph("info --json " + quoted(path));
+  EXPECT_NE(info.out.find("\"suitable_for_cut_graph\": false"), std::string::npos) << info.out;
+  const Program_run repaired = run_cut_graph("info --json --repair " + quoted(path));
+  EXPECT_NE(repaired.out.find("\"suitable_for_cut_graph\": true"), std::string::npos) << repaired.out;
+  EXPECT_GT(json_integer(repaired.out, "removed_degenerate_faces"), 0);
+  check_verified_atlas("degtri_sliding.off", "--repair");
+}
+
 TEST(cut_graph_components, the_outputs_are_one_set_and_a_write_failure_exits_with_3)
 {
   const std::string input = quoted(cgal_data_path("blobby_3cc.off"));

@@ -235,7 +235,8 @@ inline std::array<double, 2> pack_shelves(const std::vector<std::array<double, 2
 
 // Packs the charts into the unit square: each scaled so that its UV area is its 3D area, turned
 // so that it is wider than tall, shelf-packed, then all scaled together to fit [margin, 1 - margin]^2
-// with at least `margin` between two charts.
+// with at least `margin` between two charts (when that is possible at all: with k charts to a shelf,
+// k margins must fit in the side; otherwise the gap is what 64 rounds of the fixed point reach).
 template <class TriangleMesh>
 void pack_charts(std::vector<std::unique_ptr<Cut_graph_chart<TriangleMesh> > >& charts, double margin)
 {
@@ -299,7 +300,7 @@ void assemble_atlas(Cut_graph_atlas<TriangleMesh>& atlas)
     {
       put(packed_uv, pair.second, is_border(pair.first, refined) ? Point_2(0, 0)
                                                                    : chart->packed(get(chart_uv, pair.first)));
-      if(pair.first < opposite(pair.first, refined) && get(seam, edge(pair.first, refined)))
+      if(pair.first == halfedge(edge(pair.first, refined), refined) && get(seam, edge(pair.first, refined)))
         atlas.seam_edges.push_back(edge(pair.second, atlas.refined_mesh));
     }
     atlas.polylines.insert(atlas.polylines.end(), chart->result.cut_graph.polylines.begin(),
