@@ -47,7 +47,8 @@ std::string handles_help()
          "  --out MSTAR.off         the cut surface (.off, .obj or .ply), written atomically\n"
          "  --json                  print a JSON report instead of text\n"
          "Exit codes: 0 success, 1 bad input (unreadable mesh, or no contour of the field can cut\n"
-         "the handles: the message suggests another field), 2 usage error.\n";
+         "the handles: the message suggests another field), 2 usage error, 3 the output could not be\n"
+         "written (nothing is left).\n";
 }
 
 // Writes the mesh to a temporary file next to `path`, then renames it: a failure never leaves a
@@ -94,6 +95,9 @@ int run_handles(const std::vector<std::string>& raw)
     throw Usage_error("--out MSTAR.off is required");
   const std::string path = arguments.positional()[0];
   const std::string output = arguments.value("--out");
+  const std::string output_extension = file_extension(output);
+  if(output_extension != "off" && output_extension != "obj" && output_extension != "ply")
+    throw Usage_error("--out must end in .off, .obj or .ply, not '" + output + "'");
   const std::string function = arguments.value("--function", "height");
   const long levels = arguments.integer("--levels", 16);
   if(levels < 1)
@@ -162,7 +166,7 @@ int run_handles(const std::vector<std::string>& raw)
     if(!write_mesh_atomically(output, result, error))
     {
       std::cerr << "cut_graph handles: " << error << "\n";
-      return bad_input;
+      return could_not_write;
     }
 
     const SMCG::Mesh_topology& in = cutter.input_topology();

@@ -5,6 +5,7 @@
 #include "Command_registry.h"
 #include "Json.h"
 #include "Mesh_input.h"
+#include "Output_files.h"
 #include "Scalar_field_option.h"
 
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
@@ -38,7 +39,8 @@ const std::string reeb_help =
   "  --json        print a JSON object instead of text\n"
   "  --obj OUT.obj write the graph (nodes at their centroids, arcs as lines, group 'reeb_graph') and\n"
   "                the contours (one polyline group per contour node) as an OBJ file\n"
-  "Exit codes: 0 success, 1 bad input (unreadable mesh, non-triangle faces, bad field), 2 usage error.\n";
+  "Exit codes: 0 success, 1 bad input (unreadable mesh, non-triangle faces, bad field), 2 usage error,\n"
+  "3 the OBJ file could not be written (nothing is left).\n";
 
 const char* kind_name(Reeb_graph::Node_kind kind)
 {
@@ -57,12 +59,9 @@ std::array<double, 3> edge_point_position(const Surface_mesh& mesh, const SMCG::
   return {(1 - p.t) * a.x() + p.t * b.x(), (1 - p.t) * a.y() + p.t * b.y(), (1 - p.t) * a.z() + p.t * b.z()};
 }
 
-void write_obj(const std::string& path, const Surface_mesh& mesh, const Reeb_graph& rg)
+// Writes the graph to `out` (see --obj).
+void write_obj(std::ostream& out, const Surface_mesh& mesh, const Reeb_graph& rg)
 {
-  std::ofstream out(path);
-  if(!out)
-    throw std::invalid_argument("cannot write the OBJ file '" + path + "'");
-  out.precision(10);
   out << "# Reeb graph: " << rg.number_of_nodes() << " nodes, " << rg.number_of_arcs() << " arcs, "
       << rg.number_of_loops() << " loops, " << rg.levels().size() << " levels\n";
   out << "o reeb_graph\ng reeb_graph\n";
@@ -93,8 +92,6 @@ void write_obj(const std::string& path, const Surface_mesh& mesh, const Reeb_gra
     out << "\n";
     next_vertex += node.contour.points.size();
   }
-  if(!out)
-    throw std::invalid_argument("could not write the OBJ file '" + path + "'");
 }
 
 int run_reeb(const std::vector<std::string>& raw)
@@ -250,7 +247,12 @@ int run_reeb(const std::vector<std::string>& raw)
                 << rg.arc(a).strip << ")" << (rg.is_bridge(a) ? "" : ", on a cycle") << "\n";
   }
   if(arguments.has("--obj"))
-    write_obj(arguments.value("--obj"), mesh, rg);
+  {
+    // Through a temporary file renamed at the end; Output_error (exit code 3) if it cannot be written.
+    Output_files files;
+    files.write(arguments.value("--obj"), [&](std::ostream& out) { write_obj(out, mesh, rg); }, 10);
+    files.commit();
+  }
   return success;
 }
 

@@ -137,6 +137,19 @@ TEST(cut_graph_components, the_outputs_are_one_set_and_a_write_failure_exits_wit
   EXPECT_FALSE(std::filesystem::exists(obj));
 }
 
+TEST(cut_graph_components, the_sub_commands_exit_with_3_when_their_output_cannot_be_written)
+{
+  const std::string input = quoted(cgal_data_path("elephant.off"));
+  const std::string missing = quoted(output_directory + "/no/such/folder/out.obj");
+  Program_run run = run_cut_graph("reeb " + input + " --obj " + missing);
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  run = run_cut_graph("handles " + input + " -o " + missing);
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  // An output format the sub-command cannot write is a usage error, found before any work.
+  run = run_cut_graph("handles " + input + " -o " + quoted(output_directory + "/m_star.stl"));
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+}
+
 TEST(cut_graph_components, the_same_input_and_options_give_the_same_bytes)
 {
   const std::string input = quoted(cgal_data_path("blobby_3cc.off"));
