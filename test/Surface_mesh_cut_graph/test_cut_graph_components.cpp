@@ -45,8 +45,19 @@ void check_verified_atlas(const std::string& name, const std::string& options)
   const std::string input = cgal_data_path(name), out = output_directory + "/" + name + ".obj";
   const Program_run info = run_cut_graph("info --json " + options + " " + quoted(input));
   ASSERT_EQ(info.exit_code, 0) << info.err;
-  const Program_run run = run_cut_graph(quoted(input) + " " + options + " --quiet -o " + quoted(out));
+  const std::string report = output_directory + "/" + name + ".json";
+  const Program_run run =
+    run_cut_graph(quoted(input) + " " + options + " --quiet -o " + quoted(out) + " --report " + quoted(report));
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The report has every stage of every component: topology, handle cuts, cut, schema, stretch.
+  const std::string json = file_contents(report);
+  for(const char* key : {"\"reeb_graph\"", "\"handle_cuts\"", "\"cut_graph\"", "\"polygonal_schema\"",
+                         "\"parameterization\"", "\"l2_stretch\"", "\"disk\""})
+  {
+    std::size_t count = 0;
+    for(std::size_t at = json.find(key); at != std::string::npos; at = json.find(key, at + 1)) ++count;
+    EXPECT_EQ(static_cast<long>(count), json_integer(info.out, "components")) << key;
+  }
   const Atlas_check check = check_unfolded_obj(out);
   EXPECT_EQ(static_cast<long>(check.surface.components), json_integer(info.out, "components"));
   EXPECT_EQ(check.surface.genus, json_integer(info.out, "genus"));
