@@ -835,6 +835,9 @@ private:
       }
     }
     if(cuts_.empty()) result_topology_ = input_topology_;
+    // The faces around the input vertices served the surgery's new vertices only.
+    std::vector<std::size_t>().swap(vertex_faces_);
+    std::vector<std::size_t>().swap(vertex_face_offsets_);
   }
 
   Handle_cutter_options options_;
@@ -845,7 +848,7 @@ private:
   Label_map labels_;
   Partner_map partners_;
   std::vector<std::array<std::size_t, 3> > input_faces_;
-  std::vector<std::size_t> vertex_face_offsets_, vertex_faces_; // input faces around each input vertex
+  std::vector<std::size_t> vertex_face_offsets_, vertex_faces_; // input faces around each input vertex (surgery)
   std::vector<Handle_cut> cuts_;
   std::size_t rebuilds_ = 0;
   Mesh_topology input_topology_, result_topology_;
