@@ -158,7 +158,8 @@ std::string number_or_dash(double value, const char* format)
   return text;
 }
 
-// Writes `mesh` to a file, runs the cut_graph program on it (-o, --cut, --report, as a user does) between
+// Writes `mesh` to a file, runs the cut_graph program on it (-o, --cut, --report as a user does, and --timings
+// for the report's stage timings and peak memory) between
 // two Cholesky floors of the same mesh (the smaller one is kept: the ratio is then an upper bound), times
 // the tree-cotree cut, and prints one row; `previous` is the previous size of the series (growth exponent).
 void whole_run_row(const std::string& name, const Surface_mesh& mesh, const std::vector<std::string>& program,
@@ -175,7 +176,7 @@ void whole_run_row(const std::string& name, const Surface_mesh& mesh, const std:
   }
   const double floor_before = Surface_mesh_cut_graph_benchmark::cholesky_floor_milliseconds(mesh);
   std::vector<std::string> arguments = {input, "-o", (folder / "unfolded.obj").string(), "--cut",
-                                        (folder / "cut.obj").string(), "--report", report, "--quiet"};
+                                        (folder / "cut.obj").string(), "--report", report, "--timings", "--quiet"};
   arguments.insert(arguments.end(), program.begin() + 1, program.end());
   const Surface_mesh_cut_graph_benchmark::Program_run run =
     Surface_mesh_cut_graph_benchmark::run_program(program.front(), arguments, report);
