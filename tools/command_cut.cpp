@@ -41,6 +41,10 @@ const char* cut_help =
   "                           (default 0.05)\n"
   "  --link-paths shortened|segment   link paths shortened within the faces they cross (default), or the\n"
   "                           pre-images of straight segments of the embedding (the paper's)\n"
+  "  --linker planar|dijkstra[:LAMBDA]|dijkstra-no-param   how link paths are found: straight segments\n"
+  "                           of a planar embedding through faces (default); shortest edge paths weighted\n"
+  "                           by LAMBDA x length + (1 - LAMBDA) x inverse stretch (default 0.5), along the\n"
+  "                           edges of the mesh; or shortest edge paths with no embedding at all\n"
   "  --join bifurcations|no-bifurcations|source:VERTEX   how the boundaries are linked (default\n"
   "                           bifurcations); source:V makes every link path start at vertex V\n"
   "  --weights mean-value|floater|uniform|cotangent|symmetric-mean-value\n"
@@ -89,6 +93,27 @@ SMCG::Link_variant parse_join(const std::string& text, std::size_t& source)
     return SMCG::Link_variant::source_point;
   }
   throw Usage_error("--join must be bifurcations, no-bifurcations or source:VERTEX, not '" + text + "'");
+}
+
+// planar | dijkstra[:LAMBDA] | dijkstra-no-param
+void parse_linker(const std::string& text, SMCG::Cut_graph_options& options)
+{
+  if(text == "planar") { options.linker = SMCG::Linker::planar; return; }
+  if(text == "dijkstra-no-param") { options.linker = SMCG::Linker::dijkstra_without_parameterization; return; }
+  if(text.rfind("dijkstra", 0) == 0 && (text.size() == 8 || text[8] == ':'))
+  {
+    options.linker = SMCG::Linker::dijkstra;
+    if(text.size() == 8) return;
+    const std::string number = text.substr(9);
+    std::size_t used = 0;
+    double lambda = -1.;
+    try { lambda = std::stod(number, &used); } catch(const std::exception&) { used = 0; }
+    if(used == 0 || used != number.size() || !(lambda >= 0. && lambda <= 1.))
+      throw Usage_error("--linker dijkstra:LAMBDA needs a number in [0, 1], not '" + number + "'");
+    options.dijkstra_lambda = lambda;
+    return;
+  }
+  throw Usage_error("--linker must be planar, dijkstra[:LAMBDA] or dijkstra-no-param, not '" + text + "'");
 }
 
 SMCG::Embedding_weights parse_weights(const std::string& text)
@@ -174,6 +199,7 @@ void parse_member_options(const Arguments& arguments, Cut_job& job)
   if(link_paths == "segment") options.straighten_links = false;
   else if(link_paths != "shortened")
     throw Usage_error("--link-paths must be shortened or segment, not '" + link_paths + "'");
+  parse_linker(arguments.value("--linker", "planar"), options);
   options.join = parse_join(arguments.value("--join", "bifurcations"), options.source_vertex);
   options.weights = parse_weights(arguments.value("--weights", "mean-value"));
   const std::string schedule = arguments.value("--schedule", "single");
@@ -199,7 +225,7 @@ Cut_job parse_cut_job(std::vector<std::string> raw)
   Cut_job job;
   take_weld_option(raw, job.input);
   Arguments arguments(raw,
-                      {"--function", "--levels", "--meridian", "--link-paths", "--snap", "--join", "--weights",
+                      {"--function", "--levels", "--meridian", "--link-paths", "--linker", "--snap", "--join", "--weights",
                        "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select", "--margin"},
                       {"--quiet", "--timings", "--repair"}, {{"-o", "--output"}});
   if(arguments.positional().size() != 1)
@@ -232,6 +258,8 @@ Json options_json(const Cut_job& job, const SMCG::Cut_graph_options& options)
   settings["meridian"] = SMCG::to_string(options.meridian);
   settings["link_paths"] = options.straighten_links ? "shortened" : "segment";
   settings["snap_tolerance"] = options.snap_tolerance;
+  settings["linker"] = SMCG::linker_name(options.linker);
+  if(options.linker == SMCG::Linker::dijkstra) settings["dijkstra_lambda"] = options.dijkstra_lambda;
   settings["join"] = SMCG::link_variant_name(options.join);
   if(options.join == SMCG::Link_variant::source_point)
     settings["source_vertex"] = options.source_vertex;

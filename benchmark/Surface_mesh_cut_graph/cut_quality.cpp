@@ -1,11 +1,13 @@
 // The cut-quality runner: the package's default cut (compute_cut_graph: height function, shortest
 // meridians, bifurcations, single embedding, shortened link paths), its cut with the paper's choices
-// (the shortest sliced contour, link paths along straight segments), and the tree-cotree cut along edges
-// (Tree_cotree_cut.h), both unfolded with unfold()'s defaults (mean-value on a circle). One row per
-// mesh and method: cut length, turning per diagonal, near-straight share, smallest angle, stretch,
-// flipped triangles, time.
+// (the shortest sliced contour, link paths along straight segments), its two Dijkstra linkers (edge
+// paths weighted by length and stretch, λ = 1/2, and by length with no embedding), and the tree-cotree
+// cut along edges (Tree_cotree_cut.h), all unfolded with unfold()'s defaults (mean-value on a circle).
+// One row per mesh and method: cut length, turning per diagonal, near-straight share, smallest angle,
+// stretch, flipped triangles, time.
 //
-//   cut_quality [--remesh] [--write DIR] [mesh ...]
+//   cut_quality [--remesh] [--write DIR] [--methods M,...] [mesh ...]
+//   --methods    a subset of paper,package,dijkstra,dijkstra-no-param,tree-cotree (default: all)
 //   --remesh     also cut two other meshings of each surface (isotropic remeshing at about the same
 //                vertex count, one Loop subdivision step) and print the distances between the cuts
 //   --write DIR  write every unfolding as DIR/NAME-METHOD[-MESHING].obj (v, vt, f v/vt), and with
@@ -59,18 +61,20 @@ struct Cut_run
   double cut_milliseconds = 0., total_milliseconds = 0.;
 };
 
-// The package's cut with its defaults ("package"), or with the paper's choices ("paper": the
-// shortest of the sliced contours, link paths as pre-images of straight segments).
-Cut_run run_package(const Surface_mesh& input, bool paper)
+// The package's cut with its defaults ("package"), with the paper's choices ("paper": the shortest
+// of the sliced contours, link paths as pre-images of straight segments), or with a Dijkstra linker.
+Cut_run run_package(const Surface_mesh& input, const std::string& method)
 {
   Cut_run run;
-  run.method = paper ? "paper" : "package";
+  run.method = method;
   SMCG::Cut_graph_options options;
-  if(paper)
+  if(method == "paper")
   {
     options.meridian = SMCG::Meridian_choice::sliced_shortest;
     options.straighten_links = false;
   }
+  if(method == "dijkstra") options.linker = SMCG::Linker::dijkstra;
+  if(method == "dijkstra-no-param") options.linker = SMCG::Linker::dijkstra_without_parameterization;
   const auto start = std::chrono::steady_clock::now();
   try
   {
@@ -199,6 +203,14 @@ std::string stem(const std::string& path)
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
+std::vector<Cut_run> run_methods(const Surface_mesh& mesh, const std::vector<std::string>& methods)
+{
+  std::vector<Cut_run> runs;
+  for(const std::string& method : methods)
+    runs.push_back(method == "tree-cotree" ? run_tree_cotree(mesh) : run_package(mesh, method));
+  return runs;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -208,13 +220,25 @@ int main(int argc, char** argv)
   bool remesh = false;
   std::string directory;
   std::vector<std::string> paths;
+  std::vector<std::string> methods = {"paper", "package", "dijkstra", "dijkstra-no-param", "tree-cotree"};
   for(int i = 1; i < argc; ++i)
   {
     if(std::strcmp(argv[i], "--remesh") == 0) remesh = true;
     else if(std::strcmp(argv[i], "--write") == 0 && i + 1 < argc) directory = argv[++i];
+    else if(std::strcmp(argv[i], "--methods") == 0 && i + 1 < argc)
+    {
+      methods.clear();
+      std::string list = argv[++i];
+      for(std::size_t start = 0, comma; start <= list.size(); start = comma + 1)
+      {
+        comma = list.find(',', start);
+        if(comma == std::string::npos) comma = list.size();
+        methods.push_back(list.substr(start, comma - start));
+      }
+    }
     else if(argv[i][0] == '-')
     {
-      std::fprintf(stderr, "usage: cut_quality [--remesh] [--write DIR] [mesh ...]\n");
+      std::fprintf(stderr, "usage: cut_quality [--remesh] [--write DIR] [--methods M,...] [mesh ...]\n");
       return 2;
     }
     else paths.push_back(argv[i]);
@@ -237,7 +261,7 @@ int main(int argc, char** argv)
     // A vertex where two boundaries touch (polygon_mesh.off) is split into manifold ones.
     PMP::duplicate_non_manifold_vertices(mesh);
     const std::string name = stem(path);
-    std::vector<Cut_run> runs = {run_package(mesh, true), run_package(mesh, false), run_tree_cotree(mesh)};
+    std::vector<Cut_run> runs = run_methods(mesh, methods);
     for(const Cut_run& run : runs)
     {
       print_row(name, run);
@@ -262,7 +286,7 @@ int main(int argc, char** argv)
       if(!directory.empty())
         CGAL::IO::write_polygon_mesh(directory + "/" + name + "-" + meshing + ".off", twin,
                                      CGAL::parameters::stream_precision(17));
-      const std::vector<Cut_run> runs = {run_package(twin, true), run_package(twin, false), run_tree_cotree(twin)};
+      const std::vector<Cut_run> runs = run_methods(twin, methods);
       for(std::size_t k = 0; k < runs.size(); ++k)
       {
         print_row(name + "-" + meshing, runs[k]);

@@ -56,7 +56,7 @@ TEST(Cut_graph_family_selection, every_criterion_picks_the_smallest_valid_member
   const Function_map f = height_field(mesh);
   Family family(mesh, f);
   const std::vector<SMCG::Cut_graph_options> members = SMCG::standard_family_members();
-  ASSERT_EQ(members.size(), 6u);
+  ASSERT_EQ(members.size(), 8u);
   for(SMCG::Member_criterion criterion : {SMCG::Member_criterion::cut_length, SMCG::Member_criterion::l2_stretch,
                                           SMCG::Member_criterion::linf_stretch})
   {

@@ -46,6 +46,11 @@ struct Cut_graph_options
   Meridian_choice meridian = Meridian_choice::shortest;
   std::size_t meridian_index = 0; ///< with `Meridian_choice::index`
   Link_variant join = Link_variant::bifurcations;
+  /// How the link paths are found: planar segments through faces (the paper's section 2.2), or
+  /// edge paths by Dijkstra's algorithm (section 3's hybrid variant), see `Linker`.
+  Linker linker = Linker::planar;
+  /// λ of `Linker::dijkstra`: the weight of edge length against the stretch of the embedding.
+  double dijkstra_lambda = 0.5;
   /// The single-embedding schedule serves the bifurcation variant with one sparse solve (see
   /// `Embedding_schedule`); the paper's re-embeds after each link.
   Embedding_schedule schedule = Embedding_schedule::single;
@@ -160,8 +165,9 @@ struct Member_summary
 };
 
 /// The members `Cut_graph_family::compute_best` tries by default: both meridian choices, each with
-/// bifurcations (single and paper schedules) and without bifurcations; the other choices (weights,
-/// unfolding, snap tolerance) are those of `base`. With a source point in `base`, its variant too.
+/// bifurcations (single and paper schedules), without bifurcations, and the Dijkstra linker
+/// (λ = 1/2, bifurcations); the other choices (weights, unfolding, snap tolerance) are those of
+/// `base`. With a source point in `base`, its variant too.
 inline std::vector<Cut_graph_options> standard_family_members(const Cut_graph_options& base = Cut_graph_options())
 {
   std::vector<Cut_graph_options> members;
@@ -176,8 +182,14 @@ inline std::vector<Cut_graph_options> standard_family_members(const Cut_graph_op
       member.meridian = meridian;
       member.join = join.variant;
       member.schedule = join.schedule;
+      member.linker = Linker::planar;
       members.push_back(member);
     }
+    Cut_graph_options hybrid = base;
+    hybrid.meridian = meridian;
+    hybrid.join = Link_variant::bifurcations;
+    hybrid.linker = Linker::dijkstra;
+    members.push_back(hybrid);
     if(base.join == Link_variant::source_point)
     {
       Cut_graph_options member = base;
@@ -266,6 +278,8 @@ public:
     auto link_start = std::chrono::steady_clock::now();
     Cut_graph_builder_options<TriangleMesh> builder_options;
     builder_options.variant = options.join;
+    builder_options.linker = options.linker;
+    builder_options.dijkstra_lambda = options.dijkstra_lambda;
     builder_options.schedule = options.schedule;
     builder_options.weights = options.weights;
     builder_options.snap_tolerance = options.snap_tolerance;

@@ -1,14 +1,16 @@
 // Copyright (c) 2026 The Surface_mesh_cut_graph authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Shortest paths over the edge graph of a mesh with 3D edge lengths, by vertex index: the Dijkstra
-// loop shared by the scalar functions (farthest-point sampling, far-apart vertices), the heat
-// method's time step and the builder's choice of a central boundary.
+// Shortest paths over the edge graph of a mesh with 3D edge lengths, by vertex index (through the
+// package's Dijkstra loop, `search_shortest_paths`): used by the scalar functions (farthest-point
+// sampling, far-apart vertices), the heat method's time step and the builder's choice of a central
+// boundary.
 
 #ifndef CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_EDGE_GRAPH_H
 #define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_EDGE_GRAPH_H
 
 #include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Shortest_paths.h>
 
 #include <CGAL/boost/graph/iterator.h>
 
@@ -19,7 +21,6 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -37,20 +38,12 @@ template <class ForEachNeighbour, class Settled>
 void lower_distances(const std::vector<std::size_t>& starts, std::vector<double>& distance,
                      const ForEachNeighbour& for_each_neighbour, const Settled& settled)
 {
-  typedef std::pair<double, std::size_t> Entry; // (distance, index)
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  for(std::size_t s : starts) { distance[s] = 0; queue.emplace(0., s); }
-  while(!queue.empty())
-  {
-    const Entry top = queue.top();
-    queue.pop();
-    if(top.first > distance[top.second]) continue;
-    settled(top.second);
-    for_each_neighbour(top.second, [&](std::size_t w, double length) {
-      const double d = top.first + length;
-      if(d < distance[w]) { distance[w] = d; queue.emplace(d, w); }
-    });
-  }
+  for(std::size_t s : starts) distance[s] = 0;
+  auto expand = [&](std::size_t v, double d, const auto& relax) {
+    for_each_neighbour(v, [&](std::size_t w, double length) { relax(w, d + length); });
+  };
+  search_shortest_paths(starts, boost::make_iterator_property_map(distance.begin(), boost::typed_identity_property_map<std::size_t>()),
+                        std::numeric_limits<std::size_t>::max(), expand, [&](std::size_t v) { settled(v); return false; });
 }
 
 /// The edge graph of a mesh in compressed form, by vertex index: the neighbours of vertex i are

@@ -102,6 +102,18 @@ struct Planar_embedding_report
   std::size_t floater_rows_with_uniform_weights = 0;
 };
 
+/// Adds one embedding to the linkers' figures (`Cut_graph_statistics`): a solve if `solved`, its
+/// cotangent fallback, its flipped triangles, `milliseconds`.
+template <class Statistics>
+void count_embedding(Statistics& stats, const Planar_embedding_report& report, bool solved, double milliseconds)
+{
+  if(solved) ++stats.number_of_embeddings;
+  if(report.fell_back_to_mean_value) ++stats.cotangent_fallbacks;
+  stats.flipped_triangles = (std::max)(stats.flipped_triangles, report.flipped_triangles);
+  stats.flipped_fan_triangles = (std::max)(stats.flipped_fan_triangles, report.flipped_fan_triangles);
+  stats.embedding_ms += milliseconds;
+}
+
 /// A triangle mesh as flat arrays: vertex i has point `points[i]`; triangle f has corners
 /// `triangles[f]` in the mesh's (counter-clockwise) order; `border_loops[k]` lists the vertices of
 /// the k-th border cycle in the order of the border halfedges (`next` on the border), starting at
