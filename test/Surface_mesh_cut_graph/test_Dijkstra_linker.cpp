@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,9 @@ void check_unrefined(const TM& m_star, SMCG::Linker linker, double lambda, const
     EXPECT_EQ(num_faces(out.disk), num_faces(m_star));
     EXPECT_EQ(num_vertices(out.refined_mesh), num_vertices(m_star));
   }
-  const bool embeds = linker == SMCG::Linker::dijkstra && lambda < 1.;
+  bool has_interior_vertex = false;
+  for(auto v : vertices(m_star)) has_interior_vertex = has_interior_vertex || !is_border(v, m_star);
+  const bool embeds = linker == SMCG::Linker::dijkstra && lambda < 1. && has_interior_vertex;
   EXPECT_EQ(out.statistics.number_of_embeddings, embeds && out.statistics.input_boundaries > 1 ? 1u : 0u);
 }
 
@@ -108,5 +111,44 @@ TEST(Dijkstra_linker_real, CgalDataSetGenusZeroWithHoles)
     ASSERT_TRUE(read_mesh(cgal_data_path(name), m_star)) << name;
     for(SMCG::Linker linker : dijkstra_linkers) run_all_cases(m_star, name, linker);
     check_unrefined(m_star, SMCG::Linker::dijkstra, 0.5, name);
+  }
+}
+
+// A band of one row of triangles between two boundaries has no interior vertex to embed: the
+// stretch term is dropped and the link runs along one edge (data-set components such as those of
+// ALSTOM_TEST4 and b9_mesh are like this).
+TEST(Dijkstra_linker_regression, BandWithoutInteriorVertex)
+{
+  Surface_mesh band;
+  const int n = 8;
+  std::vector<Surface_mesh::Vertex_index> bottom, top;
+  for(int i = 0; i < n; ++i)
+  {
+    const double a = 2. * 3.141592653589793 * i / n;
+    bottom.push_back(band.add_vertex(Kernel::Point_3(std::cos(a), std::sin(a), 0.)));
+    top.push_back(band.add_vertex(Kernel::Point_3(std::cos(a), std::sin(a), 1.)));
+  }
+  for(int i = 0; i < n; ++i)
+  {
+    const int j = (i + 1) % n;
+    band.add_face(bottom[i], bottom[j], top[i]);
+    band.add_face(top[i], bottom[j], top[j]);
+  }
+  ASSERT_EQ(SMCG::compute_mesh_topology(band).boundaries, 2u);
+  SMCG::Cut_graph_builder<Surface_mesh> builder(band);
+  for(SMCG::Linker linker : dijkstra_linkers)
+  {
+    for(const Case& c : all_cases(linker))
+    {
+      if(c.source == Source_kind::interior) continue; // the band has no interior vertex
+      SMCG::Cut_graph_builder_options<Surface_mesh> options;
+      options.linker = c.linker;
+      options.variant = c.variant;
+      options.source_point = pick_source(band, c.source);
+      SMCG::Cut_graph<Surface_mesh> out;
+      ASSERT_NO_THROW(builder.build(options, out)) << case_name(c);
+      check_cut_graph(band, out, c, "one-row band");
+    }
+    check_unrefined(band, linker, 0.5, "one-row band");
   }
 }

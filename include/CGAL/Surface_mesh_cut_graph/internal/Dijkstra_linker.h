@@ -59,7 +59,8 @@ struct Dijkstra_linker_options
 /// closer; the nearest goal is then read on the other loops. Other starts search afresh per link.
 ///
 /// The stretch term uses one embedding of M* (`Embedder`, as for `Segment_linker`), whose uv the
-/// cuts carry over, scaled so that the uv area equals the 3D area. Cost: O(n log n) for the first
+/// cuts carry over, scaled so that the uv area equals the 3D area; without a link to make, or
+/// without an interior vertex to embed, there is no embedding and the weight is the length alone. Cost: O(n log n) for the first
 /// search plus the lowering after each link (incremental), or O(n log n) per link.
 template <class TriangleMesh, class LabelMap, class Statistics, class Embedder>
 class Dijkstra_linker
@@ -91,6 +92,7 @@ public:
   /// \throws std::runtime_error if some loop cannot be reached from the allowed starts.
   void link_all()
   {
+    if(m_disk.base() != npos && m_disk.loops().size() == 1) return; // nothing to link
     initialize_weights();
     const bool incremental = m_options.allowed_starts == Dijkstra_linker_options::whole_base_loop && m_disk.base() != npos;
     bool searched = false; // the distances are those from the current base loop
@@ -144,7 +146,13 @@ private:
     for(edge_descriptor e : edges(m_tm))
       m_longest = (std::max)(m_longest, m_disk.distance(source(halfedge(e, m_tm), m_tm), target(halfedge(e, m_tm), m_tm)));
     if(!(m_longest > 0.)) m_longest = 1.;
-    if(!(m_options.lambda < 1.)) return;
+    // The stretch term needs an embedding, which needs an interior vertex (a strip between two
+    // boundaries has none: length alone then).
+    bool has_interior_vertex = false;
+    for(vertex_descriptor v : vertices(m_tm))
+      if(!is_border(v, m_tm)) { has_interior_vertex = true; break; }
+    m_use_stretch = m_options.lambda < 1. && has_interior_vertex;
+    if(!m_use_stretch) return;
     const Clock::time_point t0 = Clock::now();
     bool solved = false;
     const Planar_embedding_report report = m_embed(m_outer_loop, m_disk.number_of_link_paths() == 0, solved);
@@ -213,7 +221,7 @@ private:
   double weight(halfedge_descriptor h) const
   {
     double rho = m_disk.distance(source(h, m_tm), target(h, m_tm)) / m_longest;
-    if(m_options.lambda < 1.)
+    if(m_use_stretch)
       rho = m_options.lambda * rho +
             (1. - m_options.lambda) * (m_largest_inverse > 0. ? inverse_stretch(h) / m_largest_inverse : 0.);
     return (std::max)(rho, 1e-12);
@@ -370,6 +378,7 @@ private:
   typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<bool> >::type m_is_start;
   mutable typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<double> >::type m_stretch;
   double m_longest = 0., m_largest_inverse = 0., m_uv_scale = 1.;
+  bool m_use_stretch = false;
 };
 
 } // namespace internal
