@@ -593,7 +593,7 @@ private:
     std::vector<Surface_curve<TriangleMesh> > curves;
     internal::Source_tree_linker<TriangleMesh, typename Disk::Label_map> tree(disk, s);
     const std::size_t crossings = tree.link_paths(curves);
-    stats.linking_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    stats.linking_ms += internal::milliseconds_since(t0);
     if(crossings == Indexed::npos) return false;
     if(curves.empty()) return true;
     // Known before any surgery: each crossing becomes a vertex and the cut doubles it; s and the
@@ -606,7 +606,7 @@ private:
     surgery.snap_tolerance = options.snap_tolerance;
     surgery.open_curves_may_share_ends = true;
     disk.insert_and_cut(curves, surgery);
-    stats.surgery_ms += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+    stats.surgery_ms += internal::milliseconds_since(t1);
     return true;
   }
 
@@ -642,7 +642,6 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
   typedef typename Cut_graph<TriangleMesh, Point>::Label_map Label_map;
   typedef internal::Working_disk<TriangleMesh, Label_map> Disk;
   typedef std::chrono::steady_clock Clock;
-  auto ms_since = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
   const std::size_t npos = Indexed::npos;
   clear_output(out);
   Cut_graph_statistics& stats = out.statistics;
@@ -675,10 +674,10 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     stats.closed_input = true;
     const Clock::time_point t0 = Clock::now();
     const std::vector<halfedge_descriptor> slit = internal::closed_surface_slit(disk, s);
-    stats.linking_ms += ms_since(t0);
+    stats.linking_ms += internal::milliseconds_since(t0);
     const Clock::time_point t1 = Clock::now();
     disk.cut_and_label(std::vector<std::vector<halfedge_descriptor> >(1, slit));
-    stats.surgery_ms += ms_since(t1);
+    stats.surgery_ms += internal::milliseconds_since(t1);
   }
   else if(options.linker != Linker::planar)
   {
@@ -720,7 +719,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
   stats.link_path_length = disk.link_path_length();
   const Clock::time_point t_out = Clock::now();
   internal::write_cut_graph_outputs(disk, out);
-  stats.output_ms += ms_since(t_out);
+  stats.output_ms += internal::milliseconds_since(t_out);
 }
 
 /// One-call form: builds the disk M̄ and the cut-graph γ of `m_star` (labels of its border

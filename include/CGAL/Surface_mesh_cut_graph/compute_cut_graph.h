@@ -112,14 +112,6 @@ struct Cut_graph_result
   }
 };
 
-namespace internal {
-
-inline double milliseconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-} // namespace internal
 
 /// What makes a member of a family the best one (section 3 of the paper): the shortest cut, or the
 /// least distorted unfolding (Sander et al. 2001 stretch, L2 or Linf).

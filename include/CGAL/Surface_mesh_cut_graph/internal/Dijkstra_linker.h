@@ -60,8 +60,9 @@ struct Dijkstra_linker_options
 ///
 /// The stretch term uses one embedding of M* (`Embedder`, as for `Segment_linker`), whose uv the
 /// cuts carry over, scaled so that the uv area equals the 3D area; without a link to make, or
-/// without an interior vertex to embed, there is no embedding and the weight is the length alone. Cost: O(n log n) for the first
-/// search plus the lowering after each link (incremental), or O(n log n) per link.
+/// without an interior vertex to embed, there is no embedding and the weight is the length alone.
+/// Cost: O(n log n) for the first search plus the lowering after each link (incremental), or
+/// O(n log n) per link.
 template <class TriangleMesh, class LabelMap, class Statistics, class Embedder>
 class Dijkstra_linker
 {
@@ -113,7 +114,7 @@ public:
         reset();
         goal = search_to_goal(starts);
       }
-      m_stats.linking_ms += ms_since(t0);
+      m_stats.linking_ms += milliseconds_since(t0);
       t0 = Clock::now();
       std::size_t target_loop = goal.second;
       if(goal.first != GT::null_vertex())
@@ -123,23 +124,18 @@ public:
         link_through_a_face(starts, target_loop);
         searched = false; // faces were split: search afresh
       }
-      m_stats.surgery_ms += ms_since(t0);
+      m_stats.surgery_ms += milliseconds_since(t0);
       m_disk.merge_into_base(target_loop);
       if(incremental && searched)
       {
         t0 = Clock::now();
         lower(new_starts());
-        m_stats.linking_ms += ms_since(t0);
+        m_stats.linking_ms += milliseconds_since(t0);
       }
     }
   }
 
 private:
-  static double ms_since(Clock::time_point t0)
-  {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  }
-
   // The normalizers of the two terms, and the embedding and face stretch for the stretch term.
   void initialize_weights()
   {
@@ -156,7 +152,7 @@ private:
     const Clock::time_point t0 = Clock::now();
     bool solved = false;
     const Planar_embedding_report report = m_embed(m_outer_loop, m_disk.number_of_link_paths() == 0, solved);
-    count_embedding(m_stats, report, solved, ms_since(t0));
+    count_embedding(m_stats, report, solved, milliseconds_since(t0));
     double area_3d = 0., area_uv = 0.;
     for(face_descriptor f : faces(m_tm))
     {
@@ -347,7 +343,7 @@ private:
     typename Edge_path_router<TriangleMesh, LabelMap>::Route route;
     Surface_curve<TriangleMesh> curve;
     const bool routed = (m_options.allowed_starts == Dijkstra_linker_options::source_copies &&
-                         router.source_route(starts, 2. * mean_edge_length(), curve, route)) ||
+                         router.source_route(starts, 2. * m_disk.mean_edge_length(), curve, route)) ||
                         router.interior_edge_path(starts, true, curve, route);
     if(!routed)
       throw std::runtime_error("Cut_graph_builder: link path " + std::to_string(m_disk.number_of_link_paths()) +
@@ -356,13 +352,6 @@ private:
     m_disk.insert_and_cut(std::vector<Surface_curve<TriangleMesh> >(1, curve), surgery);
     target_loop = route.reached_loop;
     ++m_stats.edge_path_fallbacks;
-  }
-
-  double mean_edge_length() const
-  {
-    double total = 0.;
-    for(edge_descriptor e : edges(m_tm)) total += m_disk.distance(source(halfedge(e, m_tm), m_tm), target(halfedge(e, m_tm), m_tm));
-    return total / double((std::max)(std::size_t(1), std::size_t(num_edges(m_tm))));
   }
 
   Disk& m_disk;

@@ -78,7 +78,10 @@ public:
       m_outer_star(outer_star), m_s(s), m_check_growth(std::move(check_growth)),
       m_source_variant(options.allowed_starts == Segment_linker_options::source_copies)
   {
-    if(m_source_variant) m_crossing_penalty = crossing_penalty();
+    // The cost of one face crossed by a routed source link (`Edge_path_router::source_route`):
+    // twice the mean edge length of M*, so that running along k edges of free surface is cheaper
+    // than crossing about k/2 faces next to an earlier link.
+    if(m_source_variant) m_crossing_penalty = 2. * disk.mean_edge_length();
   }
 
   /// Links until one loop is left. Cost per link: an embedding when one is needed, the closest
@@ -104,27 +107,12 @@ private:
     std::vector<vertex_descriptor> allowed_starts; // those of the last attempt
   };
 
-  static double ms_since(Clock::time_point t0)
-  {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  }
-
-  // The cost of one face crossed by a routed source link (`Edge_path_router::source_route`): twice
-  // the mean edge length of M*, so that running along k edges of free surface is cheaper than
-  // crossing about k/2 faces next to an earlier link.
-  double crossing_penalty() const
-  {
-    double total = 0.;
-    for(edge_descriptor e : edges(m_tm)) total += m_disk.distance(source(halfedge(e, m_tm), m_tm), target(halfedge(e, m_tm), m_tm));
-    return total * 2. / double((std::max)(std::size_t(1), std::size_t(num_edges(m_tm))));
-  }
-
   void embed(std::size_t loop_index)
   {
     const Clock::time_point t0 = Clock::now();
     bool solved = false;
     const Planar_embedding_report report = m_embed(loop_index, m_disk.number_of_link_paths() == 0, solved);
-    count_embedding(m_stats, report, solved, ms_since(t0));
+    count_embedding(m_stats, report, solved, milliseconds_since(t0));
     m_uv_valid = true;
     m_uv_fresh = true;
   }
@@ -141,12 +129,12 @@ private:
       {
         if(attempt == 1 && m_uv_fresh) break; // a fresh embedding already failed
         if(attempt == 1) ++m_stats.reembeddings;
-        m_stats.linking_ms += ms_since(t_link);
+        m_stats.linking_ms += milliseconds_since(t_link);
         embed(m_disk.base() == npos ? m_outer_star : m_disk.base());
       }
       const Clock::time_point t0 = Clock::now();
       traced = trace_closest_pair(link);
-      m_stats.linking_ms += ms_since(t0);
+      m_stats.linking_ms += milliseconds_since(t0);
     }
     if(!traced) route_instead(link);
     if(m_options.allowed_starts == Segment_linker_options::whole_base_loop && m_disk.is_link_junction(link.vp)) ++m_stats.bifurcations;
@@ -162,7 +150,7 @@ private:
     m_disk.insert_and_cut(std::vector<Surface_curve<TriangleMesh> >(1, link.curve), surgery);
     m_uv_fresh = false;
     if(m_options.embed_before_every_link) m_uv_valid = false;
-    m_stats.surgery_ms += ms_since(t1);
+    m_stats.surgery_ms += milliseconds_since(t1);
     m_check_growth(m_disk.number_of_link_paths());
     m_disk.merge_into_base(link.target_loop);
   }

@@ -19,7 +19,9 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -32,6 +34,12 @@ namespace Surface_mesh_cut_graph {
 namespace internal {
 
 typedef std::array<double, 2> Uv;
+
+/// Wall-clock milliseconds since `start` (the stage times of the linkers and the facade).
+inline double milliseconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 /// The working disk: a mesh being cut (initially a copy of M*) and its maps. Every map is kept up
 /// to date through the surgery by the disk's own visitor, so a vertex or halfedge that the surgery
@@ -127,6 +135,13 @@ public:
     return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
   }
   double distance(vertex_descriptor a, vertex_descriptor b) const { return length(point(a), point(b)); }
+  /// The mean 3D edge length. O(E).
+  double mean_edge_length() const
+  {
+    double total = 0.;
+    for(edge_descriptor e : edges(m_tm)) total += distance(source(halfedge(e, m_tm), m_tm), target(halfedge(e, m_tm), m_tm));
+    return total / double((std::max)(std::size_t(1), std::size_t(num_edges(m_tm))));
+  }
   std::array<double, 3> edge_midpoint(halfedge_descriptor h) const
   {
     const std::array<double, 3> a = point(source(h, m_tm)), b = point(target(h, m_tm));
