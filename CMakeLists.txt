@@ -67,6 +67,8 @@ endif()
 if(SMCG_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+# The manual (the doc target), when Doxygen is found.
+add_subdirectory(doc/Surface_mesh_cut_graph)
 
 # Installable package: find_package(Surface_mesh_cut_graph) gives CGAL::Surface_mesh_cut_graph.
 include(GNUInstallDirs)

@@ -1,0 +1,18 @@
+# Runs Doxygen on ${OUTPUT}/Doxyfile and fails, printing them, if it gave any warning
+# (the Doxyfile writes them to ${OUTPUT}/doxygen_warnings.log).
+set(log "${OUTPUT}/doxygen_warnings.log")
+file(REMOVE "${log}")
+execute_process(COMMAND "${DOXYGEN}" Doxyfile WORKING_DIRECTORY "${OUTPUT}" RESULT_VARIABLE result)
+set(warnings "")
+if(EXISTS "${log}")
+  file(READ "${log}" warnings)
+endif()
+if(NOT warnings STREQUAL "")
+  string(REGEX MATCHALL ": (warning|error): " lines "${warnings}")
+  list(LENGTH lines count)
+  message(FATAL_ERROR "Doxygen gave ${count} warnings (${log}):\n${warnings}")
+endif()
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "Doxygen failed (exit code ${result})")
+endif()
+message(STATUS "The manual has no warnings: ${OUTPUT}/html/index.html")
