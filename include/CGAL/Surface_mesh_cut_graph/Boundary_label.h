@@ -11,6 +11,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// What a border halfedge of a cut surface comes from: a piece of an input boundary alpha_j, or one
 /// side of a cut (a meridian gamma_i of `Handle_cutter`, section 2.1, or a link path Gamma_k of
 /// `Cut_graph_builder`, section 2.2). Each cut has two sides: `is_reversed == false` for the side
@@ -20,14 +23,20 @@ namespace Surface_mesh_cut_graph {
 /// `is_reversed == false`.
 struct Boundary_label
 {
+  /// What the border comes from: an input boundary, a side of a meridian, a side of a link path.
   enum Kind { input_boundary, meridian, link_path };
 
+  /// The `index` of a label that is not set.
   static constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
 
+  /// What the border comes from.
   Kind kind = input_boundary;
   std::size_t index = no_index; ///< j for alpha_j, i for gamma_i, k for Gamma_k; `no_index` when unset
+  /// Which side of the cut: `false` for the side along the curve (and for input boundaries), `true` for the
+  /// side against it.
   bool is_reversed = false;
 
+  /// Whether the label has an index (unlabelled border halfedges have `no_index`).
   bool is_set() const { return index != no_index; }
 
   /// "alpha_j", "gamma_i+", "gamma_i-", "Gamma_k+", "Gamma_k-" (indices from 1, as in the paper).
@@ -49,6 +58,8 @@ struct Boundary_label
   }
   friend bool operator!=(const Boundary_label& a, const Boundary_label& b) { return !(a == b); }
 };
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

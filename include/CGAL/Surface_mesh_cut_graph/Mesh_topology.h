@@ -21,23 +21,37 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphTopology
+/// @{
+
 /// The combinatorial topology of a surface mesh: counts, Euler characteristic, boundaries,
 /// connected components and genus. For a connected orientable surface,
 /// `genus = (2 - euler_characteristic - boundaries) / 2`; for several components the formula is
 /// applied per component and `genus` is the sum.
 struct Mesh_topology
 {
+  /// Number of vertices.
   std::size_t vertices = 0;
+  /// Number of edges.
   std::size_t edges = 0;
+  /// Number of faces.
   std::size_t faces = 0;
+  /// V - E + F.
   long euler_characteristic = 0;
+  /// Number of boundary cycles.
   std::size_t boundaries = 0;
+  /// Number of connected components (by edges; isolated vertices count as components).
   std::size_t components = 0;
+  /// Sum of the genus of the components.
   long genus = 0;
+  /// Genus of each component, components numbered in the order of their first vertex in `vertices(graph)`.
   std::vector<long> genus_per_component;
+  /// Boundary cycles of each component, in the same order.
   std::vector<std::size_t> boundaries_per_component;
+  /// Euler characteristic of each component, in the same order.
   std::vector<long> euler_characteristic_per_component;
 
+  /// No boundary.
   bool is_closed() const { return boundaries == 0; }
   /// A single topological disk: connected, one boundary, Euler characteristic 1.
   bool is_disk() const { return components == 1 && boundaries == 1 && euler_characteristic == 1; }
@@ -141,10 +155,15 @@ Mesh_topology compute_mesh_topology(const FaceGraph& graph)
 /// What the pipeline cannot take, with the index of the element concerned.
 struct Mesh_problem
 {
+  /// What is wrong (one value per check of `check_mesh()`).
   enum Kind { empty_mesh, non_triangle_face, non_manifold_vertex, degenerate_face,
               non_finite_coordinate, several_components, invalid_connectivity };
+  /// What is wrong.
   Kind kind;
+  /// The index of the vertex or face concerned (as `CGAL::get_initialized_vertex_index_map()` /
+  /// `get_initialized_face_index_map()` give it); 0 when not applicable.
   std::size_t index = 0; // vertex or face index; 0 when not applicable
+  /// A sentence that names the problem and the element, for the user.
   std::string message;
 };
 
@@ -237,6 +256,8 @@ std::vector<Mesh_problem> check_mesh(const FaceGraph& graph,
   }
   return problems;
 }
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

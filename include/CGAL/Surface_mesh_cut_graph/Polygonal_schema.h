@@ -54,10 +54,14 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// One side of a polygonal schema: a maximal run of border halfedges of the disk that carry the
 /// same `Boundary_label`.
 struct Polygonal_schema_side
 {
+  /// What the side comes from, and which copy of its curve it is.
   Boundary_label label;
   /// Rank of this side among the sides of the same copy (same label), in the curve's direction,
   /// 0-based. A closed curve's ranks are cyclic: only their cyclic order matters.
@@ -73,11 +77,18 @@ struct Polygonal_schema_side
 /// The surface obtained by gluing the paired sides of a polygonal schema.
 struct Glued_surface
 {
+  /// Vertices of the glued complex (classes of polygon corners).
   std::size_t vertices = 0;
+  /// Edges of the glued complex (classes of sides: a glued pair is one edge).
   std::size_t edges = 0;
+  /// The polygon: one face.
   std::size_t faces = 1;
+  /// V - E + F.
   long euler_characteristic = 0;
+  /// Boundary cycles of the glued surface (made of the unpaired sides, the input boundaries).
   std::size_t boundaries = 0;
+  /// Whether each glued pair has a direct and a reversed copy; `false` when both have the same orientation
+  /// (as in the word `a a`).
   bool is_orientable = true;
   /// Whether every point of the glued complex has a disk or half-disk neighbourhood. A word read
   /// from a valid cut always glues to a manifold; `false` flags a malformed word.
@@ -580,6 +591,8 @@ public:
 /// \tparam TriangleMesh a model of `FaceListGraph`.
 /// \tparam BorderLabelMap a readable property map, key `halfedge_descriptor`, value `Boundary_label`;
 ///         it is read on border halfedges only (those with no incident face).
+/// \param disk the cut surface: a topological disk whose border halfedges carry labels.
+/// \param labels the label of each border halfedge.
 /// \param side_halfedges if not null, receives the first border halfedge of each side, in word order.
 /// \param np optional `vertex_point_map`.
 /// \pre `disk` has exactly one boundary cycle.
@@ -743,6 +756,8 @@ Polygonal_schema compute_polygonal_schema(
   }
   return schema;
 }
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

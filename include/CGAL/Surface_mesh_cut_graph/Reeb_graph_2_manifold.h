@@ -31,6 +31,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphReeb
+/// @{
+
 /// Options of `Reeb_graph_2_manifold`.
 struct Reeb_graph_options
 {
@@ -98,62 +101,108 @@ template <class TriangleMesh, class VertexScalarMap,
 class Reeb_graph_2_manifold
 {
 public:
+  /// The graph traits of the mesh.
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  /// Vertex type of the mesh.
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  /// Halfedge type of the mesh.
   typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  /// Face type of the mesh.
   typedef typename Graph_traits::face_descriptor face_descriptor;
+  /// Point type of the vertex point map.
   typedef typename boost::property_traits<VertexPointMap>::value_type Point_3;
 
+  /// An index that is not set (no strip, no node).
   static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
 
   /// Classification of a node by its degree d (section 2.1): terminal (d <= 1), internal (d = 2),
   /// branching (d >= 3).
   enum class Node_kind { terminal, internal, branching };
 
+  /// A node of the graph: a contour (a connected component of a level set) or the strip node of a critical
+  /// region.
   struct Node
   {
+    /// Whether the node is a contour node (`true`) or a strip node (`false`).
     bool has_contour = false;              // a contour node (true) or a strip node (false)
+    /// The contour, as a curve over the edges of the mesh; empty for a strip node.
     Surface_curve<TriangleMesh> contour;   // empty for a strip node
+    /// A contour node's level; a strip node's height in f: the lowest value of its strip for a minimum
+    /// region, the highest for a maximum region, the middle of the range otherwise.
     double level = 0.;                     // contour: its level; strip node: see `Strip::node`
+    /// A contour node's index in `levels()`; a strip node's interval index.
     std::size_t level_index = 0;           // contour: index of its level; strip node: interval index
+    /// 3D length of the contour (0 for a strip node).
     double length = 0.;                    // 3D length of the contour (0 for strip nodes)
+    /// Whether the contour is a closed loop (`true`) or an open arc from border edge to border edge.
     bool is_closed = false;                // closed loop (true) or open arc ending on border edges
+    /// The length-weighted centroid of the contour, or the centroid of the strip's vertices.
     Point_3 centroid;                      // length-weighted centroid of the contour, or of the strip's vertices
+    /// The node's kind, from its degree.
     Node_kind kind = Node_kind::terminal;
+    /// The number of arcs at the node.
     std::size_t degree = 0;
+    /// A strip node's strip; `none` for a contour node.
     std::size_t strip = none;              // strip node: its strip
+    /// A contour node's strip below it (interval `level_index`).
     std::size_t strip_below = none;        // contour node: the strip below it (interval level_index)
+    /// A contour node's strip above it (interval `level_index + 1`).
     std::size_t strip_above = none;        // contour node: the strip above it (interval level_index + 1)
   };
 
+  /// An arc of the graph: a strip between two contours, or the link of a strip node to one of its contours.
   struct Arc
   {
+    ///@{
+    /// The node indices of the ends, `source` the lower one in f.
     std::size_t source = 0, target = 0;    // node indices, source lower in f
+    ///@}
+    /// The strip that the arc runs through.
     std::size_t strip = 0;                 // the strip the arc runs through
   };
 
+  /// A connected component of the part of the mesh where f lies in one interval between consecutive levels.
   struct Strip
   {
+    /// The interval index i: between `levels()[i - 1]` and `levels()[i]`.
     std::size_t level_index = 0;           // interval index: between levels[i-1] and levels[i]
+    /// The faces that meet the strip (a face crossed by a level belongs to several strips).
     std::vector<face_descriptor> faces;    // faces meeting this strip
+    /// The genus of the strip, from the Euler formula; positive when a handle hides between two levels.
     int genus = 0;
+    /// The Euler characteristic of the strip as a surface with boundary.
     long euler_characteristic = 0;         // of the strip as a surface with boundary
+    /// The boundary cycles of the strip (contours and pieces of the mesh border).
     std::size_t number_of_boundary_cycles = 0;
+    /// The mesh vertices inside the strip.
     std::size_t number_of_vertices = 0;    // mesh vertices inside the strip
+    /// The contour nodes on the strip's boundary.
     std::vector<std::size_t> contours;     // contour nodes on its boundary
+    /// The strip node of a critical region, or `none` for a strip that is one arc.
     std::size_t node = none;               // its strip node (critical region), or none for an arc strip
+    /// The arcs through the strip.
     std::vector<std::size_t> arcs;         // arcs through the strip
+    ///@{
+    /// The range of f over the strip's vertices (0 and 0 when it has none).
     double minimum = 0., maximum = 0.;     // range of f over its vertices (when it has some)
+    ///@}
   };
 
+  /// The graph as a Boost graph: vertex i is node i, the edge of index j is arc j.
   typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
                                 boost::property<boost::edge_index_t, std::size_t> > Graph;
 
   /// Builds the Reeb graph of `f` on `tm`.
-  /// Named parameters: `vertex_point_map`.
-  /// Preconditions: `tm` is a triangle mesh with manifold vertices; f is finite at every vertex.
-  /// Throws `std::invalid_argument` naming the face or vertex when that is not so.
+  /// \pre `tm` is a triangle mesh with manifold vertices; f is finite at every vertex.
+  /// \throws std::invalid_argument naming the face or vertex when that is not so.
   /// Cost: see the class documentation.
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the points of the vertices of `tm`}
+  ///     \cgalParamType{`VertexPointMap`}
+  ///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   template <class NamedParameters = parameters::Default_named_parameters>
   Reeb_graph_2_manifold(const TriangleMesh& tm, VertexScalarMap f,
                         const Reeb_graph_options& options = Reeb_graph_options(),
@@ -166,14 +215,23 @@ public:
     build(options);
   }
 
+  /// Number of nodes.
   std::size_t number_of_nodes() const { return nodes_.size(); }
+  /// Number of arcs.
   std::size_t number_of_arcs() const { return arcs_.size(); }
+  /// Number of strips.
   std::size_t number_of_strips() const { return strips_.size(); }
+  /// Node `i`. \throws std::out_of_range if `i >= number_of_nodes()`.
   const Node& node(std::size_t i) const { return nodes_.at(i); }
+  /// Arc `i`. \throws std::out_of_range if `i >= number_of_arcs()`.
   const Arc& arc(std::size_t i) const { return arcs_.at(i); }
+  /// Strip `i`. \throws std::out_of_range if `i >= number_of_strips()`.
   const Strip& strip(std::size_t i) const { return strips_.at(i); }
+  /// All nodes, by index.
   const std::vector<Node>& nodes() const { return nodes_; }
+  /// All arcs, by index.
   const std::vector<Arc>& arcs() const { return arcs_; }
+  /// All strips, by index.
   const std::vector<Strip>& strips() const { return strips_; }
 
   /// The levels, sorted increasingly (after refinement).
@@ -188,6 +246,8 @@ public:
   /// The arcs that lie on a cycle of the graph (the arcs that are not bridges), sorted: the candidate
   /// handle arcs. A cut along a contour of a bridge would disconnect the surface. Cost: O(V + E).
   const std::vector<std::size_t>& cycle_arcs() const { return cycle_arcs_; }
+  /// Whether arc `arc` is a bridge (on no cycle): cutting a contour of its strip disconnects the surface.
+  /// \throws std::out_of_range for a bad index.
   bool is_bridge(std::size_t arc) const { return !on_cycle_.at(arc); }
   /// The strips that are critical regions (those with a strip node).
   std::vector<std::size_t> critical_strips() const
@@ -210,8 +270,11 @@ public:
     return count;
   }
 
+  /// The mesh the graph was built on (kept by reference: it must outlive the graph).
   const TriangleMesh& mesh() const { return *tm_; }
+  /// The scalar field f.
   VertexScalarMap function() const { return f_; }
+  /// The vertex point map.
   VertexPointMap vertex_point_map() const { return vpm_; }
 
   /// Value of f at vertex index i of the flat numbering (order of `vertices(mesh())`).
@@ -791,6 +854,8 @@ private:
   std::size_t number_of_components_ = 0;
   std::size_t number_of_refinements_ = 0;
 };
+
+/// @}
 
 // Class template argument deduction: `Reeb_graph_2_manifold graph(mesh, f);`
 template <class TriangleMesh, class VertexScalarMap>

@@ -12,14 +12,20 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// A point on an edge of a triangle mesh: `(1 - t) * source(halfedge) + t * target(halfedge)`.
 /// `t == 0` and `t == 1` stand for the two vertices of the edge.
 template <class TriangleMesh>
 struct Edge_point
 {
+  /// The halfedge type of the mesh.
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
 
+  /// The halfedge whose edge holds the point, oriented from the point at `t == 0`.
   halfedge_descriptor halfedge;
+  /// Where the point lies along `halfedge`, in [0, 1].
   double t = 0.;
 };
 
@@ -31,11 +37,16 @@ struct Edge_point
 template <class TriangleMesh>
 struct Surface_curve
 {
+  /// The points of the curve, in order.
   std::vector<Edge_point<TriangleMesh> > points;
+  /// Whether the last point is followed by the first one.
   bool is_closed = false;
 
+  /// The number of points.
   std::size_t size() const { return points.size(); }
 };
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

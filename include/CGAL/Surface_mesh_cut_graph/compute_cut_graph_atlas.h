@@ -35,6 +35,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// The choices of `compute_cut_graph_atlas()`: the member of the family computed for every
 /// component (or the best of several members), and the packing.
 struct Cut_graph_atlas_options
@@ -390,6 +393,8 @@ void compute_cut_graph_atlas_from_field(const TriangleMesh& tm, VertexScalarMap 
   };
   compute_cut_graph_atlas(tm, field, atlas, options);
 }
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

@@ -32,6 +32,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// What `measure_cut()` returns. Angles are in degrees; the cut-degree of a vertex is the number of
 /// cut edges incident to it.
 struct Cut_measures
@@ -289,6 +292,8 @@ Cut_distance cut_distance(const TriangleMesh& first, const EdgeRange& first_cut,
   result.samples = count_ab + count_ba;
   return result;
 }
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

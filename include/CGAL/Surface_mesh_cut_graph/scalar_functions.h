@@ -60,6 +60,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphFunctions
+/// @{
+
 namespace internal {
 
 /// The vertices of `tm` in the order of the vertex index map, after checking that the indices are
@@ -227,7 +230,13 @@ std::array<double, 3> principal_axis(const TriangleMesh& tm, const NamedParamete
 /// Height function f(v) = <p(v), d> along a unit direction d (the given direction normalised, or the
 /// principal axis of the vertices). Writes f into `fmap` and returns d. Cost O(n).
 /// Throws std::invalid_argument for an empty mesh or a zero / non-finite direction.
-/// \cgalNamedParamsBegin vertex_point_map \cgalNamedParamsEnd
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `tm`}
+///     \cgalParamType{a readable property map, key `vertex_descriptor`, value a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 std::array<double, 3> height_function(const TriangleMesh& tm, FunctionMap fmap,
                                       const Height_function_options& options = Height_function_options(),
@@ -297,6 +306,7 @@ inline const std::vector<std::string>& geodesic_distance_method_names()
   return names;
 }
 
+/// The name of `method` on the command line ("auto", "heat", "cgal-idt", "cgal-direct").
 inline std::string to_string(Geodesic_distance_method method)
 {
   return geodesic_distance_method_names()[std::size_t(method)];
@@ -320,6 +330,7 @@ inline std::optional<Geodesic_distance_method> parse_geodesic_distance_method(co
 /// (12%) and cheese.off (16%) get negative heat next to obtuse triangles and errors of 20-40%.
 struct Geodesic_distance_options
 {
+  /// Which implementation computes the distances.
   Geodesic_distance_method method = Geodesic_distance_method::automatic;
   /// The package's method: use a second thread (TBB) for the symbolic analysis beside the other
   /// precomputation, and for one of the two factorizations: at once with the other one for
@@ -359,13 +370,18 @@ template <class TriangleMesh,
 class Geodesic_distance_field
 {
 public:
+  /// Vertex type of the mesh.
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
 
+  /// Prepares the fields on `tm` with its internal vertex points (see the next constructor).
   explicit Geodesic_distance_field(const TriangleMesh& tm,
                                    const Geodesic_distance_options& options = Geodesic_distance_options())
     : Geodesic_distance_field(tm, get(CGAL::vertex_point, tm), options)
   {}
 
+  /// Prepares the fields on `tm` with the points of `vpm`: the factorizations of the chosen method, once
+  /// for every later `compute()`. The mesh is kept by reference and must outlive the field.
+  /// \throws std::invalid_argument if `tm` is not a triangle mesh.
   Geodesic_distance_field(const TriangleMesh& tm, VertexPointMap vpm,
                           const Geodesic_distance_options& options = Geodesic_distance_options())
     : Geodesic_distance_field(tm, vpm, options, false)
@@ -512,6 +528,7 @@ public:
   /// `cgal_intrinsic_delaunay`); before any `compute`, the one the constructor prepared.
   Geodesic_distance_method method() const { return m_method; }
 
+  /// The mesh the fields are computed on.
   const TriangleMesh& triangle_mesh() const { return m_tm; }
 
 private:
@@ -593,7 +610,13 @@ vertices_from_indices(const TriangleMesh& tm, const VertexIndexMap& vim, const s
 /// into the same storage (`internal::Heat_method::single_field`: one factor's memory) + two
 /// back-solves; CGAL's modes: a `Geodesic_distance_field` construction + two back-solves. Throws
 /// std::invalid_argument if `sources` is empty or the mesh is not a triangle mesh.
-/// \cgalNamedParamsBegin vertex_point_map \cgalNamedParamsEnd
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `tm`}
+///     \cgalParamType{a readable property map, key `vertex_descriptor`, value a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class VertexRange, class FunctionMap,
           class NamedParameters = parameters::Default_named_parameters>
 void geodesic_distance_function(const TriangleMesh& tm, const VertexRange& sources, FunctionMap fmap,
@@ -616,6 +639,7 @@ struct Integral_geodesic_distance_options
 {
   /// Number of base vertices, chosen by farthest-point sampling (>= 1).
   std::size_t number_of_base_vertices = 16;
+  /// How each base vertex's geodesic distance is computed.
   Geodesic_distance_options geodesic;
 };
 
@@ -668,17 +692,20 @@ integral_geodesic_distance_function(const TriangleMesh& tm, FunctionMap fmap,
 // 4. Geodesic distance from curvature extrema (Mortara and Patanè 2002)
 // -------------------------------------------------------------------------------------------------
 
+/// Which discrete curvature (`Discrete_curvatures`) picks the extrema.
 enum class Curvature_kind { gaussian, mean };
 
 /// Options of `curvature_extrema_geodesic_function()`.
 struct Curvature_extrema_options
 {
+  /// Which curvature's extrema are the sources.
   Curvature_kind curvature = Curvature_kind::gaussian;
   /// Only extrema whose |curvature| is at least this quantile (in [0, 1]) of |curvature| over the
   /// interior vertices are kept: a scale-free threshold.
   double quantile = 0.9;
   /// Keep at most this many extrema, those of largest |curvature| (0: keep all).
   std::size_t maximum_number_of_extrema = 0;
+  /// How the geodesic distance from the extrema is computed.
   Geodesic_distance_options geodesic;
 };
 
@@ -692,6 +719,7 @@ struct Discrete_curvatures
   /// n_v the unit area-weighted normal (so 1 on a unit sphere with outward orientation). Meaningful at
   /// interior vertices only.
   std::vector<double> mean;
+  /// Whether each vertex is on the border (its curvatures are then not meaningful).
   std::vector<bool> is_border;
 };
 
@@ -828,6 +856,7 @@ struct Harmonic_function_options
   /// sweep of Dijkstra on the edge graph: the farthest vertex from vertex 0 gets 0, the farthest from
   /// that one gets 1). Otherwise both must be non-empty and disjoint.
   std::vector<std::size_t> maximum_vertices;
+  /// See `maximum_vertices`.
   std::vector<std::size_t> minimum_vertices;
 };
 
@@ -839,7 +868,18 @@ struct Harmonic_function_options
 /// Throws std::invalid_argument for bad constraints (one set empty, overlap, index out of range, or a
 /// connected component without any constrained vertex; the message names a vertex) and
 /// std::runtime_error if the factorization fails.
-/// \cgalNamedParamsBegin vertex_point_map, vertex_index_map \cgalNamedParamsEnd
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of `tm`}
+///     \cgalParamType{a readable property map, key `vertex_descriptor`, value a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the indices of the vertices, 0 to n - 1, which number the constrained vertices of the options}
+///     \cgalParamType{a readable property map, key `vertex_descriptor`, value `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if there is one, else the order of `vertices(tm)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 void harmonic_function(const TriangleMesh& tm, FunctionMap fmap,
                        const Harmonic_function_options& options = Harmonic_function_options(),
@@ -909,6 +949,7 @@ enum class Laplacian_eigen_method
 /// Options of the Laplacian eigen solvers.
 struct Laplacian_eigen_options
 {
+  /// Which eigen solver.
   Laplacian_eigen_method method = Laplacian_eigen_method::block_krylov;
   /// Block Krylov: vectors per block; 0: the number of pairs asked for + 2, within [4, 8]. It bounds
   /// the multiplicity of an eigenvalue that is surely found in full (the unit sphere's l-th
@@ -938,7 +979,9 @@ struct Laplacian_eigen_options
 /// With or without boundary, lambda_1 = 0 with a constant eigenvector (Neumann condition on the border).
 struct Laplacian_spectrum
 {
+  /// The eigenvalues, ascending.
   std::vector<double> eigenvalues;
+  /// The eigenvectors, one per eigenvalue, by vertex index.
   std::vector<std::vector<double> > eigenvectors;
 };
 
@@ -1291,6 +1334,7 @@ struct Laplacian_eigenfunction_options
   /// Which eigenfunction, counted from 1 in ascending eigenvalue order: 1 is the constant, 2 the
   /// Fiedler vector (default).
   std::size_t k = 2;
+  /// The eigen solver and its options.
   Laplacian_eigen_options solver;
 };
 
@@ -1390,6 +1434,7 @@ void read_scalar_function(const TriangleMesh& tm, const std::string& path, Funct
 // Choosing a field by name (command line, pipelines)
 // -------------------------------------------------------------------------------------------------
 
+/// The scalar fields by name, for a field chosen at run time (the `cut_graph` program's `--function`).
 enum class Scalar_function_kind { height, geodesic, integral_geodesic, curvature_geodesic, harmonic, eigen, file };
 
 /// The names accepted by `parse_scalar_function_kind`, in enum order.
@@ -1400,6 +1445,7 @@ inline const std::vector<std::string>& scalar_function_kind_names()
   return names;
 }
 
+/// The name of `kind`, as `scalar_function_kind_names()` lists it.
 inline std::string to_string(Scalar_function_kind kind)
 {
   return scalar_function_kind_names()[std::size_t(kind)];
@@ -1598,6 +1644,8 @@ void compute_scalar_function(const TriangleMesh& tm, const std::string& specific
     }
   }
 }
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

@@ -57,6 +57,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// The parameterization method of the unfolding (CGAL's Surface_mesh_parameterization).
 enum class Parameterization_method
 {
@@ -1223,6 +1226,8 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
   result.message = "success";
   return result;
 }
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

@@ -20,6 +20,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 namespace IO {
 
 /// Writes into `fitted` (may be `uv` itself) the corner UVs of the faces of `tm` mapped into
@@ -61,6 +64,8 @@ double fit_uv_to_unit_square(const TriangleMesh& tm, CornerUVMap uv, FittedUVMap
 }
 
 } // namespace IO
+/// @}
+
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

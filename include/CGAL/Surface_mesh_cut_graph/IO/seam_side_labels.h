@@ -20,6 +20,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 namespace IO {
 
 /// Writes into `side_labels` (a writable halfedge property map of `cut_graph.refined_mesh`, value
@@ -74,6 +77,8 @@ void seam_side_labels(const CutGraph& cut_graph, SideLabelMap side_labels)
 }
 
 } // namespace IO
+/// @}
+
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

@@ -28,6 +28,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 namespace IO {
 
 /// The OBJ group and material name of a cut curve: `meridian_i` or `link_k` (indices from 1);
@@ -223,6 +226,8 @@ void write_seam_ply(std::ostream& out, const TriangleMesh& tm, VertexColour vert
 }
 
 } // namespace IO
+/// @}
+
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

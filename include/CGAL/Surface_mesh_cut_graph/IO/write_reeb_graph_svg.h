@@ -22,6 +22,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 namespace IO {
 
 /// Writes the Reeb graph `graph` (a `Reeb_graph_2_manifold`) as an SVG picture of `size` pixels: node i
@@ -114,6 +117,8 @@ void write_reeb_graph_svg(std::ostream& out, const ReebGraph& graph, const std::
 }
 
 } // namespace IO
+/// @}
+
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

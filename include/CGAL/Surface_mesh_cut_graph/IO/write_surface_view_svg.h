@@ -26,6 +26,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 namespace IO {
 
 /// Writes `tm` seen from `views` viewpoints (turned by 360 / views degrees about the vertical axis,
@@ -145,6 +148,8 @@ void write_surface_view_svg(std::ostream& out, const TriangleMesh& tm, SideLabel
 }
 
 } // namespace IO
+/// @}
+
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

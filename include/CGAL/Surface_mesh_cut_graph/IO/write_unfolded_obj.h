@@ -29,6 +29,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 namespace internal {
 
 // Equal UVs, or the same bits (so that a NaN UV is found again).
@@ -204,6 +207,8 @@ void write_polylines_obj(const std::string& filename, const PolylineRange& polyl
 }
 
 } // namespace IO
+/// @}
+
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

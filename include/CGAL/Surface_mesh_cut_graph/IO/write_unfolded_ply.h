@@ -21,6 +21,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 namespace IO {
 
 /// Writes the unfolded surface `tm` with corner UVs `uv` as ASCII PLY: one vertex per (vertex, UV)
@@ -71,6 +74,8 @@ void write_unfolded_ply(std::ostream& out, const TriangleMesh& tm, CornerUVMap u
 }
 
 } // namespace IO
+/// @}
+
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

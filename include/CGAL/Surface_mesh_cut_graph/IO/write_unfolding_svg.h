@@ -30,6 +30,9 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 namespace IO {
 
 /// Drawing options of `write_unfolding_svg()`.
@@ -440,6 +443,8 @@ void write_unfolding_svg(const std::string& filename, const TriangleMesh& tm, Co
 }
 
 } // namespace IO
+/// @}
+
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 
