@@ -49,7 +49,9 @@ struct Cut_measures
   double turning_per_diagonal = 0.;
   /// Share of the cut-degree-2 vertices that turn by less than 1 degree (0 when there are none).
   double near_straight_share = 0.;
+  /// Number of cut edges.
   std::size_t cut_edges = 0;
+  /// Vertices of cut-degree 2 (where the cut passes through).
   std::size_t degree_two_vertices = 0;
   std::size_t branch_vertices = 0;   ///< vertices of cut-degree >= 3
   std::size_t end_vertices = 0;      ///< vertices of cut-degree 1
@@ -62,7 +64,9 @@ struct Cut_distance
 {
   double hausdorff = 0.;        ///< max of the two one-sided maxima
   double mean = 0.;             ///< average of the two one-sided means (each over its samples)
+  /// Largest distance from a sample of the first cut to the second cut.
   double hausdorff_first_to_second = 0.;
+  /// Largest distance from a sample of the second cut to the first cut.
   double hausdorff_second_to_first = 0.;
   double diagonal = 0.;         ///< bounding-box diagonal of the first mesh (the unit of the above)
   std::size_t samples = 0;      ///< points sampled on both cuts together
@@ -169,6 +173,8 @@ inline double one_sided_distance(const std::vector<Measure_kernel::Segment_3>& f
 /// Cost: O(V + E + F).
 ///
 /// \tparam EdgeRange a range of `edge_descriptor` (see `cut_edges_of()` for an edge map).
+/// \param tm the mesh.
+/// \param cut_edges the edges of the cut.
 /// \param np optional `vertex_point_map`.
 template <class TriangleMesh, class EdgeRange, class NamedParameters = parameters::Default_named_parameters>
 Cut_measures measure_cut(const TriangleMesh& tm, const EdgeRange& cut_edges,
@@ -254,6 +260,10 @@ cut_edges_of(const TriangleMesh& tm, const CutEdgeMap& cut)
 /// Cost: O((s + m) log m) for s samples and m cut edges.
 ///
 /// \tparam EdgeRange, SecondEdgeRange ranges of the `edge_descriptor`s of the two meshes.
+/// \param first, second the two meshes.
+/// \param first_cut, second_cut the edges of the cut of each.
+/// \param relative_spacing the largest distance between consecutive samples, relative to the diagonal of
+/// `first`.
 /// \param first_np, second_np optional `vertex_point_map` of each mesh.
 template <class TriangleMesh, class EdgeRange, class SecondTriangleMesh, class SecondEdgeRange,
           class FirstNamedParameters = parameters::Default_named_parameters,

@@ -127,7 +127,10 @@ enum class Fold_policy
 /// Options of `unfold()`.
 struct Unfolding_options
 {
+  /// The parameterization method (Surface_mesh_parameterization's, or the package's symmetric mean-value
+  /// weights).
   Parameterization_method method = Parameterization_method::mean_value;
+  /// The convex shape the border is fixed on (fixed-border methods only).
   Border_shape border = Border_shape::circle;
   /// CGAL puts a circular border on the circle of centre (0.5, 0.5) and radius 0.5 (a square
   /// border on [0, 1]^2). When true, the result is mapped by uv -> 2 uv - (1, 1): the unit circle
@@ -182,17 +185,24 @@ struct Distortion
 struct Unfolded_topology
 {
   std::size_t vertices = 0;   ///< vertices of the seam mesh (a seam vertex counts once per copy)
+  /// Edges of the seam mesh (a seam edge counts once per side).
   std::size_t edges = 0;
+  /// Faces.
   std::size_t faces = 0;
+  /// V - E + F of the seam mesh.
   long euler_characteristic = 0;
+  /// Boundary cycles of the seam mesh (1 for a disk).
   std::size_t boundaries = 0;
+  /// Connected components.
   std::size_t components = 0;
+  /// One component, one boundary, Euler characteristic 1: a topological disk.
   bool is_disk() const { return components == 1 && boundaries == 1 && euler_characteristic == 1; }
 };
 
 /// What `unfold()` returns.
 struct Unfolding_result
 {
+  /// `ok`, or what went wrong.
   Unfolding_status status = Unfolding_status::ok;
   std::string message;                   ///< what went wrong, or "success"
   int parameterization_error_code = 0;   ///< CGAL's `Error_code` when SMP was called
@@ -202,9 +212,13 @@ struct Unfolding_result
   std::string fallback_reason;
   /// The distortion of the requested method's folded map, when it was measured before the fallback.
   Distortion rejected_distortion;
+  /// The combinatorics of the unfolded mesh.
   Unfolded_topology topology;
+  /// The distortion of the map in `uv`.
   Distortion distortion;
+  /// Whether `status` is `ok`.
   bool ok() const { return status == Unfolding_status::ok; }
+  /// Whether the map is not the requested method's (see `fallback_reason`).
   bool has_fallen_back() const { return !fallback_reason.empty(); }
 };
 
@@ -212,6 +226,8 @@ struct Unfolding_result
 /// corner: `get(uv, h)` is the UV of the corner `target(h)` in the face `face(h)` (halfedges
 /// without a face are not read). Faces must be triangles. Cost: O(F).
 ///
+/// \param tm the parameterized mesh.
+/// \param uv the UV of each corner.
 /// \tparam CornerUVMap readable property map, key `halfedge_descriptor`, value a 2D point with
 ///         `x()` and `y()`.
 /// \param np optional `vertex_point_map`.

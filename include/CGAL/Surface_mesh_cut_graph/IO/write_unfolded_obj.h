@@ -123,6 +123,9 @@ namespace IO {
 ///
 /// \tparam CornerUVMap readable property map, key `halfedge_descriptor`, value a 2D point: the UV
 ///         of corner `target(h)` of `face(h)` (what `unfold()` fills).
+/// \param out the stream, opened in text mode.
+/// \param tm the unfolded mesh.
+/// \param uv the UV of each corner.
 /// \param np optional `vertex_point_map`.
 template <class TriangleMesh, class CornerUVMap, class NamedParameters = parameters::Default_named_parameters>
 void write_unfolded_obj(std::ostream& out, const TriangleMesh& tm, CornerUVMap uv,
@@ -135,7 +138,9 @@ void write_unfolded_obj(std::ostream& out, const TriangleMesh& tm, CornerUVMap u
 /// OBJ file) and the material of its faces (`usemtl`).
 struct Obj_material
 {
+  /// The `.mtl` file named on the `mtllib` line, relative to the OBJ file.
   std::string library;
+  /// The material of the faces (`usemtl`).
   std::string name = "unfolding";
 };
 

@@ -35,6 +35,10 @@ namespace IO {
 ///
 /// \tparam CornerUVMap readable property map, key `halfedge_descriptor`, value a 2D point: the UV of
 ///         corner `target(h)` of `face(h)`.
+/// \param out the stream, opened in text mode.
+/// \param tm the unfolded mesh.
+/// \param uv the UV of each corner.
+/// \param texture_file the texture named in the header; empty: none.
 /// \param np optional `vertex_point_map`.
 template <class TriangleMesh, class CornerUVMap, class NamedParameters = parameters::Default_named_parameters>
 void write_unfolded_ply(std::ostream& out, const TriangleMesh& tm, CornerUVMap uv, const std::string& texture_file = "",

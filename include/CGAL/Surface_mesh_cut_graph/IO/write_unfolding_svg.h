@@ -40,14 +40,19 @@ struct Svg_options
 {
   double size = 1024.;                 ///< width and height of the picture, in pixels
   double margin = 16.;                 ///< blank border around the unfolding, in pixels
+  /// Fill colour of the triangles (SVG colour).
   std::string face_fill = "#f2f2f2";
+  /// Fill colour of the flipped triangles.
   std::string flipped_face_fill = "#ff4040";
+  /// Colour of the triangle edges.
   std::string edge_stroke = "#a0a0a0";
+  /// Width of the triangle edges, in pixels.
   double edge_width = 0.4;
   double highlight_width = 2.5;        ///< width of the coloured border edges
   bool draw_edges = true;              ///< draw every triangle edge (off for very large meshes)
   /// Past this many faces, faces are merged into `merged_cells` x `merged_cells` square cells.
   std::size_t max_drawn_faces = 60000;
+  /// Cells per side of the grid that merges faces (see `max_drawn_faces`).
   std::size_t merged_cells = 256;
   double label_size = 16.;             ///< font size of the side names, in pixels
   double legend_size = 15.;            ///< font size of the legend, in pixels
@@ -77,8 +82,12 @@ inline std::string boundary_label_colour(const Boundary_label& label)
 template <class TriangleMesh, class CornerUVMap>
 struct Seam_edge_colours
 {
+  /// The unfolded mesh.
   const TriangleMesh& mesh;
+  /// The UV of each corner.
   CornerUVMap uv;
+  /// The colour of the edge of `h`: blue on an input boundary, red on the seam, empty (not highlighted)
+  /// otherwise.
   std::string operator()(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) const
   {
     const auto o = opposite(h, mesh);
@@ -94,8 +103,11 @@ struct Seam_edge_colours
 /// is a piece of an input boundary (drawn dashed, apart from the cut).
 struct Svg_side_style
 {
+  /// SVG colour of the side; empty: not drawn.
   std::string colour;
+  /// The name written beside the side; empty: none.
   std::string name;
+  /// Whether the side is a piece of an input boundary (drawn dashed).
   bool is_input_boundary = false;
 };
 
