@@ -42,11 +42,14 @@ namespace Surface_mesh_cut_graph {
 /// component (or the best of several members), and the packing.
 struct Cut_graph_atlas_options
 {
+  /// The member computed for every component when `members` is empty.
   Cut_graph_options cut;
+  /// The levels of the Reeb graph of every component.
   Reeb_graph_options reeb;
   /// If not empty, each component computes these members and keeps the best by `criterion`
   /// (`Cut_graph_family::compute_best`); otherwise the single member `cut`.
   std::vector<Cut_graph_options> members;
+  /// What "best" means when `members` is not empty.
   Member_criterion criterion = Member_criterion::cut_length;
   /// Gap between two charts and between a chart and the sides of the unit square, as a fraction
   /// of the square's side; in [0, 0.25).
@@ -59,26 +62,39 @@ struct Cut_graph_atlas_options
 template <class TriangleMesh>
 struct Cut_graph_chart
 {
+  /// The scalar field's map on `component`.
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<double> >::type Field_map;
+  /// The family of the component.
   typedef Cut_graph_family<TriangleMesh, Field_map> Family;
+  /// A member's result.
   typedef Cut_graph_result<TriangleMesh> Result;
+  /// The UV point type.
   typedef typename Result::Point_2 Point_2;
 
   /// The component, as a mesh of its own; its k-th vertex (in `vertices()` order) is vertex
   /// `input_vertices[k]` (an index in the order of `vertices(input)`) of the input.
   TriangleMesh component;
+  /// The input index of each vertex of `component`.
   std::vector<std::size_t> input_vertices;
   /// The scalar field on `component` and the family built on it (its Reeb graph).
   Field_map field;
+  /// The family built on `field` (its Reeb graph is shared by the members tried).
   std::unique_ptr<Family> family;
   /// The member kept, and the figures of every member tried (empty without a selection).
   Result result;
+  /// The figures of every member tried (empty without a selection).
   std::vector<Member_summary> members;
+  /// The index in `members` of the member kept.
   std::size_t selected_member = 0;
+  ///@{
   /// The 3D area of the component and the area of its unfolding (before the packing).
   double area = 0., uv_area = 0.;
+  ///@}
+  /// The packing's scale of the chart's UVs.
   double scale = 1.;
+  /// Whether the packing turned the chart by 90 degrees.
   bool rotated = false;
+  /// The packing's translation.
   Point_2 translation = Point_2(0, 0);
 
   /// The packed position of an unfolded point `p` of `result`.
@@ -95,10 +111,15 @@ struct Cut_graph_chart
 template <class TriangleMesh>
 struct Cut_graph_atlas
 {
+  /// A chart.
   typedef Cut_graph_chart<TriangleMesh> Chart;
+  /// The UV point type.
   typedef typename Chart::Point_2 Point_2;
+  /// The graph traits of the mesh.
   typedef boost::graph_traits<TriangleMesh> GT;
+  /// Halfedge type of the mesh.
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  /// Edge type of the mesh.
   typedef typename GT::edge_descriptor edge_descriptor;
 
   /// Held by pointer: a result is not moved (its label maps refer to the meshes it holds).
@@ -107,7 +128,9 @@ struct Cut_graph_atlas
   /// chart); and the packed UV of each corner in the convention of `Cut_graph_result::uv`:
   /// `uv[k]` belongs to the k-th halfedge of `halfedges(refined_mesh)`, border halfedges get (0, 0).
   TriangleMesh refined_mesh;
+  /// The seam edges of `refined_mesh` (the cut-graph of every chart).
   std::vector<edge_descriptor> seam_edges;
+  /// The packed UV of each corner of `refined_mesh`, by halfedge index.
   std::vector<Point_2> uv;
   /// The charts' cut-graphs as 3D polylines, chart after chart.
   std::vector<std::vector<typename Cut_graph_result<TriangleMesh>::Point_3> > polylines;
