@@ -51,6 +51,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// Weights of the planar embeddings (see `internal::Embedding_weights`): mean-value (default),
 /// Floater's shape-preserving, uniform, cotangent (may fold: then redone with mean-value).
 using internal::Embedding_weights;
@@ -87,6 +90,7 @@ enum class Embedding_schedule
   single
 };
 
+/// The name of `v` on the command line ("bifurcations", "no-bifurcations", "source").
 inline const char* link_variant_name(Link_variant v)
 {
   switch(v) {
@@ -97,6 +101,7 @@ inline const char* link_variant_name(Link_variant v)
   return "unknown";
 }
 
+/// The name of `s` on the command line ("paper", "single").
 inline const char* embedding_schedule_name(Embedding_schedule s)
 {
   return s == Embedding_schedule::paper ? "paper" : "single";
@@ -115,6 +120,7 @@ enum class Linker
   dijkstra_without_parameterization
 };
 
+/// The name of `linker` on the command line ("planar", "dijkstra", "dijkstra-no-param").
 inline const char* linker_name(Linker linker)
 {
   switch(linker) {
@@ -129,13 +135,18 @@ inline const char* linker_name(Linker linker)
 template <class TriangleMesh>
 struct Cut_graph_builder_options
 {
+  /// The graph traits of the mesh.
   typedef boost::graph_traits<TriangleMesh> GT;
 
+  /// Where a link path may start.
   Link_variant variant = Link_variant::bifurcations;
+  /// How the link paths are found.
   Linker linker = Linker::planar;
   /// λ of `Linker::dijkstra`, in [0, 1].
   double dijkstra_lambda = 0.5;
+  /// When the planar embedding is solved (planar linker).
   Embedding_schedule schedule = Embedding_schedule::paper;
+  /// The weights of the planar embeddings.
   Embedding_weights weights = Embedding_weights::mean_value;
   /// The source vertex s of M* for `Link_variant::source_point` (required there, ignored otherwise).
   typename GT::vertex_descriptor source_point = GT::null_vertex();
@@ -167,6 +178,7 @@ struct Cut_graph_builder_options
   /// squeeze between earlier ones (the one-at-a-time fallback) can double the disk every few links
   /// instead, and the guard turns that into a clear error.
   double maximum_growth = 32.;
+  /// See `maximum_growth`.
   std::size_t growth_allowance = 200000;
 };
 
@@ -197,14 +209,17 @@ struct Cut_graph_statistics
   std::size_t flipped_triangles = 0;
   /// Largest number of flipped virtual fan triangles (holes that are not star-shaped).
   std::size_t flipped_fan_triangles = 0;
-  /// 3D length of the link paths, and of the whole cut-graph γ (link paths + meridians) on the
-  /// refined mesh.
+  /// 3D length of the link paths.
   double link_path_length = 0.;
+  /// 3D length of the whole cut-graph γ (link paths + meridians) on the refined mesh.
   double cut_length = 0.;
   /// M* is closed (b̄ = 0): γ is a single slit along a shortest edge path between two far vertices.
   bool closed_input = false;
-  /// Wall-clock times, milliseconds.
+  ///@{
+  /// Wall-clock times, milliseconds: the embeddings, the tracing of the link paths, the surgery, the
+  /// output (disk, refined mesh, polylines).
   double embedding_ms = 0., linking_ms = 0., surgery_ms = 0., output_ms = 0.;
+  ///@}
 };
 
 /// The output of the builder: the disk M̄ with a label on each border halfedge, the refined (uncut)
@@ -214,11 +229,17 @@ template <class TriangleMesh,
               typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type>
 struct Cut_graph
 {
+  /// The graph traits of the mesh.
   typedef boost::graph_traits<TriangleMesh> GT;
+  /// Vertex type of the mesh.
   typedef typename GT::vertex_descriptor vertex_descriptor;
+  /// Halfedge type of the mesh.
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  /// Edge type of the mesh.
   typedef typename GT::edge_descriptor edge_descriptor;
+  /// Face type of the mesh.
   typedef typename GT::face_descriptor face_descriptor;
+  /// The map of the labels of the disk's border halfedges.
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<Boundary_label> >::type
       Label_map;
 
@@ -240,12 +261,14 @@ struct Cut_graph
   /// Vertex and face correspondences from `disk` to `refined_mesh` (several disk vertices, the
   /// copies made by the cuts, map to one refined vertex).
   std::vector<std::pair<vertex_descriptor, vertex_descriptor> > disk_to_refined_vertices;
+  /// Face correspondence from `disk` to `refined_mesh`.
   std::vector<std::pair<face_descriptor, face_descriptor> > disk_to_refined_faces;
   /// γ as 3D polylines: maximal chains of seam edges between vertices where the seam does not
   /// continue as a simple curve (ends, branchings, the input boundaries); closed chains repeat
   /// their first point at the end.
   std::vector<std::vector<Point> > polylines;
 
+  /// The figures of the run.
   Cut_graph_statistics statistics;
 
   /// Writes `true` on the seam edges of `refined_mesh` and `false` on the others (`seam_map`: a
@@ -322,12 +345,19 @@ template <class TriangleMesh,
 class Cut_graph_builder
 {
 public:
+  /// The graph traits of the mesh.
   typedef boost::graph_traits<TriangleMesh> GT;
+  /// Vertex type of the mesh.
   typedef typename GT::vertex_descriptor vertex_descriptor;
+  /// Halfedge type of the mesh.
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  /// Edge type of the mesh.
   typedef typename GT::edge_descriptor edge_descriptor;
+  /// Face type of the mesh.
   typedef typename GT::face_descriptor face_descriptor;
+  /// The options of `build()`.
   typedef Cut_graph_builder_options<TriangleMesh> Options;
+  /// A point (u, v) of the planar embedding, `std::array<double, 2>`.
   typedef internal::Uv Uv;
 
   /// Reads M* and the labels of its border halfedges (`labels`: a readable halfedge property map
@@ -743,6 +773,8 @@ void build_cut_graph(const TriangleMesh& m_star, BoundaryLabelMap labels, Cut_gr
   Cut_graph_builder<TriangleMesh> builder(m_star, labels);
   builder.build(options, output);
 }
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

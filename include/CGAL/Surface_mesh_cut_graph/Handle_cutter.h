@@ -36,6 +36,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// Which contour of a handle arc becomes its meridian (a degree of freedom of the family, section 2.1).
 enum class Meridian_choice
 {
@@ -45,6 +48,7 @@ enum class Meridian_choice
   index     ///< the contour at position `Handle_cutter_options::meridian_index` along the path (clamped)
 };
 
+/// The name of `choice` on the command line ("shortest", "sliced", "middle", "index").
 inline std::string to_string(Meridian_choice choice)
 {
   switch(choice)
@@ -59,6 +63,7 @@ inline std::string to_string(Meridian_choice choice)
 /// Options of `Handle_cutter`.
 struct Handle_cutter_options
 {
+  /// Which contour of each handle becomes its meridian.
   Meridian_choice meridian = Meridian_choice::shortest;
   std::size_t meridian_index = 0; ///< used with `Meridian_choice::index`
   /// Relative parameter along an edge under which a contour crossing snaps to the vertex.
@@ -72,11 +77,13 @@ struct Handle_cutter_options
 /// One cut made by `Handle_cutter`.
 struct Handle_cut
 {
+  /// What the cut does to the surface.
   enum Kind
   {
     genus_lowering, ///< keeps the surface connected and lowers its genus by one
     merging         ///< an open contour between two different boundaries: merges them, genus unchanged
   };
+  /// What the cut does to the surface.
   Kind kind = genus_lowering;
   std::size_t meridian = 0;      ///< index i of the labels gamma_i^+ / gamma_i^- of its two sides
   bool is_closed = true;         ///< closed loop (adds two boundaries) or open arc (adds one, or merges two)
@@ -97,13 +104,16 @@ struct Handle_cut
 /// or vertex have the corresponding coordinates equal to 0.
 struct Input_location
 {
+  /// The index of the input face, in the order of `faces(input)`.
   std::size_t face = 0;
+  /// The barycentric coordinates in that face.
   std::array<double, 3> barycentric = {{1., 0., 0.}};
 };
 
 /// Thrown when no iso-contour of f can make progress towards genus 0.
 struct No_handle_cut_error : std::runtime_error
 {
+  /// An error with the message `message`, which names the mesh's problem.
   explicit No_handle_cut_error(const std::string& message) : std::runtime_error(message) {}
 };
 
@@ -140,11 +150,17 @@ template <class TriangleMesh, class VertexScalarMap,
 class Handle_cutter
 {
 public:
+  /// The graph traits of the mesh.
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  /// Vertex type of the mesh.
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  /// Halfedge type of the mesh.
   typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  /// Edge type of the mesh.
   typedef typename Graph_traits::edge_descriptor edge_descriptor;
+  /// Face type of the mesh.
   typedef typename Graph_traits::face_descriptor face_descriptor;
+  /// The Reeb graph the cutter walks.
   typedef Reeb_graph_2_manifold<TriangleMesh, VertexScalarMap, VertexPointMap> Input_reeb_graph;
 
   /// Cuts a copy of `reeb_graph.mesh()` (the input stays untouched); `mesh()` is the copy.
@@ -214,11 +230,13 @@ public:
   const TriangleMesh& mesh() const { return *work_; }
   /// The cuts, in the order they were made; cut i labels the sides gamma_i^+ and gamma_i^-.
   const std::vector<Handle_cut>& cuts() const { return cuts_; }
+  /// The number of cuts: `cuts().size()`.
   std::size_t number_of_cuts() const { return cuts_.size(); }
   /// Number of Reeb graphs built on the cut surface (one per merging round).
   std::size_t number_of_rebuilds() const { return rebuilds_; }
-  /// Topology of the input and of M*.
+  /// The topology of the input.
   const Mesh_topology& input_topology() const { return input_topology_; }
+  /// The topology of M*.
   const Mesh_topology& result_topology() const { return result_topology_; }
   /// Boundaries M* must have according to the cuts: b + 2 per closed and + 1 per open
   /// genus-lowering cut, - 1 per merging cut.
@@ -869,6 +887,8 @@ private:
   std::size_t rebuilds_ = 0;
   Mesh_topology input_topology_, result_topology_;
 };
+
+/// @}
 
 // Class template argument deduction from the Reeb graph.
 template <class TriangleMesh, class VertexScalarMap, class VertexPointMap>
