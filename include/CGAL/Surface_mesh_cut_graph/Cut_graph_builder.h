@@ -281,7 +281,7 @@ struct Cut_graph
   }
 };
 
-/// Links the boundaries of a genus-0 surface M* into one disk (section 2.2 of the paper, Fig. 5):
+/// Links the boundaries of a genus-0 surface M* into one disk (section 2.2 of the paper, Fig.\ 5):
 /// b̄ - 1 times, embed the current surface in the plane (its outer boundary on the unit circle,
 /// the other holes closed by virtual fans, `internal/Planar_embedding.h`), take the shortest
 /// segment [p, q] between the allowed part of the outer boundary and the nearest remaining hole

@@ -173,6 +173,13 @@ struct Mesh_problem
 /// Non-manifold edges cannot be represented by a halfedge data structure: they are reported by the
 /// file reader (`cut_graph` reads a polygon soup first). At most `maximum_problems` are listed.
 /// Cost: O(V + E + F).
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
 std::vector<Mesh_problem> check_mesh(const FaceGraph& graph,
                                      bool require_connected = true,

@@ -225,7 +225,7 @@ public:
     return best;
   }
 
-  /// Prints the word in the notation of the file comment, sides separated by one space, e.g.
+  /// Prints the word in the notation of `Polygonal_schema.h`, sides separated by one space, as in
   /// `a1 G1+ g1+#0 G2+ g2+ G2- g1+#1 G1-`. The rank of a piece is printed only when its copy
   /// has several sides.
   std::string to_string() const
@@ -559,7 +559,7 @@ public:
     return result;
   }
 
-  /// The number of sides of the canonical schema (eq. (1) of the paper) of an orientable surface
+  /// The number of sides of the canonical schema (eq.\ (1) of the paper) of an orientable surface
   /// of genus `g` with `b` boundaries: 4g + 3b, and 2 for the sphere (γ₁γ₁⁻¹).
   static long canonical_number_of_sides(long g, long b)
   {
@@ -594,7 +594,14 @@ public:
 /// \param disk the cut surface: a topological disk whose border halfedges carry labels.
 /// \param labels the label of each border halfedge.
 /// \param side_halfedges if not null, receives the first border halfedge of each side, in word order.
-/// \param np optional `vertex_point_map`.
+/// \param np optional named parameters:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \pre `disk` has exactly one boundary cycle.
 /// \throws std::invalid_argument if the mesh has no boundary or several boundary cycles, or if a
 /// border halfedge carries an unset label.

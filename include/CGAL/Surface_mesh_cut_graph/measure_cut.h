@@ -175,7 +175,14 @@ inline double one_sided_distance(const std::vector<Measure_kernel::Segment_3>& f
 /// \tparam EdgeRange a range of `edge_descriptor` (see `cut_edges_of()` for an edge map).
 /// \param tm the mesh.
 /// \param cut_edges the edges of the cut.
-/// \param np optional `vertex_point_map`.
+/// \param np optional named parameters:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class EdgeRange, class NamedParameters = parameters::Default_named_parameters>
 Cut_measures measure_cut(const TriangleMesh& tm, const EdgeRange& cut_edges,
                          const NamedParameters& np = parameters::default_values())

@@ -200,6 +200,18 @@ struct Height_function_options
 
 /// The principal axis of the vertex positions of `tm` (unit vector; see `Height_function_options`).
 /// Cost O(n). Precondition: `tm` has a vertex.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 std::array<double, 3> principal_axis(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
@@ -654,6 +666,18 @@ struct Integral_geodesic_distance_options
 /// + O(n) per base.
 /// Throws std::invalid_argument if number_of_base_vertices is 0 or the mesh is not a triangle mesh.
 /// Precondition: a connected mesh (otherwise distances across components are meaningless).
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 std::vector<std::size_t>
 integral_geodesic_distance_function(const TriangleMesh& tm, FunctionMap fmap,
@@ -725,6 +749,18 @@ struct Discrete_curvatures
 
 /// Discrete Gaussian and mean curvatures (see `Discrete_curvatures`). Cost O(n).
 /// Throws std::invalid_argument if the mesh is not a triangle mesh or a vertex has zero area.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Discrete_curvatures discrete_curvatures(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
@@ -782,6 +818,18 @@ Discrete_curvatures discrete_curvatures(const TriangleMesh& tm, const NamedParam
 /// Indices of the strict local extrema (maxima and minima, comparing (value, index) so ties cannot
 /// hide an extremum or make two) of `options.curvature` among interior vertices, with |curvature| at
 /// least the `options.quantile` quantile, largest |curvature| first. Cost O(n log n).
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 std::vector<std::size_t> curvature_extrema(const TriangleMesh& tm,
                                            const Curvature_extrema_options& options = Curvature_extrema_options(),
@@ -828,6 +876,18 @@ std::vector<std::size_t> curvature_extrema(const TriangleMesh& tm,
 /// (CGAL's modes: O(n x number of extrema), since CGAL 5.5 takes the minimum over the sources vertex
 /// by vertex; with the tens of thousands of extrema of a noisy 1M-vertex mesh that ran for minutes).
 /// Throws std::runtime_error if no extremum passes the threshold (lower `options.quantile`).
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 std::vector<std::size_t>
 curvature_extrema_geodesic_function(const TriangleMesh& tm, FunctionMap fmap,
@@ -1277,6 +1337,18 @@ lanczos_eigenpairs(const Sparse_matrix& L, const Sparse_matrix& M, double sigma,
 /// back-solve per Lanczos step plus a deflated verification run.
 /// Throws std::invalid_argument for 0 pairs, too many pairs for the mesh, or a vertex of zero area;
 /// std::runtime_error if the iteration does not converge.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Laplacian_spectrum laplacian_spectrum(const TriangleMesh& tm, std::size_t number_of_eigenpairs,
                                       const Laplacian_eigen_options& options = Laplacian_eigen_options(),
@@ -1341,6 +1413,18 @@ struct Laplacian_eigenfunction_options
 /// The k-th eigenfunction of L x = lambda M x (see `laplacian_spectrum`, which computes several k at
 /// once). Writes it into `fmap` and returns lambda_k. Same cost and errors as `laplacian_spectrum`,
 /// plus std::invalid_argument for k = 0.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 double laplacian_eigenfunction(const TriangleMesh& tm, FunctionMap fmap,
                                const Laplacian_eigenfunction_options& options = Laplacian_eigenfunction_options(),
@@ -1362,6 +1446,13 @@ double laplacian_eigenfunction(const TriangleMesh& tm, FunctionMap fmap,
 
 /// Checks a user field: every value finite. Throws std::invalid_argument naming the first bad vertex
 /// (by index). Cost O(n). Any readable vertex property map is a scalar field; nothing to compute.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 void check_scalar_function(const TriangleMesh& tm, const FunctionMap& fmap,
                            const NamedParameters& np = parameters::default_values())
@@ -1377,6 +1468,13 @@ void check_scalar_function(const TriangleMesh& tm, const FunctionMap& fmap,
 /// Throws std::invalid_argument naming the line and the token for a non-number or a non-finite
 /// value, and the two counts when the number of values differs from the number of vertices.
 /// `source_name` is used in messages. Cost O(n).
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 void read_scalar_function(const TriangleMesh& tm, std::istream& input, FunctionMap fmap,
                           const std::string& source_name = "input",
@@ -1420,6 +1518,13 @@ void read_scalar_function(const TriangleMesh& tm, std::istream& input, FunctionM
 }
 
 /// `read_scalar_function` from a file; throws std::invalid_argument if it cannot be opened.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the index of each vertex, 0 to n - 1, which numbers the vertices in the options, the results and the messages}
+///     \cgalParamType{a readable vertex property map whose value type is `std::size_t`}
+///     \cgalParamDefault{the internal vertex index map if the mesh has one, else the order of `vertices(mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class FunctionMap, class NamedParameters = parameters::Default_named_parameters>
 void read_scalar_function(const TriangleMesh& tm, const std::string& path, FunctionMap fmap,
                           const NamedParameters& np = parameters::default_values())

@@ -147,19 +147,33 @@ struct Unfolding_options
 /// from code 4 on, so the messages here are the package's own).
 enum class Unfolding_status
 {
+  /// the disk was unfolded; `uv` holds the map
   ok,
+  /// the mesh has no faces
   empty_mesh,
+  /// a face is not a triangle (the message names it)
   not_triangle_mesh,
+  /// the halfedge connectivity of the mesh is not valid
   invalid_connectivity,
+  /// a vertex is not manifold (the message names it)
   non_manifold_vertex,
+  /// the mesh cut along the seam has several connected components
   several_components,
+  /// the mesh cut along the seam is not a topological disk
   not_a_disk,
+  /// SMP: the border has too few vertices for the border parameterizer
   border_too_short,
+  /// SMP: the border is not convex
   non_convex_border,
+  /// SMP: the linear system could not be solved
   cannot_solve_linear_system,
+  /// the map is not one-to-one (SMP's check, or a fold with `Fold_policy::fail`)
   not_one_to_one,
+  /// SMP: a parameter is invalid
   wrong_parameter,
+  /// the parameterizer produced a non-finite UV (the message names the vertex)
   non_finite_result,
+  /// SMP failed with another error code
   other_parameterization_error
 };
 
@@ -222,7 +236,7 @@ struct Unfolding_result
   bool has_fallen_back() const { return !fallback_reason.empty(); }
 };
 
-/// Computes the Sander et al. stretch and the flipped triangles of a parameterization given per
+/// Computes the Sander et al.\ stretch and the flipped triangles of a parameterization given per
 /// corner: `get(uv, h)` is the UV of the corner `target(h)` in the face `face(h)` (halfedges
 /// without a face are not read). Faces must be triangles. Cost: O(F).
 ///
@@ -230,7 +244,14 @@ struct Unfolding_result
 /// \param uv the UV of each corner.
 /// \tparam CornerUVMap readable property map, key `halfedge_descriptor`, value a 2D point with
 ///         `x()` and `y()`.
-/// \param np optional `vertex_point_map`.
+/// \param np optional named parameters:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class CornerUVMap, class NamedParameters = parameters::Default_named_parameters>
 Distortion compute_distortion(const TriangleMesh& tm, CornerUVMap uv,
                               const NamedParameters& np = parameters::default_values())

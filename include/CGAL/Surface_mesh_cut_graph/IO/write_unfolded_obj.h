@@ -126,7 +126,14 @@ namespace IO {
 /// \param out the stream, opened in text mode.
 /// \param tm the unfolded mesh.
 /// \param uv the UV of each corner.
-/// \param np optional `vertex_point_map`.
+/// \param np optional named parameters:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class CornerUVMap, class NamedParameters = parameters::Default_named_parameters>
 void write_unfolded_obj(std::ostream& out, const TriangleMesh& tm, CornerUVMap uv,
                         const NamedParameters& np = parameters::default_values())

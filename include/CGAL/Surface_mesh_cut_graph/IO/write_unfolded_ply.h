@@ -39,7 +39,14 @@ namespace IO {
 /// \param tm the unfolded mesh.
 /// \param uv the UV of each corner.
 /// \param texture_file the texture named in the header; empty: none.
-/// \param np optional `vertex_point_map`.
+/// \param np optional named parameters:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the points of the vertices of the mesh}
+///     \cgalParamType{a readable vertex property map whose value type is a point type of a CGAL kernel}
+///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class TriangleMesh, class CornerUVMap, class NamedParameters = parameters::Default_named_parameters>
 void write_unfolded_ply(std::ostream& out, const TriangleMesh& tm, CornerUVMap uv, const std::string& texture_file = "",
                         const NamedParameters& np = parameters::default_values())
