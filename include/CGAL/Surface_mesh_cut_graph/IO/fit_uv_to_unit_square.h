@@ -20,10 +20,10 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+namespace IO {
 
 /// \addtogroup PkgSurfaceMeshCutGraphIO
 /// @{
-namespace IO {
 
 /// Writes into `fitted` (may be `uv` itself) the corner UVs of the faces of `tm` mapped into
 /// [0, 1]^2 by u' = (u - u0) s + du, v' = (v - v0) s + dv with one scale s: the bounding box of the
@@ -63,9 +63,9 @@ double fit_uv_to_unit_square(const TriangleMesh& tm, CornerUVMap uv, FittedUVMap
   return scale;
 }
 
-} // namespace IO
 /// @}
 
+} // namespace IO
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

@@ -20,10 +20,10 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+namespace IO {
 
 /// \addtogroup PkgSurfaceMeshCutGraphIO
 /// @{
-namespace IO {
 
 /// Writes into `side_labels` (a writable halfedge property map of `cut_graph.refined_mesh`, value
 /// `Boundary_label`), for every halfedge h of a face of the refined mesh, the label of the disk's
@@ -76,9 +76,9 @@ void seam_side_labels(const CutGraph& cut_graph, SideLabelMap side_labels)
   }
 }
 
-} // namespace IO
 /// @}
 
+} // namespace IO
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

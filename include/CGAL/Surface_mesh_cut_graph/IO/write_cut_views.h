@@ -28,10 +28,10 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+namespace IO {
 
 /// \addtogroup PkgSurfaceMeshCutGraphIO
 /// @{
-namespace IO {
 
 /// The OBJ group and material name of a cut curve: `meridian_i` or `link_k` (indices from 1);
 /// `boundary_j` for an input boundary.
@@ -45,6 +45,8 @@ inline std::string cut_curve_name(const Boundary_label& label)
   default: return "boundary_" + number;
   }
 }
+
+/// @}
 
 } // namespace IO
 
@@ -109,6 +111,9 @@ inline std::vector<std::vector<std::size_t> > chain_edges(const std::vector<std:
 } // namespace internal
 
 namespace IO {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 
 /// Writes the cut of `tm` (the seam sides of `side_labels`, see `seam_side_labels()`) as OBJ: the
 /// vertices of the cut as `v`, then per meridian and link path a group `g meridian_i` / `g link_k` with
@@ -225,9 +230,9 @@ void write_seam_ply(std::ostream& out, const TriangleMesh& tm, VertexColour vert
   writer.flush();
 }
 
-} // namespace IO
 /// @}
 
+} // namespace IO
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

@@ -22,10 +22,10 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+namespace IO {
 
 /// \addtogroup PkgSurfaceMeshCutGraphIO
 /// @{
-namespace IO {
 
 /// Writes the Reeb graph `graph` (a `Reeb_graph_2_manifold`) as an SVG picture of `size` pixels: node i
 /// at height f(i) (`node(i).level`: the level of its contour, or the value of f in a critical region)
@@ -116,9 +116,9 @@ void write_reeb_graph_svg(std::ostream& out, const ReebGraph& graph, const std::
   writer.flush();
 }
 
-} // namespace IO
 /// @}
 
+} // namespace IO
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

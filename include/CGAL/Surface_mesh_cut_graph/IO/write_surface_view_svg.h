@@ -26,10 +26,10 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+namespace IO {
 
 /// \addtogroup PkgSurfaceMeshCutGraphIO
 /// @{
-namespace IO {
 
 /// Writes `tm` seen from `views` viewpoints (turned by 360 / views degrees about the vertical axis,
 /// looked at from 25 degrees above), each in a square of `size` pixels, side by side: faces flat-shaded
@@ -147,9 +147,9 @@ void write_surface_view_svg(std::ostream& out, const TriangleMesh& tm, SideLabel
   writer.flush();
 }
 
-} // namespace IO
 /// @}
 
+} // namespace IO
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

@@ -29,9 +29,6 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
-
-/// \addtogroup PkgSurfaceMeshCutGraphIO
-/// @{
 namespace internal {
 
 // Equal UVs, or the same bits (so that a NaN UV is found again).
@@ -110,6 +107,9 @@ void write_unfolded_obj(std::ostream& out, const TriangleMesh& tm, CornerUVMap u
 } // namespace internal
 
 namespace IO {
+
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
 
 /// Writes the unfolded surface as OBJ to `out`: the mesh's vertices as `v x y z`, the distinct
 /// UVs as `vt u v` (one per vertex and distinct UV value, so a vertex on the seam has one `vt`
@@ -218,9 +218,9 @@ void write_polylines_obj(const std::string& filename, const PolylineRange& polyl
   internal::write_file_atomically(filename, [&](std::ostream& out) { write_polylines_obj(out, polylines); });
 }
 
-} // namespace IO
 /// @}
 
+} // namespace IO
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

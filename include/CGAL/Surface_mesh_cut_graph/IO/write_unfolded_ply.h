@@ -21,10 +21,10 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+namespace IO {
 
 /// \addtogroup PkgSurfaceMeshCutGraphIO
 /// @{
-namespace IO {
 
 /// Writes the unfolded surface `tm` with corner UVs `uv` as ASCII PLY: one vertex per (vertex, UV)
 /// pair (`x y z s t`: a vertex on the seam is written once per side), and each face as
@@ -84,9 +84,9 @@ void write_unfolded_ply(std::ostream& out, const TriangleMesh& tm, CornerUVMap u
   writer.flush();
 }
 
-} // namespace IO
 /// @}
 
+} // namespace IO
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 

@@ -30,10 +30,10 @@
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
+namespace IO {
 
 /// \addtogroup PkgSurfaceMeshCutGraphIO
 /// @{
-namespace IO {
 
 /// Drawing options of `write_unfolding_svg()`.
 struct Svg_options
@@ -136,6 +136,8 @@ inline Svg_side_style schema_side_style(const Boundary_label& label)
   style.is_input_boundary = label.kind == Boundary_label::input_boundary;
   return style;
 }
+
+/// @}
 
 } // namespace IO
 
@@ -351,6 +353,9 @@ void write_svg_sides(Buffered_text_writer& writer, const TriangleMesh& tm, Corne
 
 namespace IO {
 
+/// \addtogroup PkgSurfaceMeshCutGraphIO
+/// @{
+
 /// Writes an SVG picture of the unfolding to `out`: every face of `tm` drawn at its corners' UVs
 /// (`get(uv, h)` is the UV of corner `target(h)` of `face(h)`), scaled to fit a square of
 /// `options.size` pixels with its aspect ratio kept (v grows upwards), filled with
@@ -454,9 +459,9 @@ void write_unfolding_svg(const std::string& filename, const TriangleMesh& tm, Co
   write_unfolding_svg(filename, tm, uv, make_seam_edge_colours(tm, uv), Svg_options());
 }
 
-} // namespace IO
 /// @}
 
+} // namespace IO
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
 
