@@ -19,7 +19,8 @@ A model is a halfedge data structure whose faces are triangles, that the package
 - dynamic property maps (`CGAL::dynamic_vertex_property_t`, `CGAL::dynamic_halfedge_property_t`,
   `CGAL::dynamic_edge_property_t`, `CGAL::dynamic_face_property_t`) can be attached to it, as for every
   CGAL face graph;
-- it is default constructible and copy constructible.
+- it is default constructible: the package returns its refined surfaces and disks as new meshes of
+  the same type.
 
 Input meshes must also be valid surfaces for the pipeline, which `check_mesh()` lists and every entry
 point checks: connected (except for `compute_cut_graph_atlas()`), triangle faces, manifold vertices, no
