@@ -66,6 +66,13 @@ struct Handle_cutter_options
   /// Which contour of each handle becomes its meridian.
   Meridian_choice meridian = Meridian_choice::shortest;
   std::size_t meridian_index = 0; ///< used with `Meridian_choice::index`
+  /// The meridian of each handle on its own (a degree of freedom of the family, Fig. 7 c-l): entry k
+  /// is the position, along its path of contours, of the contour cut on the k-th handle cut
+  /// (`Handle_cut::meridian == k`; clamped to the path, the nearest eligible contour taken), as with
+  /// `Meridian_choice::index`. Handles past the end, or with `rule_meridian`, follow `meridian`.
+  std::vector<std::size_t> handle_meridians;
+  /// The value of `handle_meridians` that leaves a handle to the rule `meridian`.
+  static constexpr std::size_t rule_meridian = std::size_t(-1);
   /// Relative parameter along an edge under which a contour crossing snaps to the vertex.
   double snap_tolerance = 0.05;
   /// Options of the Reeb graphs rebuilt on the cut surface after a merging cut.
@@ -546,16 +553,29 @@ private:
 
   typedef internal::Meridian_level_search<TriangleMesh, Work_point_map> Level_search;
 
+  // The rule and the position that pick the meridian of the k-th handle cut.
+  Meridian_choice choice_for(std::size_t handle) const
+  {
+    return handle < options_.handle_meridians.size() &&
+           options_.handle_meridians[handle] != Handle_cutter_options::rule_meridian
+             ? Meridian_choice::index : options_.meridian;
+  }
+  std::size_t index_for(std::size_t handle) const
+  {
+    return choice_for(handle) == Meridian_choice::index && handle < options_.handle_meridians.size()
+             ? options_.handle_meridians[handle] : options_.meridian_index;
+  }
+
   // The choice of contour k of `path`. With `Meridian_choice::shortest`, the contour is the shortest
   // one isotopic to it between the levels of its neighbours on the path (`regular_range`), as long as
   // it is of the same kind: closed, or open between the same boundaries.
   Choice make_choice(const std::vector<Candidate_node>& nodes, const std::vector<std::size_t>& path, std::size_t k,
-                     Handle_cut::Kind kind, std::unique_ptr<Level_search>& search,
+                     std::size_t handle, Handle_cut::Kind kind, std::unique_ptr<Level_search>& search,
                      const std::map<halfedge_descriptor, std::size_t>& cycles) const
   {
     const Candidate_node& node = nodes[path[k]];
     Choice choice{path[k], k, path.size(), kind, node.curve, node.level};
-    if(options_.meridian != Meridian_choice::shortest || node.curve.points.empty())
+    if(choice_for(handle) != Meridian_choice::shortest || node.curve.points.empty())
       return choice;
     // Bounds: the neighbouring contours of the path, and the first critical or border vertex on
     // either side (beyond it the contour would change its topology).
@@ -686,16 +706,17 @@ private:
       if(touched_boundaries.count(b1) || touched_boundaries.count(b2)) return false;
       return same ? b1 == b2 : b1 != b2;
     };
-    auto pick = [&](const std::vector<std::size_t>& path, const std::vector<bool>& eligible) {
+    auto pick = [&](const std::vector<std::size_t>& path, const std::vector<bool>& eligible, std::size_t handle) {
       std::size_t best = std::size_t(-1);
-      if(options_.meridian == Meridian_choice::shortest || options_.meridian == Meridian_choice::sliced_shortest)
+      const Meridian_choice rule = choice_for(handle);
+      if(rule == Meridian_choice::shortest || rule == Meridian_choice::sliced_shortest)
       {
         for(std::size_t k = 0; k < path.size(); ++k)
           if(eligible[k] && (best == std::size_t(-1) || nodes[path[k]].length < nodes[path[best]].length)) best = k;
         return best;
       }
-      const std::size_t target = options_.meridian == Meridian_choice::middle
-                                   ? path.size() / 2 : (std::min)(options_.meridian_index, path.size() - 1);
+      const std::size_t target = rule == Meridian_choice::middle
+                                   ? path.size() / 2 : (std::min)(index_for(handle), path.size() - 1);
       for(std::size_t d = 0; d < path.size(); ++d)
       {
         if(target >= d && eligible[target - d]) return target - d;
@@ -724,16 +745,18 @@ private:
       }
       if(any_lowering)
       {
-        const std::size_t k = pick(path, lowering);
-        chosen.push_back(make_choice(nodes, path, k, Handle_cut::genus_lowering, search, cycles));
+        const std::size_t handle = cuts_.size() + chosen.size();
+        const std::size_t k = pick(path, lowering, handle);
+        chosen.push_back(make_choice(nodes, path, k, handle, Handle_cut::genus_lowering, search, cycles));
         if(!nodes[path[k]].is_closed) touched_boundaries.insert(boundaries_of(path[k]).first);
         graph.split(path[k]);
         --genus_left;
       }
       else if(any_merging)
       {
-        const std::size_t k = pick(path, merging);
-        merging_candidates.push_back(make_choice(nodes, path, k, Handle_cut::merging, search, cycles));
+        const std::size_t handle = cuts_.size() + chosen.size();
+        const std::size_t k = pick(path, merging, handle);
+        merging_candidates.push_back(make_choice(nodes, path, k, handle, Handle_cut::merging, search, cycles));
       }
     }
     // No genus-lowering contour left but genus left: one merging cut, then a rebuild.
@@ -781,7 +804,7 @@ private:
       cut.reeb_node = chosen[c].node;
       cut.path_position = chosen[c].position;
       cut.path_size = chosen[c].path_size;
-      cut.choice = options_.meridian;
+      cut.choice = choice_for(cut.meridian);
       cut.number_of_edges = chains[c].size();
       for(halfedge_descriptor h : chains[c])
       {
