@@ -44,17 +44,22 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// The choices that make one member of a family of cut-graphs (section 3 of the paper: the
 /// meridian of each handle, the constraints on the link paths, the weights of the embedding), and
 /// the unfolding of the resulting disk. The field f and its Reeb graph are fixed by the family.
 struct Cut_graph_options
 {
+  /// Which contour of each handle becomes its meridian (`Handle_cutter_options::meridian`).
   Meridian_choice meridian = Meridian_choice::shortest;
   std::size_t meridian_index = 0; ///< with `Meridian_choice::index`
   /// The meridian of each handle on its own: entry k is the position of the k-th handle cut's
   /// contour along its path (see `Handle_cutter_options::handle_meridians`); the handles past the
   /// end, or with `Handle_cutter_options::rule_meridian`, follow `meridian`.
   std::vector<std::size_t> handle_meridians;
+  /// Where the link paths may start (`Link_variant`).
   Link_variant join = Link_variant::bifurcations;
   /// How the link paths are found: planar segments through faces (the paper's section 2.2), or
   /// edge paths by Dijkstra's algorithm (section 3's hybrid variant), see `Linker`.
@@ -64,6 +69,7 @@ struct Cut_graph_options
   /// The single-embedding schedule serves the bifurcation variant with one sparse solve (see
   /// `Embedding_schedule`); the paper's re-embeds after each link.
   Embedding_schedule schedule = Embedding_schedule::single;
+  /// The weights of the planar embedding: mean-value, Floater's shape-preserving, uniform or cotangent.
   Embedding_weights weights = Embedding_weights::mean_value;
   /// Index (in the order of `vertices(input)`) of the source point s of `Link_variant::source_point`.
   std::size_t source_vertex = (std::numeric_limits<std::size_t>::max)();
@@ -75,6 +81,7 @@ struct Cut_graph_options
   /// With `straighten_links`: shorten each link to a geodesic of the surface, not only of the faces
   /// it crosses (see `Cut_graph_builder_options::geodesic_links`).
   bool geodesic_links = true;
+  /// How the disk is unfolded.
   Unfolding_options unfolding;
 };
 
@@ -82,7 +89,11 @@ struct Cut_graph_options
 /// family counts 0 there).
 struct Cut_graph_timings
 {
+  ///@{
+  /// The Reeb graph, the handle cuts, the link paths, the polygonal schema, the unfolding, and the
+  /// whole member.
   double reeb_graph = 0., handle_cuts = 0., cut_graph = 0., schema = 0., unfolding = 0., total = 0.;
+  ///@}
 };
 
 /// Everything one member of the family gives: the refined surface with γ as seam edges and its
@@ -90,29 +101,41 @@ struct Cut_graph_timings
 template <class TriangleMesh>
 struct Cut_graph_result
 {
+  /// The graph traits of the mesh.
   typedef boost::graph_traits<TriangleMesh> GT;
+  /// Halfedge type of the mesh.
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  /// The internal vertex point map of the mesh.
   typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Vpm;
+  /// The point type of the mesh.
   typedef typename boost::property_traits<Vpm>::value_type Point_3;
+  /// The UV point type: the 2D point of the mesh's kernel.
   typedef typename CGAL::Kernel_traits<Point_3>::Kernel::Point_2 Point_2;
 
+  /// The topology of the input.
   Mesh_topology input_topology;
   /// The handle cuts (section 2.1) and the topology of M* after them.
   std::vector<Handle_cut> handle_cuts;
+  /// Reeb graphs rebuilt on the cut surface after a merging cut (`Handle_cutter::number_of_rebuilds()`).
   std::size_t reeb_graph_rebuilds = 0;
+  /// The topology of M*, after the handle cuts: genus 0.
   Mesh_topology genus0_topology;
   /// The disk M̄ and its labels, the refined input surface with γ (`cut_graph.refined_mesh`,
   /// `cut_graph.seam_edges`), γ as polylines, the linking figures.
   Cut_graph<TriangleMesh, Point_3> cut_graph;
+  /// The topology of the disk M̄: one component, one boundary, Euler characteristic 1.
   Mesh_topology disk_topology;
+  /// The polygonal schema read along the boundary of M̄.
   Polygonal_schema schema;
   /// The surface the schema's word glues back to (it must have the input's genus and boundaries).
   Glued_surface glued_schema;
+  /// The outcome of the unfolding and its distortion.
   Unfolding_result unfolding;
   /// UV of each corner of `cut_graph.refined_mesh`: `uv[k]` belongs to the k-th halfedge h of
   /// `halfedges(refined_mesh)` (in that iteration order) and is the UV of corner `target(h)` of
   /// `face(h)`; border halfedges get (0, 0). `uv` is empty when the unfolding failed.
   std::vector<Point_2> uv;
+  /// The time of each stage.
   Cut_graph_timings timings;
 
   /// Copies `uv` into a writable halfedge property map `uv_map` of `cut_graph.refined_mesh`. O(n).
@@ -127,7 +150,7 @@ struct Cut_graph_result
 
 
 /// What makes a member of a family the best one (section 3 of the paper): the shortest cut, the
-/// least distorted unfolding (Sander et al. 2001 stretch, L2 or Linf), or a compromise of length
+/// least distorted unfolding (Sander et al.\ 2001 stretch, L2 or Linf), or a compromise of length
 /// and L2 stretch (`mix`, weighted by `Member_selection::lambda`).
 enum class Member_criterion
 {
@@ -137,6 +160,7 @@ enum class Member_criterion
   mix
 };
 
+/// The name of `criterion` on the command line (`cut_graph --select`).
 inline const char* member_criterion_name(Member_criterion criterion)
 {
   switch(criterion)
@@ -154,7 +178,9 @@ inline const char* member_criterion_name(Member_criterion criterion)
 /// (x − min) / (max − min) (0 when all are equal). λ = 1 ranks by length alone, λ = 0 by L2 alone.
 struct Member_selection
 {
+  /// The criterion.
   Member_criterion criterion = Member_criterion::cut_length;
+  /// λ of `Member_criterion::mix`, in [0, 1]: the weight of the cut length against the L2 stretch.
   double lambda = 0.5;
 };
 
@@ -162,19 +188,28 @@ struct Member_selection
 /// triangle, and its figures.
 struct Member_summary
 {
+  /// The options of the member.
   Cut_graph_options options;
+  /// Whether the member was built and unfolded without a flipped triangle.
   bool valid = false;
   std::string error; ///< why the member is not valid (empty if it is)
+  ///@{
+  /// The length of the cut and the L2 and L∞ stretch of the unfolding.
   double cut_length = 0., l2_stretch = 0., linf_stretch = 0.;
+  ///@}
+  /// Flipped triangles of the unfolding.
   std::size_t flipped_triangles = 0;
   std::size_t bifurcations = 0;   ///< link paths that start on an earlier link path
   std::size_t schema_sides = 0;   ///< sides of the polygonal schema
   /// Smoothness of the cut: total turning along the seam, in degrees, per bounding-box diagonal of
   /// cut length (`Cut_measures::turning_per_diagonal` of `measure_cut()`).
   double turning_per_diagonal = 0.;
+  ///@{
   /// Per handle cut: the position of its contour along its path of contours, and the path's size
   /// (the number of meridian candidates of that handle).
   std::vector<std::size_t> meridian_positions, meridian_candidates;
+  ///@}
+  /// The time to compute the member.
   double milliseconds = 0.;
 
   /// The value of a criterion that ranks members on its own.
@@ -308,12 +343,19 @@ template <class TriangleMesh, class VertexScalarMap>
 class Cut_graph_family
 {
 public:
+  /// The graph traits of the mesh.
   typedef boost::graph_traits<TriangleMesh> GT;
+  /// Vertex type of the mesh.
   typedef typename GT::vertex_descriptor vertex_descriptor;
+  /// Halfedge type of the mesh.
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  /// The Reeb graph of f, shared by the members.
   typedef Reeb_graph_2_manifold<TriangleMesh, VertexScalarMap> Reeb_graph;
+  /// The handle cutter of a meridian choice.
   typedef Handle_cutter<TriangleMesh, VertexScalarMap> Cutter;
+  /// The builder of the link paths on one M*.
   typedef Cut_graph_builder<TriangleMesh> Builder;
+  /// The result of one member.
   typedef Cut_graph_result<TriangleMesh> Result;
 
   /// Checks the mesh and builds the Reeb graph of f. The mesh must outlive the family and stay
@@ -338,8 +380,11 @@ public:
     reeb_graph_ms_ = internal::milliseconds_since(start);
   }
 
+  /// The Reeb graph of f.
   const Reeb_graph& reeb_graph() const { return *reeb_graph_; }
+  /// The time it took to build the Reeb graph, in milliseconds.
   double reeb_graph_milliseconds() const { return reeb_graph_ms_; }
+  /// The topology of the input mesh.
   const Mesh_topology& input_topology() const { return input_topology_; }
 
   /// The handle cutter (M*) for a meridian choice, made on first use.
@@ -801,6 +846,8 @@ private:
   bool first_member_ = true;
   std::map<Stage_key, Stage> stages_;
 };
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL

@@ -66,7 +66,7 @@ struct Handle_cutter_options
   /// Which contour of each handle becomes its meridian.
   Meridian_choice meridian = Meridian_choice::shortest;
   std::size_t meridian_index = 0; ///< used with `Meridian_choice::index`
-  /// The meridian of each handle on its own (a degree of freedom of the family, Fig. 7 c-l): entry k
+  /// The meridian of each handle on its own (a degree of freedom of the family, Fig.\ 7 c-l): entry k
   /// is the position, along its path of contours, of the contour cut on the k-th handle cut
   /// (`Handle_cut::meridian == k`; clamped to the path, the nearest eligible contour taken), as with
   /// `Meridian_choice::index`. Handles past the end, or with `rule_meridian`, follow `meridian`.

@@ -26,6 +26,9 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// \addtogroup PkgSurfaceMeshCutGraphCut
+/// @{
+
 /// \brief Computes a cut-graph γ of `tm` from the scalar field `f` and unfolds the disk it
 /// opens: the one-call facade of the pipeline (see `Cut_graph_family` for several members).
 ///
@@ -64,6 +67,8 @@ compute_cut_graph(const TriangleMesh& tm, VertexScalarMap f, TriangleMesh& refin
     put(seam_map, edge_map.at(e), true);
   return result;
 }
+
+/// @}
 
 } // namespace Surface_mesh_cut_graph
 } // namespace CGAL
