@@ -154,9 +154,13 @@ struct Cut_graph_result
 /// and L2 stretch (`mix`, weighted by `Member_selection::lambda`).
 enum class Member_criterion
 {
+  /// the total length of the cut (`Member_summary::cut_length`)
   cut_length,
+  /// the L2 stretch of the unfolding
   l2_stretch,
+  /// the L∞ stretch of the unfolding
   linf_stretch,
+  /// λ·length + (1 − λ)·L2, both normalised over the valid members (`Member_selection::lambda`)
   mix
 };
 

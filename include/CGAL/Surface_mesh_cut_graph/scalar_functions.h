@@ -716,7 +716,7 @@ integral_geodesic_distance_function(const TriangleMesh& tm, FunctionMap fmap,
 // 4. Geodesic distance from curvature extrema (Mortara and Patanè 2002)
 // -------------------------------------------------------------------------------------------------
 
-/// Which discrete curvature (`Discrete_curvatures`) picks the extrema.
+/// Which discrete curvature (`Discrete_curvatures`) picks the extrema: the Gaussian or the mean curvature.
 enum class Curvature_kind { gaussian, mean };
 
 /// Options of `curvature_extrema_geodesic_function()`.
