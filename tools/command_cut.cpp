@@ -80,10 +80,22 @@ const char* cut_help =
   "  --view-png VIEW.png      the same view rasterised\n"
   "  --seam-ply VIEW.ply      3D view: the surface with f as vertex colour and the cut's edges in the\n"
   "                           colours of their sides (PLY edge element)\n"
-  "  --select length|l2|linf  compute a family of members (both meridian choices x bifurcations with the\n"
-  "                           single and paper schedules, no bifurcations, the Dijkstra linker; and the source\n"
-  "                           point if given) and keep the one with the shortest cut or the least L2 /\n"
-  "                           Linf stretch\n"
+  "  --select length|l2|linf|mix:LAMBDA   compute a family of members and keep the one with the shortest\n"
+  "                           cut, the least L2 / Linf stretch, or the least LAMBDA x length + (1 - LAMBDA) x L2,\n"
+  "                           both min-max normalised over the valid members (LAMBDA in [0, 1]); alone: the\n"
+  "                           standard members (both meridian rules x bifurcations with the single and paper\n"
+  "                           schedules, no bifurcations, the Dijkstra linker; and the source point if given)\n"
+  "  --family N               the family is N members around the given options (first: the given options):\n"
+  "                           the cross product of the --vary choices when it has at most N members, else N\n"
+  "                           drawn from it with a fixed seed (default --select length)\n"
+  "  --vary LIST              what --family varies, comma-separated (default meridian): meridian (each\n"
+  "                           handle's meridian on its own, every contour of its path), join, weights,\n"
+  "                           linker (planar, dijkstra), unfold (every method)\n"
+  "  --search                 improve the selected member (or the given options) handle by handle: change\n"
+  "                           one handle's meridian at a time, keep the best change that lowers the criterion\n"
+  "                           (mix: normalised by the starting member), stop when no single change helps\n"
+  "  --gallery DIR            one small SVG of the unfolding per member of --family / --select (DIR/member_K.svg)\n"
+  "                           and DIR/index.html showing them side by side with their measures\n"
   "  --weld[=TOLERANCE]       merge the points at the same position (closer than TOLERANCE times the\n"
   "                           bounding-box diagonal when given) before the topology is read: CAD\n"
   "                           exports with every patch apart; faces whose vertices merge are dropped\n"
@@ -117,6 +129,17 @@ SMCG::Link_variant parse_join(const std::string& text, std::size_t& source)
   throw Usage_error("--join must be bifurcations, no-bifurcations or source:VERTEX, not '" + text + "'");
 }
 
+// A number in [0, 1] given as `number` to `option` (its name and form, for the message).
+double unit_interval(const std::string& number, const std::string& option)
+{
+  std::size_t used = 0;
+  double lambda = -1.;
+  try { lambda = std::stod(number, &used); } catch(const std::exception&) { used = 0; }
+  if(used == 0 || used != number.size() || !(lambda >= 0. && lambda <= 1.))
+    throw Usage_error(option + " needs a number in [0, 1], not '" + number + "'");
+  return lambda;
+}
+
 // planar | dijkstra[:LAMBDA] | dijkstra-no-param
 void parse_linker(const std::string& text, SMCG::Cut_graph_options& options)
 {
@@ -126,13 +149,7 @@ void parse_linker(const std::string& text, SMCG::Cut_graph_options& options)
   {
     options.linker = SMCG::Linker::dijkstra;
     if(text.size() == 8) return;
-    const std::string number = text.substr(9);
-    std::size_t used = 0;
-    double lambda = -1.;
-    try { lambda = std::stod(number, &used); } catch(const std::exception&) { used = 0; }
-    if(used == 0 || used != number.size() || !(lambda >= 0. && lambda <= 1.))
-      throw Usage_error("--linker dijkstra:LAMBDA needs a number in [0, 1], not '" + number + "'");
-    options.dijkstra_lambda = lambda;
+    options.dijkstra_lambda = unit_interval(text.substr(9), "--linker dijkstra:LAMBDA");
     return;
   }
   throw Usage_error("--linker must be planar, dijkstra[:LAMBDA] or dijkstra-no-param, not '" + text + "'");
@@ -186,7 +203,13 @@ struct Cut_job
   long levels = 16;
   SMCG::Cut_graph_options options;
   bool select = false, quiet = false, timings = false;
-  SMCG::Member_criterion criterion = SMCG::Member_criterion::cut_length;
+  // The family (--select, --family, --vary, --search, --gallery): `select` when any of them is given.
+  SMCG::Member_selection selection;
+  std::size_t family_size = 0;
+  SMCG::Family_variation vary;
+  bool search = false;
+  bool standard_members = false; // --select without --family: the standard members are listed
+  std::string gallery;
   Input_options input;
   double margin = 0.01;
   std::string output, cut, report, svg, png, seam_ply, svg_reeb, view_svg, view_png;
@@ -206,6 +229,55 @@ double number_option(const Arguments& arguments, const std::string& name, double
     throw Usage_error(name + " needs a number in [" + std::to_string(low) + ", " + std::to_string(high) + "), not '" +
                       text + "'");
   return t;
+}
+
+// length | l2 | linf | mix:LAMBDA
+SMCG::Member_selection parse_selection(const std::string& name)
+{
+  SMCG::Member_selection selection;
+  for(SMCG::Member_criterion c : {SMCG::Member_criterion::cut_length, SMCG::Member_criterion::l2_stretch,
+                                  SMCG::Member_criterion::linf_stretch})
+    if(name == SMCG::member_criterion_name(c)) { selection.criterion = c; return selection; }
+  if(name.rfind("mix:", 0) == 0)
+  {
+    selection.criterion = SMCG::Member_criterion::mix;
+    selection.lambda = unit_interval(name.substr(4), "--select mix:LAMBDA");
+    return selection;
+  }
+  throw Usage_error("--select must be length, l2, linf or mix:LAMBDA, not '" + name + "'");
+}
+
+// --select, --family, --vary, --search, --gallery.
+void parse_family_options(const Arguments& arguments, Cut_job& job)
+{
+  if(arguments.has("--select")) job.selection = parse_selection(arguments.value("--select"));
+  if(arguments.has("--family"))
+  {
+    const long size = arguments.integer("--family", 0);
+    if(size < 1) throw Usage_error("--family needs a positive number of members");
+    job.family_size = static_cast<std::size_t>(size);
+  }
+  if(arguments.has("--vary"))
+  {
+    if(!arguments.has("--family")) throw Usage_error("--vary needs --family N");
+    job.vary.meridian = false;
+    std::stringstream list(arguments.value("--vary"));
+    for(std::string name; std::getline(list, name, ',');)
+    {
+      if(name == "meridian") job.vary.meridian = true;
+      else if(name == "join") job.vary.join = true;
+      else if(name == "weights") job.vary.weights = true;
+      else if(name == "linker") job.vary.linker = true;
+      else if(name == "unfold") job.vary.unfolding = true;
+      else throw Usage_error("--vary takes meridian, join, weights, linker and unfold, not '" + name + "'");
+    }
+  }
+  job.search = arguments.has("--search");
+  job.gallery = arguments.value("--gallery");
+  if(!job.gallery.empty() && !arguments.has("--family") && !arguments.has("--select"))
+    throw Usage_error("--gallery needs --family N or --select");
+  job.standard_members = arguments.has("--select") && job.family_size == 0;
+  job.select = arguments.has("--select") || job.family_size > 0 || job.search;
 }
 
 // The options of the cut-graph family's member (--meridian ... --select).
@@ -232,16 +304,7 @@ void parse_member_options(const Arguments& arguments, Cut_job& job)
   else throw Usage_error("--schedule must be paper or single, not '" + schedule + "'");
   try { options.unfolding.method = SMCG::parameterization_method_from_name(arguments.value("--unfold", "mean-value")); }
   catch(const std::invalid_argument& e) { throw Usage_error(e.what()); }
-  job.select = arguments.has("--select");
-  if(job.select)
-  {
-    const std::string name = arguments.value("--select");
-    bool known = false;
-    for(SMCG::Member_criterion c : {SMCG::Member_criterion::cut_length, SMCG::Member_criterion::l2_stretch,
-                                    SMCG::Member_criterion::linf_stretch})
-      if(name == SMCG::member_criterion_name(c)) { job.criterion = c; known = true; }
-    if(!known) throw Usage_error("--select must be length, l2 or linf, not '" + name + "'");
-  }
+  parse_family_options(arguments, job);
 }
 
 Cut_job parse_cut_job(std::vector<std::string> raw)
@@ -251,8 +314,9 @@ Cut_job parse_cut_job(std::vector<std::string> raw)
   Arguments arguments(raw,
                       {"--function", "--levels", "--meridian", "--link-paths", "--linker", "--snap", "--join", "--weights",
                        "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select", "--margin",
-                       "--png", "--seam-ply", "--svg-reeb", "--view-svg", "--view-png"},
-                      {"--quiet", "--timings", "--repair", "--svg-stretch"}, {{"-o", "--output"}});
+                       "--png", "--seam-ply", "--svg-reeb", "--view-svg", "--view-png", "--family", "--vary",
+                       "--gallery"},
+                      {"--quiet", "--timings", "--repair", "--svg-stretch", "--search"}, {{"-o", "--output"}});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
   if(!arguments.has("--output"))
@@ -310,24 +374,54 @@ Json options_json(const Cut_job& job, const SMCG::Cut_graph_options& options)
   return settings;
 }
 
-Json family_json(SMCG::Member_criterion criterion, std::size_t selected, const std::vector<SMCG::Member_summary>& members,
-                 bool timings)
+// The options of a member that the family varies, for the report.
+Json member_options_json(const SMCG::Cut_graph_options& options)
+{
+  Json j = Json::object();
+  j["meridian"] = SMCG::to_string(options.meridian);
+  Json& handles = j["handle_meridians"] = Json::array();
+  for(std::size_t position : options.handle_meridians)
+    if(position == SMCG::Handle_cutter_options::rule_meridian) handles.push_back("rule");
+    else handles.push_back(position);
+  j["join"] = SMCG::link_variant_name(options.join);
+  if(options.join == SMCG::Link_variant::source_point) j["source_vertex"] = options.source_vertex;
+  j["schedule"] = SMCG::embedding_schedule_name(options.schedule);
+  j["weights"] = weights_name(options.weights);
+  j["linker"] = SMCG::linker_name(options.linker);
+  j["unfold"] = SMCG::parameterization_method_name(options.unfolding.method);
+  return j;
+}
+
+// The family for the report: the criterion, every member with its options and measures ("source":
+// "family" for the listed members, "search" for those the search tried), the selected one marked.
+Json family_json(const SMCG::Member_selection& selection, std::size_t selected,
+                 const std::vector<SMCG::Member_summary>& members, bool timings,
+                 const std::vector<std::string>& sources = std::vector<std::string>())
 {
   Json family = Json::object();
-  family["criterion"] = SMCG::member_criterion_name(criterion);
+  family["criterion"] = SMCG::member_criterion_name(selection.criterion);
+  if(selection.criterion == SMCG::Member_criterion::mix) family["lambda"] = selection.lambda;
   family["selected"] = selected;
+  family["size"] = members.size();
   Json& list = family["members"] = Json::array();
-  for(const SMCG::Member_summary& m : members)
+  for(std::size_t k = 0; k < members.size(); ++k)
   {
-    Json j = Json::object();
-    j["meridian"] = SMCG::to_string(m.options.meridian);
-    j["join"] = SMCG::link_variant_name(m.options.join);
-    j["schedule"] = SMCG::embedding_schedule_name(m.options.schedule);
+    const SMCG::Member_summary& m = members[k];
+    Json j = member_options_json(m.options);
+    j["index"] = k;
+    j["selected"] = k == selected;
+    if(k < sources.size()) j["source"] = sources[k];
     j["valid"] = m.valid;
     if(!m.valid) j["error"] = m.error;
     j["length"] = m.cut_length;
     j["l2_stretch"] = m.l2_stretch;
     j["linf_stretch"] = m.linf_stretch;
+    j["flipped_triangles"] = m.flipped_triangles;
+    j["bifurcations"] = m.bifurcations;
+    j["schema_sides"] = m.schema_sides;
+    j["turning_per_diagonal"] = m.turning_per_diagonal;
+    j["meridian_positions"] = m.meridian_positions;
+    j["meridian_candidates"] = m.meridian_candidates;
     if(timings) j["milliseconds"] = m.milliseconds;
     list.push_back(j);
   }
@@ -462,14 +556,29 @@ void print_input_notes(const Cut_job& job, const Input_notes& notes)
               << notes.removed_faces << " degenerate or needle faces\n";
 }
 
+// One page of --gallery: a file of the gallery folder and its text.
+struct Gallery_page
+{
+  std::string name, text;
+};
+
 // Writes the outputs as one set (Output_files); throws Output_error. With --timings, the report
 // gets the time of the other outputs' writes and the peak memory of the run but for its own write.
 template <class UVMap, class Polylines>
 void write_outputs(const Cut_job& job, const Surface_mesh& refined, UVMap uv, const Polylines& polylines,
-                   const Cut_views& views, Json report, std::size_t input_vertices)
+                   const Cut_views& views, Json report, std::size_t input_vertices,
+                   const std::vector<Gallery_page>& gallery = std::vector<Gallery_page>())
 {
   const auto write_start = std::chrono::steady_clock::now();
   Output_files files;
+  if(!gallery.empty())
+  {
+    std::error_code error;
+    std::filesystem::create_directories(job.gallery, error);
+    if(error) throw Output_error("cannot create the gallery folder '" + job.gallery + "': " + error.message());
+    for(const Gallery_page& page : gallery)
+      files.write((std::filesystem::path(job.gallery) / page.name).string(), [&](std::ostream& out) { out << page.text; });
+  }
   write_unfolded_mesh(files, job.output, refined, uv);
   if(!job.cut.empty())
     write_cut_obj(files, job.cut, refined, views, polylines);
@@ -557,6 +666,127 @@ void add_versions(Json& report)
   report["schema_version"] = report_schema_version;
 }
 
+// A member's measures in one line, for the gallery.
+std::string member_measures(const SMCG::Member_summary& m)
+{
+  std::ostringstream line;
+  line.precision(4);
+  line << "length " << m.cut_length << ", L2 " << m.l2_stretch << ", Linf " << m.linf_stretch << ", "
+       << m.bifurcations << " bifurcations, " << m.schema_sides << " sides, turning " << m.turning_per_diagonal
+       << " deg/diagonal";
+  return line.str();
+}
+
+// The options of a member in one line, for the gallery.
+std::string member_choices(const SMCG::Member_summary& m)
+{
+  std::string text = SMCG::to_string(m.options.meridian) + " meridians at";
+  for(std::size_t position : m.meridian_positions) text += " " + std::to_string(position);
+  return text + ", " + SMCG::link_variant_name(m.options.join) + " (" +
+         SMCG::embedding_schedule_name(m.options.schedule) + "), " + weights_name(m.options.weights) + " weights, " +
+         SMCG::linker_name(m.options.linker) + " linker, " + SMCG::parameterization_method_name(m.options.unfolding.method);
+}
+
+// The small picture of member `k`'s unfolding: the schema's sides in their colours, two legend lines.
+std::string member_svg(const Result& result, std::size_t k, const SMCG::Member_summary& summary)
+{
+  namespace IO = SMCG::IO;
+  const auto& refined = result.cut_graph.refined_mesh;
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), refined);
+  result.copy_uv(uv);
+  std::vector<SMCG::Boundary_label> labels(refined.number_of_halfedges());
+  IO::seam_side_labels(result.cut_graph, boost::make_iterator_property_map(labels.begin(), get(boost::halfedge_index, refined)));
+  IO::Svg_options options;
+  options.size = 360.;
+  options.margin = 8.;
+  options.label_size = 9.;
+  options.legend_size = 9.;
+  options.highlight_width = 1.5;
+  options.draw_edges = refined.number_of_faces() < 20000;
+  options.legend = {"member " + std::to_string(k), member_measures(summary)};
+  std::ostringstream out;
+  out.precision(5);
+  IO::write_unfolding_svg(out, refined, uv, [&](Surface_mesh::Halfedge_index h) {
+    return IO::schema_side_style(labels[std::size_t(h)]);
+  }, [](Surface_mesh::Face_index) { return std::string(); }, options);
+  return out.str();
+}
+
+// The gallery's index.html: the members' pictures side by side with their options and measures, the
+// selected one framed.
+std::string gallery_index(const std::string& title, const std::vector<SMCG::Member_summary>& members,
+                          const std::vector<bool>& has_picture, std::size_t selected)
+{
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << title << "</title>\n"
+       << "<style>body{font-family:sans-serif}figure{display:inline-block;width:380px;margin:6px;"
+       << "vertical-align:top;font-size:12px}figure.selected{outline:3px solid #d62728}"
+       << "figure.invalid{color:#888}</style></head><body>\n<h1>" << title << "</h1>\n";
+  for(std::size_t k = 0; k < members.size(); ++k)
+  {
+    const SMCG::Member_summary& m = members[k];
+    html << "<figure class=\"" << (k == selected ? "selected" : m.valid ? "valid" : "invalid") << "\">";
+    if(k < has_picture.size() && has_picture[k])
+      html << "<img src=\"member_" << k << ".svg\" width=\"360\" alt=\"member " << k << "\">";
+    html << "<figcaption><b>member " << k << (k == selected ? " (selected)" : "") << "</b><br>" << member_choices(m)
+         << "<br>" << (m.valid ? member_measures(m) : "not valid: " + m.error) << "</figcaption></figure>\n";
+  }
+  html << "</body></html>\n";
+  return html.str();
+}
+
+// The family of --select / --family / --search: the members listed (enumerated, or the standard
+// ones), then the search from the selected one (or from the given options), each recorded in
+// `members` with its source; the selected member is computed into `result`, its index returned.
+// `gallery` receives the pictures of the listed members and the index page when --gallery is given.
+// Throws what the family throws, std::runtime_error when no member is valid.
+template <class Family>
+std::size_t run_family(const Cut_job& job, Family& family, Result& result, std::vector<SMCG::Member_summary>& members,
+                       std::vector<std::string>& sources, std::vector<Gallery_page>& gallery)
+{
+  std::vector<SMCG::Cut_graph_options> listed;
+  if(job.family_size > 0) listed = family.enumerate_members(job.options, job.vary, job.family_size);
+  else if(job.standard_members) listed = SMCG::standard_family_members(job.options);
+  Result scratch;
+  std::vector<bool> has_picture;
+  for(const SMCG::Cut_graph_options& options : listed)
+  {
+    members.push_back(family.evaluate(options, scratch));
+    sources.push_back("family");
+    has_picture.push_back(!job.gallery.empty() && members.back().valid);
+    if(has_picture.back())
+      gallery.push_back({"member_" + std::to_string(members.size() - 1) + ".svg",
+                         member_svg(scratch, members.size() - 1, members.back())});
+  }
+  std::size_t selected = SMCG::select_member(members, job.selection);
+  if(!listed.empty() && selected == members.size())
+  {
+    std::string message = "no member of the family could be built and unfolded:";
+    for(std::size_t k = 0; k < members.size(); ++k) message += " [" + std::to_string(k) + "] " + members[k].error + ";";
+    throw std::runtime_error(message);
+  }
+  if(job.search)
+  {
+    std::vector<SMCG::Member_summary> visited;
+    const SMCG::Cut_graph_options start = listed.empty() ? job.options : members[selected].options;
+    const std::size_t found = family.search(start, job.selection, result, &visited);
+    const std::size_t first = listed.empty() ? 0 : 1; // a listed start is in the list already
+    selected = found == 0 && !listed.empty() ? selected : members.size() + found - first;
+    for(std::size_t k = first; k < visited.size(); ++k)
+    {
+      members.push_back(visited[k]);
+      sources.push_back("search");
+    }
+  }
+  else
+    family.compute(members[selected].options, result);
+  if(!job.gallery.empty())
+    gallery.push_back({"index.html", gallery_index(std::filesystem::path(job.path).filename().string() + ": " +
+                                                     std::to_string(members.size()) + " members",
+                                                   members, has_picture, selected)});
+  return selected;
+}
+
 // One connected component: the cut-graph family of the whole mesh, one disk.
 int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
                std::chrono::steady_clock::time_point start, const Progress& progress)
@@ -579,6 +809,8 @@ int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
   std::unique_ptr<SMCG::Cut_graph_family<Surface_mesh, Function_map> > family;
   Result result;
   std::vector<SMCG::Member_summary> members;
+  std::vector<std::string> sources;
+  std::vector<Gallery_page> gallery;
   std::size_t selected = 0;
   progress.stage(3, job.select ? "Reeb graph, handle cuts, cut-graphs and unfoldings of the family"
                                 : "Reeb graph, handle cuts, cut-graph, unfolding");
@@ -587,7 +819,7 @@ int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
     family.reset(new SMCG::Cut_graph_family<Surface_mesh, Function_map>(mesh, f, reeb_options));
     if(job.select)
     {
-      selected = family->compute_best(SMCG::standard_family_members(options), job.criterion, result, &members);
+      selected = run_family(job, *family, result, members, sources, gallery);
       options = members[selected].options;
     }
     else
@@ -640,14 +872,14 @@ int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
   add_input_notes(report["input"], notes, job.input);
   report["options"] = options_json(job, options);
   if(job.select)
-    report["family"] = family_json(job.criterion, selected, members, job.timings);
+    report["family"] = family_json(job.selection, selected, members, job.timings, sources);
   add_member_json(report, family->reeb_graph(), result, measures);
   if(job.timings)
   {
     report["timings_ms"] = timings_json(result, field_ms);
     report["timings_ms"]["total"] = SMCG::internal::milliseconds_since(start);
   }
-  write_outputs(job, refined, uv, result.cut_graph.polylines, views, report, result.input_topology.vertices);
+  write_outputs(job, refined, uv, result.cut_graph.polylines, views, report, result.input_topology.vertices, gallery);
 
   if(!job.quiet)
   {
@@ -676,7 +908,7 @@ int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
               << (result.unfolding.has_fallen_back() ? "  note: " + result.unfolding.fallback_reason + "\n" : "")
               << (statistics.cotangent_fallbacks > 0 ? "  note: " + cotangent_fallback_note(statistics) + "\n" : "")
               << (job.select ? "  selected member " + std::to_string(selected) + " of " + std::to_string(members.size()) +
-                                 " by " + SMCG::member_criterion_name(job.criterion) + " (" +
+                                 " by " + SMCG::member_criterion_name(job.selection.criterion) + " (" +
                                  SMCG::to_string(options.meridian) + " meridians, " +
                                  SMCG::embedding_schedule_name(options.schedule) + " schedule)\n"
                              : std::string())
@@ -702,7 +934,7 @@ Json chart_json(const SMCG::Cut_graph_chart<Surface_mesh>& chart, const Cut_job&
   Json j = Json::object();
   j["input"] = topology_json(chart.result.input_topology);
   if(job.select)
-    j["family"] = family_json(job.criterion, chart.selected_member, chart.members, job.timings);
+    j["family"] = family_json(job.selection, chart.selected_member, chart.members, job.timings);
   const SMCG::Cut_measures measures =
     SMCG::measure_cut(chart.result.cut_graph.refined_mesh, chart.result.cut_graph.seam_edges);
   add_member_json(j, chart.family->reeb_graph(), chart.result, measures);
@@ -729,6 +961,13 @@ int run_atlas(const Cut_job& job, const Surface_mesh& mesh, const SMCG::Mesh_top
   {
     std::cerr << "cut_graph: " << path << ": --svg-reeb draws the Reeb graph of a connected mesh, and this one has "
               << components << " (cut_graph reeb draws the graph of them all)\n";
+    return bad_input;
+  }
+  if(job.family_size > 0 || job.search || !job.gallery.empty() || job.selection.criterion == SMCG::Member_criterion::mix)
+  {
+    std::cerr << "cut_graph: " << path << ": the mesh has " << components << ", each cut on its own: --family, "
+              << "--search, --gallery and --select mix:LAMBDA apply to a connected mesh (--select length, l2 or "
+              << "linf picks the best standard member of each component)\n";
     return bad_input;
   }
   if(names_vertices(job.function) || job.options.join == SMCG::Link_variant::source_point)
@@ -763,7 +1002,11 @@ int run_atlas(const Cut_job& job, const Surface_mesh& mesh, const SMCG::Mesh_top
   SMCG::Cut_graph_atlas_options options;
   options.cut = job.options;
   options.reeb.number_of_levels = static_cast<std::size_t>(job.levels);
-  if(job.select) { options.members = SMCG::standard_family_members(job.options); options.criterion = job.criterion; }
+  if(job.select)
+  {
+    options.members = SMCG::standard_family_members(job.options);
+    options.criterion = job.selection.criterion;
+  }
   options.margin = job.margin;
   SMCG::Cut_graph_atlas<Surface_mesh> atlas;
   progress.stage(2, "cut and unfold " + std::to_string(topology.components) + " components");
