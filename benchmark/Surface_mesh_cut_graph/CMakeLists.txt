@@ -25,3 +25,11 @@ if(TARGET cut_graph)
 else()
   target_compile_definitions(bench_table1 PRIVATE SMCG_CUT_GRAPH_EXECUTABLE="cut_graph")
 endif()
+
+# The family runner: the default member, the shortest and the least-distorted of a family, and the
+# cost of a further member against the first (issue 20).
+add_executable(family_table family_table.cpp)
+target_include_directories(family_table PRIVATE ${PROJECT_SOURCE_DIR}/test/Surface_mesh_cut_graph/include)
+target_link_libraries(family_table PRIVATE CGAL::Surface_mesh_cut_graph)
+target_compile_definitions(family_table PRIVATE NDEBUG CGAL_NDEBUG SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}")
+target_compile_options(family_table PRIVATE -O3)
