@@ -2,7 +2,7 @@
 // smallest score of its criterion, it is a disk that glues back to the input, members that cannot be
 // built are recorded, not fatal; on data-set meshes of genus >= 1 the enumerated members (the meridian
 // of each handle, join, weights, linker, unfolding) are disks and differ, and the handle-by-handle
-// search ends no worse than where it started.
+// search ends no worse than where it started; members run on two threads give what one thread gives.
 
 // The mesh types first: CGAL::Seam_mesh (in unfold.h) sees only the graph functions declared before.
 #include <Surface_mesh_cut_graph_test/meshes.h>
@@ -273,4 +273,36 @@ TEST(Cut_graph_family_search, ends_no_worse_than_its_start_and_no_single_change_
       const SMCG::Member_summary m = family.evaluate(trial, scratch);
       if(m.valid) EXPECT_GE(m.l2_stretch, visited[found].l2_stretch) << "handle " << k << " candidate " << c;
     }
+}
+
+TEST(Cut_graph_family_parallel, the_same_members_and_selection_on_one_and_two_threads)
+{
+  Surface_mesh mesh = data_set_mesh("eight.off");
+  const Function_map f = height_field(mesh);
+  Family serial(mesh, f), parallel(mesh, f);
+  SMCG::Family_variation vary;
+  vary.join = vary.weights = true;
+  const std::vector<SMCG::Cut_graph_options> members = serial.enumerate_members(SMCG::Cut_graph_options(), vary, 16);
+  SMCG::Member_selection selection;
+  selection.criterion = SMCG::Member_criterion::mix;
+  SMCG::Cut_graph_result<Surface_mesh> best_serial, best_parallel;
+  std::vector<SMCG::Member_summary> one, two;
+  const std::size_t selected_serial = serial.compute_best(members, selection, best_serial, &one, 1);
+  const std::size_t selected_parallel = parallel.compute_best(members, selection, best_parallel, &two, 2);
+  EXPECT_EQ(selected_serial, selected_parallel);
+  ASSERT_EQ(one.size(), two.size());
+  for(std::size_t k = 0; k < one.size(); ++k)
+  {
+    SCOPED_TRACE("member " + std::to_string(k));
+    EXPECT_EQ(one[k].valid, two[k].valid);
+    EXPECT_EQ(one[k].cut_length, two[k].cut_length);
+    EXPECT_EQ(one[k].l2_stretch, two[k].l2_stretch);
+    EXPECT_EQ(one[k].linf_stretch, two[k].linf_stretch);
+    EXPECT_EQ(one[k].bifurcations, two[k].bifurcations);
+    EXPECT_EQ(one[k].schema_sides, two[k].schema_sides);
+    EXPECT_EQ(one[k].turning_per_diagonal, two[k].turning_per_diagonal);
+    EXPECT_EQ(one[k].meridian_positions, two[k].meridian_positions);
+  }
+  expect_disk_of(best_parallel, parallel.input_topology());
+  EXPECT_EQ(best_serial.cut_graph.statistics.cut_length, best_parallel.cut_graph.statistics.cut_length);
 }

@@ -26,6 +26,11 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
@@ -338,7 +343,8 @@ inline std::vector<Cut_graph_options> standard_family_members(const Cut_graph_op
 ///
 /// The family is enumerated by `enumerate_members` (the cross product of the degrees of freedom of
 /// `Family_variation`, or a deterministic sample of it), ranked by `compute_best`, and improved
-/// handle by handle by `search`. It is not thread-safe.
+/// handle by handle by `search`. It is not thread-safe; `evaluate_all` and `compute_best` run
+/// members in parallel themselves.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with triangle faces and an internal vertex
 ///         point map (`CGAL::Surface_mesh`, `CGAL::Polyhedron_3`).
@@ -408,7 +414,7 @@ public:
     result = Result();
     result.input_topology = input_topology_;
     result.timings.reeb_graph = first_member_ ? reeb_graph_ms_ : 0.;
-    first_member_ = false;
+    if(first_member_) first_member_ = false; // read only once false: `evaluate_all`'s threads share it
 
     // Section 2.1: M*, genus 0 (made once per meridian choice).
     double cut_ms = 0.;
@@ -498,25 +504,77 @@ public:
     return summary;
   }
 
+  /// The summaries of every member of `members` (see `evaluate`), in their order, computed on up to
+  /// `threads` threads (with TBB; one without it). Deterministic: the members that share their handle
+  /// cuts (one M* and its builder, which are not thread-safe) run on one thread in their order, and the
+  /// groups run in parallel once their handle cuts are made (one after the other, first), so every
+  /// figure but the times is the same on any number of threads.
+  /// Cost: that of the members, divided among the threads by M*; the handle cuts are serial.
+  std::vector<Member_summary> evaluate_all(const std::vector<Cut_graph_options>& members, std::size_t threads = 1)
+  {
+    std::vector<Member_summary> all(members.size());
+    if(members.empty()) return all;
+    Result scratch;
+    all[0] = evaluate(members[0], scratch); // the first member: its Reeb graph time, its stage
+    std::map<Stage_key, std::size_t> group_of;
+    std::vector<std::vector<std::size_t> > groups;
+    for(std::size_t k = 1; k < members.size(); ++k)
+    {
+      const Stage_key key = key_of(members[k]);
+      auto found = group_of.find(key);
+      if(found == group_of.end())
+      {
+        found = group_of.emplace(key, groups.size()).first;
+        groups.emplace_back();
+      }
+      groups[found->second].push_back(k);
+    }
+    std::vector<bool> has_stage(groups.size(), false);
+    for(const auto& entry : group_of)
+    {
+      try { stage_for(entry.first, nullptr); has_stage[entry.second] = true; }
+      catch(const std::exception&) {} // its members record the failure below, one after the other
+    }
+    auto run_group = [&](std::size_t g) {
+      Result own;
+      for(std::size_t k : groups[g]) all[k] = evaluate(members[k], own);
+    };
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_TBB
+    if(threads > 1)
+    {
+      std::vector<std::size_t> parallel;
+      for(std::size_t g = 0; g < groups.size(); ++g)
+        if(has_stage[g]) parallel.push_back(g);
+        else run_group(g);
+      tbb::task_arena arena(static_cast<int>(threads));
+      arena.execute([&] {
+        tbb::parallel_for(std::size_t(0), parallel.size(), [&](std::size_t i) { run_group(parallel[i]); });
+      });
+      return all;
+    }
+#endif
+    (void)threads;
+    for(std::size_t g = 0; g < groups.size(); ++g) run_group(g);
+    return all;
+  }
+
   /// Computes every member of `members` (sharing the Reeb graph, the handle cuts per choice of
-  /// meridians and the planar embeddings, see `evaluate`) and keeps in `best` the valid member with
-  /// the smallest score for `selection` (`select_member()`; ties go to the earlier member).
+  /// meridians and the planar embeddings, see `evaluate`; on up to `threads` threads, see
+  /// `evaluate_all`) and keeps in `best` the valid member with the smallest score for `selection`
+  /// (`select_member()`; ties go to the earlier member).
   /// Returns the index of the selected member; `summaries` (if given) receives one entry per member.
   /// Cost: the members' link paths and unfoldings (see `compute`), and the selected member once more
-  /// into `best` (its handle cuts and embeddings are cached by then); one result is held at a time.
-  /// (A result is not moved: its label maps refer to the meshes it holds.)
+  /// into `best` (its handle cuts and embeddings are cached by then); one result per thread is held
+  /// at a time. (A result is not moved: its label maps refer to the meshes it holds.)
   /// \throws std::invalid_argument if `members` is empty, std::runtime_error if no member is valid
   ///         (the message gives each member's reason).
   std::size_t compute_best(const std::vector<Cut_graph_options>& members, const Member_selection& selection,
-                           Result& best, std::vector<Member_summary>* summaries = nullptr)
+                           Result& best, std::vector<Member_summary>* summaries = nullptr, std::size_t threads = 1)
   {
     if(members.empty()) throw std::invalid_argument("compute_best: no member to compute");
     std::vector<Member_summary> local;
     std::vector<Member_summary>& all = summaries ? *summaries : local;
-    all.clear();
-    Result candidate;
-    for(const Cut_graph_options& member : members)
-      all.push_back(evaluate(member, candidate));
+    all = evaluate_all(members, threads);
     const std::size_t chosen = select_member(all, selection);
     if(chosen == members.size())
     {
@@ -532,12 +590,12 @@ public:
   /// `compute_best` with a criterion that ranks members on its own.
   /// \pre `criterion != Member_criterion::mix` (give its λ in a `Member_selection`).
   std::size_t compute_best(const std::vector<Cut_graph_options>& members, Member_criterion criterion, Result& best,
-                           std::vector<Member_summary>* summaries = nullptr)
+                           std::vector<Member_summary>* summaries = nullptr, std::size_t threads = 1)
   {
     CGAL_precondition(criterion != Member_criterion::mix);
     Member_selection selection;
     selection.criterion = criterion;
-    return compute_best(members, selection, best, summaries);
+    return compute_best(members, selection, best, summaries, threads);
   }
 
   /// The meridian candidates of each handle cut of the member `base`: entry k lists the values of
