@@ -96,6 +96,8 @@ const char* cut_help =
   "                           (mix: normalised by the starting member), stop when no single change helps\n"
   "  --gallery DIR            one small SVG of the unfolding per member of --family / --select (DIR/member_K.svg)\n"
   "                           and DIR/index.html showing them side by side with their measures\n"
+  "  --threads N              compute the members of --family / --select on N threads (default 1; the same\n"
+  "                           members and selection on any number; with --gallery, one thread)\n"
   "  --weld[=TOLERANCE]       merge the points at the same position (closer than TOLERANCE times the\n"
   "                           bounding-box diagonal when given) before the topology is read: CAD\n"
   "                           exports with every patch apart; faces whose vertices merge are dropped\n"
@@ -209,6 +211,7 @@ struct Cut_job
   SMCG::Family_variation vary;
   bool search = false;
   bool standard_members = false; // --select without --family: the standard members are listed
+  std::size_t threads = 1;
   std::string gallery;
   Input_options input;
   double margin = 0.01;
@@ -273,6 +276,9 @@ void parse_family_options(const Arguments& arguments, Cut_job& job)
     }
   }
   job.search = arguments.has("--search");
+  const long threads = arguments.integer("--threads", 1);
+  if(threads < 1) throw Usage_error("--threads needs a positive number");
+  job.threads = static_cast<std::size_t>(threads);
   job.gallery = arguments.value("--gallery");
   if(!job.gallery.empty() && !arguments.has("--family") && !arguments.has("--select"))
     throw Usage_error("--gallery needs --family N or --select");
@@ -315,7 +321,7 @@ Cut_job parse_cut_job(std::vector<std::string> raw)
                       {"--function", "--levels", "--meridian", "--link-paths", "--linker", "--snap", "--join", "--weights",
                        "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select", "--margin",
                        "--png", "--seam-ply", "--svg-reeb", "--view-svg", "--view-png", "--family", "--vary",
-                       "--gallery"},
+                       "--gallery", "--threads"},
                       {"--quiet", "--timings", "--repair", "--svg-stretch", "--search"}, {{"-o", "--output"}});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
@@ -749,15 +755,18 @@ std::size_t run_family(const Cut_job& job, Family& family, Result& result, std::
   else if(job.standard_members) listed = SMCG::standard_family_members(job.options);
   Result scratch;
   std::vector<bool> has_picture;
-  for(const SMCG::Cut_graph_options& options : listed)
-  {
-    members.push_back(family.evaluate(options, scratch));
-    sources.push_back("family");
-    has_picture.push_back(!job.gallery.empty() && members.back().valid);
-    if(has_picture.back())
-      gallery.push_back({"member_" + std::to_string(members.size() - 1) + ".svg",
-                         member_svg(scratch, members.size() - 1, members.back())});
-  }
+  if(job.gallery.empty())
+    members = family.evaluate_all(listed, job.threads);
+  else
+    for(const SMCG::Cut_graph_options& options : listed) // the picture of each result, one after the other
+    {
+      members.push_back(family.evaluate(options, scratch));
+      has_picture.push_back(members.back().valid);
+      if(has_picture.back())
+        gallery.push_back({"member_" + std::to_string(members.size() - 1) + ".svg",
+                           member_svg(scratch, members.size() - 1, members.back())});
+    }
+  sources.assign(members.size(), "family");
   std::size_t selected = SMCG::select_member(members, job.selection);
   if(!listed.empty() && selected == members.size())
   {
