@@ -468,6 +468,8 @@ void add_member_json(Json& report, const ReebGraph& reeb, const Result& result, 
   cut_graph["reembeddings"] = statistics.reembeddings;
   cut_graph["straightened_links"] = statistics.straightened_links;
   cut_graph["border_faces_split"] = statistics.border_faces_split;
+  cut_graph["flat_edges_flipped"] = statistics.flat_edges_flipped;
+  cut_graph["vertices_moved"] = statistics.vertices_moved;
   cut_graph["edge_path_fallbacks"] = statistics.edge_path_fallbacks;
   cut_graph["seam_edges"] = result.cut_graph.seam_edges.size();
   cut_graph["embedding_flipped_triangles"] = statistics.flipped_triangles;

@@ -8,6 +8,9 @@ foreach(source ${SMCG_TEST_SOURCES})
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(${name} PRIVATE CGAL::Surface_mesh_cut_graph GTest::gtest GTest::gtest_main)
+  # -O1: a fifth less compile time than -O2 for each CGAL translation unit, and the tests run on
+  # small meshes (the data-set sweep runs the cut_graph program, built as users build it).
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(${name} PRIVATE
     SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}"
     SMCG_DEFAULT_MESH="${SMCG_DEFAULT_MESH}"

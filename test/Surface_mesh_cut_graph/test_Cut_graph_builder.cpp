@@ -298,6 +298,76 @@ TEST(Cut_graph_builder_real, NoDiskFaceHasThreeCornersOnTheCut)
   EXPECT_GT(left_without, 0u);
 }
 
+// Edges between coplanar faces are flipped where that raises the smallest angle: the surface, its
+// vertices and the cut stay the same (area, vertex count, cut length), the cut is still valid, no
+// face has three corners on the cut, and the smallest angles and the count of faces under 5 degrees
+// are no worse than without the flips (and better somewhere).
+TEST(Cut_graph_builder_real, FlatFlipsRaiseTheSmallestAngleWithoutMovingTheSurface)
+{
+  const std::vector<std::string> names = {"mech-holes-shark.off", "lion.off", "head.off", "generated (0, 5)"};
+  auto face_angles = [](const Surface_mesh& tm, double& smallest, std::size_t& under_5) {
+    smallest = 180.;
+    under_5 = 0;
+    for(auto f : faces(tm))
+    {
+      double face_smallest = 180.;
+      for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+      {
+        const auto p = tm.point(source(h, tm)), q = tm.point(target(h, tm)), r = tm.point(target(next(h, tm), tm));
+        const auto u = p - q, v = r - q;
+        const double angle = std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v) * 180. / CGAL_PI;
+        face_smallest = (std::min)(face_smallest, angle);
+      }
+      smallest = (std::min)(smallest, face_smallest);
+      if(face_smallest < 5.) ++under_5;
+    }
+  };
+  std::size_t flips = 0, fewer_slivers = 0;
+  for(const std::string& name : names)
+  {
+    Surface_mesh m_star;
+    if(name == names.back()) m_star = generate_surface(0, 5, 6);
+    else ASSERT_TRUE(read_mesh(cgal_data_path(name), m_star)) << name;
+    SMCG::Cut_graph_builder<Surface_mesh> builder(m_star);
+    double smallest[2] = {0., 0.}, cut_length[2] = {0., 0.};
+    std::size_t under_5[2] = {0, 0}, vertices[2] = {0, 0};
+    for(int flip = 0; flip < 2; ++flip)
+    {
+      SMCG::Cut_graph_builder_options<Surface_mesh> options;
+      options.flip_flat_edges = flip == 1;
+      options.vertex_move_tolerance = 0.; // the flips alone
+      SMCG::Cut_graph<Surface_mesh> out;
+      ASSERT_NO_THROW(builder.build(options, out)) << name;
+      check_cut_graph(m_star, out, Case{options.variant, options.schedule, Source_kind::none},
+                      name + (flip ? " flips" : " no flips"));
+      EXPECT_NEAR(CGAL::Polygon_mesh_processing::area(out.refined_mesh), CGAL::Polygon_mesh_processing::area(m_star),
+                  1e-9 * CGAL::Polygon_mesh_processing::area(m_star)) << name;
+      for(auto f : faces(out.disk))
+      {
+        bool all_border = true, has_interior_edge = false;
+        for(auto h : halfedges_around_face(halfedge(f, out.disk), out.disk))
+        {
+          all_border = all_border && bool(is_border(target(h, out.disk), out.disk));
+          has_interior_edge = has_interior_edge || !is_border(opposite(h, out.disk), out.disk);
+        }
+        EXPECT_FALSE(all_border && has_interior_edge) << name;
+      }
+      face_angles(out.refined_mesh, smallest[flip], under_5[flip]);
+      cut_length[flip] = out.statistics.cut_length;
+      vertices[flip] = num_vertices(out.refined_mesh);
+      if(flip) flips += out.statistics.flat_edges_flipped;
+      else EXPECT_EQ(out.statistics.flat_edges_flipped, 0u) << name;
+    }
+    EXPECT_EQ(vertices[1], vertices[0]) << name;
+    EXPECT_NEAR(cut_length[1], cut_length[0], 1e-9 * cut_length[0]) << name;
+    EXPECT_GE(smallest[1], smallest[0] - 1e-9) << name;
+    EXPECT_LE(under_5[1], under_5[0]) << name;
+    if(under_5[1] < under_5[0]) ++fewer_slivers;
+  }
+  EXPECT_GT(flips, 0u);
+  EXPECT_GT(fewer_slivers, 0u);
+}
+
 TEST(Cut_graph_builder_real, PolyhedronOnARealMesh)
 {
   Polyhedron m_star;

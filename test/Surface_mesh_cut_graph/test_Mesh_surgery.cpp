@@ -330,6 +330,84 @@ TYPED_TEST(Mesh_surgery_test, SnappingNearVertices)
 }
 
 // Cutting along a tree of edges with a branching: one new boundary, Euler characteristic - 1.
+// Moving vertices onto the curve (Surgery_options::move_tolerance): contours of a coordinate
+// function on real meshes, inserted with snaps only and with moves. With moves, no more of the
+// inserted vertices leave the level set than with snaps, nor by more in sum (a moved vertex sits at
+// its crossing, a snapped one off the curve), no more faces along the curves have an angle under 5 degrees, every moved vertex is one
+// the visitor was told about and lies where it said, and the mesh stays a valid triangle mesh of
+// the same topology and area (only vertices of flat parts move). Real meshes with flat parts.
+template <class TM>
+struct Moving_visitor : SMCGI::Surgery_visitor_base<TM>
+{
+  typedef typename boost::graph_traits<TM>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TM>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::property_traits<typename boost::property_map<TM, CGAL::vertex_point_t>::type>::value_type Point;
+  const TM* mesh = nullptr;
+  std::map<vertex_descriptor, Point> moved;
+  void before_vertex_move(vertex_descriptor v, halfedge_descriptor e, double t)
+  {
+    auto vpm = get(CGAL::vertex_point, *mesh);
+    EXPECT_TRUE(source(e, *mesh) == v || target(e, *mesh) == v);
+    EXPECT_FALSE(CGAL::is_border(v, *mesh));
+    moved[v] = CGAL::barycenter(get(vpm, source(e, *mesh)), 1. - t, get(vpm, target(e, *mesh)), t);
+  }
+};
+
+TYPED_TEST(Mesh_surgery_test, MovingVerticesOntoTheCurveKeepsItsShape)
+{
+  std::size_t total_moves = 0, off_level[2] = {0, 0}, under_5[2] = {0, 0};
+  double deviation[2] = {0., 0.}; // summed distance of the inserted vertices to the level
+  for(const std::string name : {"rotor.off", "pinion.off", "fandisk.off"})
+  {
+    TypeParam tm;
+    ASSERT_TRUE(read_mesh(cgal_data_path(name), tm)) << name;
+    const SMCG::Mesh_topology before = SMCG::compute_mesh_topology(tm);
+    const double area_before = PMP::area(tm);
+    for(int axis = 0; axis < 3; ++axis)
+    {
+      for(int move = 0; move < 2; ++move)
+      {
+        SCOPED_TRACE(name + " axis " + std::to_string(axis) + (move ? " moves" : " snaps"));
+        TypeParam copy;
+        CGAL::copy_face_graph(tm, copy);
+        const double level = pick_level(copy, axis, 0.45);
+        auto curves = extract_contours(copy, axis, level);
+        ASSERT_FALSE(curves.empty());
+        SMCGI::Surgery_options options;
+        options.move_tolerance = move ? 0.15 : 0.;
+        Moving_visitor<TypeParam> visitor;
+        visitor.mesh = &copy;
+        auto chains = SMCGI::insert_curves(copy, curves, get(CGAL::vertex_point, copy), options, visitor);
+        EXPECT_TRUE(CGAL::is_valid_polygon_mesh(copy));
+        EXPECT_TRUE(CGAL::is_triangle_mesh(copy));
+        const SMCG::Mesh_topology after = SMCG::compute_mesh_topology(copy);
+        EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+        EXPECT_EQ(after.boundaries, before.boundaries);
+        EXPECT_NEAR(PMP::area(copy), area_before, 1e-9 * area_before);
+        if(!move) { EXPECT_TRUE(visitor.moved.empty()); }
+        auto vpm = get(CGAL::vertex_point, copy);
+        for(const auto& entry : visitor.moved)
+          EXPECT_LT(CGAL::squared_distance(get(vpm, entry.first), entry.second), 1e-20 * area_before);
+        total_moves += visitor.moved.size();
+        std::set<typename boost::graph_traits<TypeParam>::face_descriptor> near;
+        for(const auto& chain : chains)
+          for(auto h : chain)
+          {
+            if(std::abs(get(vpm, target(h, copy))[axis] - level) > 1e-9 * std::sqrt(area_before)) ++off_level[move];
+            deviation[move] += std::abs(get(vpm, target(h, copy))[axis] - level);
+            if(!CGAL::is_border(h, copy)) near.insert(face(h, copy));
+            if(!CGAL::is_border(opposite(h, copy), copy)) near.insert(face(opposite(h, copy), copy));
+          }
+        for(auto f : near) under_5[move] += minimum_face_angle(copy, f) < 5. * CGAL_PI / 180. ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(total_moves, 0u);
+  EXPECT_LE(off_level[1], off_level[0]);
+  EXPECT_LE(deviation[1], deviation[0]);
+  EXPECT_LE(under_5[1], under_5[0]);
+}
+
 TYPED_TEST(Mesh_surgery_test, CutAlongTree)
 {
   typedef boost::graph_traits<TypeParam> GT;

@@ -156,6 +156,12 @@ struct Cut_graph_builder_options
   typename GT::halfedge_descriptor outer_boundary = GT::null_halfedge();
   /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
   double snap_tolerance = 0.05;
+  /// Where a link path crosses an edge closer than this (relative parameter) to an interior vertex,
+  /// the vertex moves onto the path along that edge instead of the path bending to the vertex, so
+  /// that neither a sliver nor a zigzag is left (see `internal::Surgery_options::move_tolerance`).
+  /// Only a vertex whose faces lie in one plane moves (a flat part of the mesh), so the surface does
+  /// not change. 0: no move.
+  double vertex_move_tolerance = 0.15;
   /// Shorten each link path, before it is inserted, to the shortest path through the faces it
   /// crosses with the same ends (a geodesic of that strip of faces, `internal::straighten_curve`).
   /// Off: the link path is the pre-image of the straight segment, as in the paper.
@@ -168,6 +174,11 @@ struct Cut_graph_builder_options
   /// border flattens (see `internal::Working_disk::split_border_faces`). The Dijkstra linkers keep
   /// the faces of M* and skip it.
   bool split_border_faces = true;
+  /// Flip the interior edges between coplanar faces of the disk (the pieces of one input face that
+  /// the inserted curves leave) where the other diagonal raises the smallest angle, so that the
+  /// refinement leaves fewer slivers; the surface and the cut do not move
+  /// (`internal::Working_disk::flip_flat_edges`). The Dijkstra linkers keep the edges of M* and skip it.
+  bool flip_flat_edges = true;
   /// Growth guard: `build()` stops with std::runtime_error once the disk has more than
   /// `maximum_growth` times the vertices of M* plus `growth_allowance` vertices. Cutting along the
   /// link paths copies their vertices and splits the faces they cross, so the disk normally stays
@@ -203,6 +214,10 @@ struct Cut_graph_statistics
   std::size_t straightened_links = 0;
   /// Faces of the disk with three corners on the cut, split (`split_border_faces`).
   std::size_t border_faces_split = 0;
+  /// Edges of the disk flipped between coplanar faces (`flip_flat_edges`).
+  std::size_t flat_edges_flipped = 0;
+  /// Vertices moved onto link paths (`vertex_move_tolerance`).
+  std::size_t vertices_moved = 0;
   /// Cotangent embeddings that folded and were redone with mean-value weights.
   std::size_t cotangent_fallbacks = 0;
   /// Largest number of flipped triangles over the embeddings used (0 for a bijective embedding).
@@ -644,6 +659,7 @@ private:
     const Clock::time_point t1 = Clock::now();
     internal::Surgery_options surgery;
     surgery.snap_tolerance = options.snap_tolerance;
+    surgery.move_tolerance = options.vertex_move_tolerance;
     surgery.open_curves_may_share_ends = true;
     disk.insert_and_cut(curves, surgery);
     stats.surgery_ms += internal::milliseconds_since(t1);
@@ -745,6 +761,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     linker_options.straighten_links = options.straighten_links;
     linker_options.geodesic_links = options.geodesic_links;
     linker_options.snap_tolerance = options.snap_tolerance;
+    linker_options.move_tolerance = options.vertex_move_tolerance;
     auto embed = [&](std::size_t loop_index, bool first, bool& solved) {
       return embed_disk(disk, disk_vertex, loop_index, first, options.weights, solved);
     };
@@ -757,9 +774,11 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     linker.link_all();
   }
   stats.link_paths = disk.number_of_link_paths();
+  stats.vertices_moved = disk.number_of_moved_vertices();
   stats.link_path_length = disk.link_path_length();
   const Clock::time_point t_out = Clock::now();
   if(options.split_border_faces && options.linker == Linker::planar) stats.border_faces_split = disk.split_border_faces();
+  if(options.flip_flat_edges && options.linker == Linker::planar) stats.flat_edges_flipped = disk.flip_flat_edges();
   internal::write_cut_graph_outputs(disk, out);
   stats.output_ms += internal::milliseconds_since(t_out);
 }

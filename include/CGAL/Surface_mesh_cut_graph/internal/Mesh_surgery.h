@@ -45,6 +45,14 @@ struct Surgery_options
   /// such a vertex is an end of every curve that uses it, no crossing snaps to it, and the curves
   /// must still be disjoint elsewhere. Off: every vertex belongs to one curve.
   bool open_curves_may_share_ends = false;
+  /// Relative parameter along an edge under which a crossing moves the vertex onto the curve
+  /// instead of the curve onto the vertex (0: never): the curve keeps its shape, the vertex slides
+  /// along the crossed edge, and no sliver is left between them. A vertex moves only when it is
+  /// interior and free (as for a snap), no other curve point lies on its edges, its faces lie in one
+  /// plane and keep their orientation (so the surface does not change), and the visitor allows it
+  /// (`allow_vertex_move`); a crossing beyond `snap_tolerance` that cannot move its vertex stays on
+  /// its edge.
+  double move_tolerance = 0.;
 };
 
 /// No-op visitor of the surgery; derive from it and hide the members you need.
@@ -65,6 +73,12 @@ struct Surgery_visitor_base
   /// place of `opposite(h)` in the face on the other side; `opposite(h)` and `opposite(h_new)` are
   /// the two border halfedges (the two sides of the cut). Called before the border is stitched.
   void after_cut_edge(halfedge_descriptor /*h*/, halfedge_descriptor /*h_new*/) {}
+  /// Whether `v` may move to the point `(1 - t) * source(e) + t * target(e)` of its edge `e`
+  /// (see `Surgery_options::move_tolerance`).
+  bool allow_vertex_move(vertex_descriptor /*v*/, halfedge_descriptor /*e*/, double /*t*/) const { return true; }
+  /// `v` is about to move to the point `(1 - t) * source(e) + t * target(e)` of its edge `e`
+  /// (positions before any move of this insertion).
+  void before_vertex_move(vertex_descriptor /*v*/, halfedge_descriptor /*e*/, double /*t*/) {}
 };
 
 namespace surgery_detail {
@@ -86,6 +100,14 @@ inline double angle_at(const std::array<double, 3>& a, const std::array<double, 
   double c_angle = (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (nu * nv);
   c_angle = (std::max)(-1., (std::min)(1., c_angle));
   return std::acos(c_angle);
+}
+
+typedef std::array<double, 3> Vec3;
+inline Vec3 minus(const Vec3& a, const Vec3& b) { return Vec3{{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return Vec3{{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
 }
 
 inline double minimum_angle(const std::array<double, 3>& a, const std::array<double, 3>& b,
@@ -204,6 +226,51 @@ void triangulate_face(typename boost::graph_traits<TM>::halfedge_descriptor h, T
   }
 }
 
+// The point (1 - t) * source(e) + t * target(e).
+template <class TriangleMesh, class VertexPointMap>
+typename boost::property_traits<VertexPointMap>::value_type
+point_on_edge(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor e, double t, const TriangleMesh& tm,
+              VertexPointMap vpm)
+{
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+  const Point pa = get(vpm, source(e, tm)), pb = get(vpm, target(e, tm));
+  return Point((1. - t) * pa.x() + t * pb.x(), (1. - t) * pa.y() + t * pb.y(), (1. - t) * pa.z() + t * pb.z());
+}
+
+// Whether interior vertex v may move to `p` without changing the surface: its faces lie in one plane
+// (every neighbour within 1e-9 of the star's size off the plane of its largest face), none of them
+// flips, and none is left with a smallest angle under the smaller of 10 degrees and the one it had.
+// The star then covers the same polygon, so the surface as a point set does not change.
+// O(degree of v).
+template <class TriangleMesh, class VertexPointMap, class Point>
+bool is_flat_move(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, const Point& p,
+                  const TriangleMesh& tm, VertexPointMap vpm)
+{
+  const Vec3 old_v = to_array(get(vpm, v)), new_v = to_array(p);
+  Vec3 normal{{0., 0., 0.}};
+  double size = 0.;
+  for(auto h : halfedges_around_target(v, tm))
+  {
+    if(is_border(h, tm)) return false;
+    const Vec3 a = to_array(get(vpm, source(h, tm))), b = to_array(get(vpm, target(next(h, tm), tm)));
+    const Vec3 n = cross(minus(a, old_v), minus(b, old_v));
+    if(dot(n, n) > dot(normal, normal)) normal = n;
+    size = (std::max)(size, std::sqrt(dot(minus(a, old_v), minus(a, old_v))));
+  }
+  const double normal_length = std::sqrt(dot(normal, normal));
+  if(normal_length == 0.) return false;
+  for(auto h : halfedges_around_target(v, tm))
+  {
+    const Vec3 a = to_array(get(vpm, source(h, tm))), b = to_array(get(vpm, target(next(h, tm), tm)));
+    if(std::abs(dot(minus(a, old_v), normal)) > 1e-9 * size * normal_length) return false;
+    // The face (v, a, b) before and after.
+    const Vec3 n_old = cross(minus(a, old_v), minus(b, old_v)), n_new = cross(minus(a, new_v), minus(b, new_v));
+    if(!(dot(n_old, n_new) > 0.) || !(dot(n_new, normal) > 0.)) return false;
+    if(minimum_angle(new_v, a, b) < (std::min)(minimum_angle(old_v, a, b), 10. * CGAL_PI / 180.)) return false;
+  }
+  return std::abs(dot(minus(new_v, old_v), normal)) <= 1e-9 * size * normal_length;
+}
+
 } // namespace surgery_detail
 
 /// Inserts `curves` into `tm` as chains of edges (sections 2.1 and 2.2: meridians and link paths
@@ -235,6 +302,7 @@ insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >&
   typedef typename boost::property_traits<VertexPointMap>::value_type Point;
   const vertex_descriptor null_vertex = GT::null_vertex();
   const double tolerance = options.snap_tolerance;
+  const double reach = (std::max)(tolerance, options.move_tolerance); // of a snap or a move
 
   // One item per curve point: its edge (parameter w.r.t. halfedge(edge)), the vertex it is at
   // (forced when t is 0 or 1), the vertex it may snap to, and whether it snapped.
@@ -265,8 +333,8 @@ insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >&
       item.candidate = item.forced;
       if(item.forced == null_vertex)
       {
-        if(item.t < tolerance) item.candidate = source(h0, tm);
-        else if(item.t > 1. - tolerance) item.candidate = target(h0, tm);
+        if(item.t < reach) item.candidate = source(h0, tm);
+        else if(item.t > 1. - reach) item.candidate = target(h0, tm);
       }
       items[c].push_back(item);
     }
@@ -310,38 +378,6 @@ insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >&
     return source(h, tm) == v || target(h, tm) == v;
   };
 
-  // Runs: maximal groups of cyclically consecutive items with the same candidate vertex.
-  struct Run { std::size_t curve, first, size; vertex_descriptor v; bool accepted; };
-  std::vector<Run> runs;
-  for(std::size_t c = 0; c < items.size(); ++c)
-  {
-    std::vector<Item>& its = items[c];
-    const std::size_t n = its.size();
-    if(n == 0) continue;
-    const bool closed = curves[c].is_closed;
-    // Start after a change of candidate so that a run does not wrap around the start (closed).
-    std::size_t start = 0;
-    if(closed)
-    {
-      std::size_t s = 0;
-      while(s < n && its[s].candidate == its[(s + n - 1) % n].candidate) ++s;
-      if(s == n) continue; // the whole curve has one candidate: never snap it to a point
-      start = s;
-    }
-    std::size_t i = 0;
-    while(i < n)
-    {
-      const std::size_t first = (start + i) % n;
-      const vertex_descriptor v = its[first].candidate;
-      std::size_t size = 1;
-      while(i + size < n && its[(start + i + size) % n].candidate == v) ++size;
-      bool has_snap = false;
-      for(std::size_t k = 0; k < size; ++k) has_snap |= (its[(first + k) % n].forced == null_vertex);
-      if(v != null_vertex && has_snap) runs.push_back(Run{c, first, size, v, false});
-      i += size;
-    }
-  }
-
   auto location_vertex = [&](const Item& item) -> vertex_descriptor {
     return item.forced != null_vertex ? item.forced : (item.snapped ? item.candidate : null_vertex);
   };
@@ -358,50 +394,140 @@ insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >&
     return true;
   };
 
-  // Conditions of a snap, all static (so the result does not depend on an iteration order beyond
-  // "first come, first served" for a vertex):
-  // - the vertex is free (or forced on this very run) and is not on the border, unless the run
-  //   holds an end of an open curve (a curve must not touch the border in its middle);
-  // - no other point lies on an item's edge between the item and the vertex, so the move sweeps
-  //   over no other curve;
-  // - a neighbour of the run on an edge incident to the vertex is the first point from the vertex
-  //   on that edge: the curve will then run along the piece of edge between them.
-  std::set<vertex_descriptor> taken(shared_ends.begin(), shared_ends.end());
-  for(Run& run : runs)
+  // Runs, then their acceptance. A run that needs a move it cannot make gives back its items beyond
+  // the snapping tolerance (they stay on their edges), and the runs are made again without them.
+  struct Run { std::size_t curve, first, size; vertex_descriptor v; bool accepted; };
+  struct Move { std::size_t curve, item; vertex_descriptor v; };
+  std::vector<Run> runs;
+  std::vector<Move> moves;
+  std::set<vertex_descriptor> taken;
+  for(bool demoted = true; demoted;)
   {
-    const std::vector<Item>& its = items[run.curve];
-    const std::size_t n = its.size();
-    const bool closed = curves[run.curve].is_closed;
-    bool ok = taken.count(run.v) == 0;
-    auto owner = vertex_owner.find(run.v);
-    bool forced_here = false, holds_end = false;
-    for(std::size_t k = 0; k < run.size; ++k)
+    demoted = false;
+    runs.clear();
+    moves.clear();
+    taken = std::set<vertex_descriptor>(shared_ends.begin(), shared_ends.end());
+    for(std::vector<Item>& its : items)
+      for(Item& item : its) item.snapped = false;
+    // Runs: maximal groups of cyclically consecutive items with the same candidate vertex.
+    for(std::size_t c = 0; c < items.size(); ++c)
     {
-      const std::size_t idx = (run.first + k) % n;
-      forced_here |= (its[idx].forced == run.v);
-      holds_end |= (!closed && (idx == 0 || idx + 1 == n));
+      std::vector<Item>& its = items[c];
+      const std::size_t n = its.size();
+      if(n == 0) continue;
+      const bool closed = curves[c].is_closed;
+      // Start after a change of candidate so that a run does not wrap around the start (closed).
+      std::size_t start = 0;
+      if(closed)
+      {
+        std::size_t s = 0;
+        while(s < n && its[s].candidate == its[(s + n - 1) % n].candidate) ++s;
+        if(s == n) continue; // the whole curve has one candidate: never snap it to a point
+        start = s;
+      }
+      std::size_t i = 0;
+      while(i < n)
+      {
+        const std::size_t first = (start + i) % n;
+        const vertex_descriptor v = its[first].candidate;
+        std::size_t size = 1;
+        while(i + size < n && its[(start + i + size) % n].candidate == v) ++size;
+        bool has_snap = false;
+        for(std::size_t k = 0; k < size; ++k) has_snap |= (its[(first + k) % n].forced == null_vertex);
+        if(v != null_vertex && has_snap) runs.push_back(Run{c, first, size, v, false});
+        i += size;
+      }
     }
-    if(owner != vertex_owner.end() && !forced_here) ok = false;
-    if(ok && !holds_end && !forced_here && is_border(run.v, tm)) ok = false;
-    for(std::size_t k = 0; ok && k < run.size; ++k)
+
+    // Conditions of a snap, all static (so the result does not depend on an iteration order beyond
+    // "first come, first served" for a vertex):
+    // - the vertex is free (or forced on this very run) and is not on the border, unless the run
+    //   holds an end of an open curve (a curve must not touch the border in its middle);
+    // - no other point lies on an item's edge between the item and the vertex, so the move sweeps
+    //   over no other curve;
+    // - a neighbour of the run on an edge incident to the vertex is the first point from the vertex
+    //   on that edge: the curve will then run along the piece of edge between them.
+    for(Run& run : runs)
     {
-      const std::size_t idx = (run.first + k) % n;
-      if(its[idx].forced == null_vertex && !is_first_from(run.curve, idx, run.v)) ok = false;
-    }
-    const bool has_neighbor[2] = {closed || run.first > 0, closed || run.first + run.size < n};
-    const std::size_t neighbors[2] = {(run.first + n - 1) % n, (run.first + run.size) % n};
-    for(int s = 0; ok && s < 2; ++s)
-    {
-      if(!has_neighbor[s]) continue;
-      const Item& nb = its[neighbors[s]];
-      if(nb.forced == null_vertex && is_incident(nb.e, run.v) && !is_first_from(run.curve, neighbors[s], run.v))
-        ok = false;
-    }
-    if(ok)
-    {
-      run.accepted = true;
-      taken.insert(run.v);
-      for(std::size_t k = 0; k < run.size; ++k) items[run.curve][(run.first + k) % n].snapped = true;
+      const std::vector<Item>& its = items[run.curve];
+      const std::size_t n = its.size();
+      const bool closed = curves[run.curve].is_closed;
+      bool ok = taken.count(run.v) == 0;
+      auto owner = vertex_owner.find(run.v);
+      bool forced_here = false, holds_end = false;
+      for(std::size_t k = 0; k < run.size; ++k)
+      {
+        const std::size_t idx = (run.first + k) % n;
+        forced_here |= (its[idx].forced == run.v);
+        holds_end |= (!closed && (idx == 0 || idx + 1 == n));
+      }
+      if(owner != vertex_owner.end() && !forced_here) ok = false;
+      if(ok && !holds_end && !forced_here && is_border(run.v, tm)) ok = false;
+      for(std::size_t k = 0; ok && k < run.size; ++k)
+      {
+        const std::size_t idx = (run.first + k) % n;
+        if(its[idx].forced == null_vertex && !is_first_from(run.curve, idx, run.v)) ok = false;
+      }
+      const bool has_neighbor[2] = {closed || run.first > 0, closed || run.first + run.size < n};
+      const std::size_t neighbors[2] = {(run.first + n - 1) % n, (run.first + run.size) % n};
+      for(int s = 0; ok && s < 2; ++s)
+      {
+        if(!has_neighbor[s]) continue;
+        const Item& nb = its[neighbors[s]];
+        if(nb.forced == null_vertex && is_incident(nb.e, run.v) && !is_first_from(run.curve, neighbors[s], run.v))
+          ok = false;
+      }
+      // A run within the move tolerance only, or any run when moves are on, moves its vertex to its
+      // crossing nearest to the vertex, if it may.
+      bool moving = false;
+      std::size_t nearest = n;
+      if(ok)
+      {
+        bool needs_move = false;
+        double nearest_distance = 2.;
+        for(std::size_t k = 0; k < run.size; ++k)
+        {
+          const std::size_t idx = (run.first + k) % n;
+          if(its[idx].forced != null_vertex) continue;
+          const double d = run.v == source(its[idx].e, tm) ? its[idx].t : 1. - its[idx].t;
+          needs_move |= d >= tolerance;
+          if(d < nearest_distance) { nearest_distance = d; nearest = idx; }
+        }
+        // No curve point but the run's own may lie on an edge at the vertex: moving it would move them.
+        auto only_run_points_at_vertex = [&]() {
+          for(halfedge_descriptor h : halfedges_around_target(run.v, tm))
+            for(const auto& entry : on_edge[canonical(h)])
+            {
+              const std::size_t offset = (entry.second.second + n - run.first) % n;
+              if(entry.second.first != run.curve || offset >= run.size) return false;
+            }
+          return true;
+        };
+        if(options.move_tolerance > 0. && !forced_here && !holds_end && nearest < n && !is_border(run.v, tm) &&
+           only_run_points_at_vertex())
+        {
+          const Item& item = its[nearest];
+          moving = surgery_detail::is_flat_move(run.v, surgery_detail::point_on_edge(item.e, item.t, tm, vpm), tm, vpm) &&
+                   visitor.allow_vertex_move(run.v, item.e, item.t);
+        }
+        if(needs_move && !moving)
+        {
+          ok = false;
+          for(std::size_t k = 0; k < run.size; ++k)
+          {
+            Item& item = items[run.curve][(run.first + k) % n];
+            const double d = run.v == source(item.e, tm) ? item.t : 1. - item.t;
+            if(item.forced == null_vertex && d >= tolerance) { item.candidate = null_vertex; demoted = true; }
+          }
+        }
+      }
+      if(ok)
+      {
+        if(moving) moves.push_back(Move{run.curve, nearest, run.v});
+        run.accepted = true;
+        taken.insert(run.v);
+        for(std::size_t k = 0; k < run.size; ++k) items[run.curve][(run.first + k) % n].snapped = true;
+      }
     }
   }
 
@@ -447,6 +573,20 @@ insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >&
     for(Location& l : locations[c])
       if(l.v == null_vertex) l.edge_point += edge_points.size();
     edge_points.insert(edge_points.end(), records.begin(), records.end());
+  }
+
+  // Move the vertices of the runs still snapped (a curve shrunk to a point took its snaps back),
+  // every target computed from the positions before the moves.
+  {
+    std::vector<std::pair<vertex_descriptor, Point> > targets;
+    for(const Move& move : moves)
+    {
+      const Item& item = items[move.curve][move.item];
+      if(!item.snapped) continue;
+      targets.emplace_back(move.v, surgery_detail::point_on_edge(item.e, item.t, tm, vpm));
+      visitor.before_vertex_move(move.v, item.e, item.t);
+    }
+    for(const auto& target : targets) put(vpm, target.first, target.second);
   }
 
   // Checks: no vertex used twice, no two consecutive edge points on one edge. A vertex next to an

@@ -39,6 +39,8 @@ struct Segment_linker_options
   bool straighten_links = true;
   bool geodesic_links = true; // flips over interior vertices (see `Straightening_options::flip_rounds`)
   double snap_tolerance = 0.05;
+  /// See `Surgery_options::move_tolerance`.
+  double move_tolerance = 0.;
 };
 
 /// Links the loops of the working disk one by one: embed the disk in the plane when the schedule
@@ -149,6 +151,7 @@ private:
     const Clock::time_point t1 = Clock::now();
     Surgery_options surgery;
     surgery.snap_tolerance = m_options.snap_tolerance;
+    surgery.move_tolerance = m_options.move_tolerance;
     m_disk.insert_and_cut(std::vector<Surface_curve<TriangleMesh> >(1, link.curve), surgery);
     m_uv_fresh = false;
     if(m_options.embed_before_every_link) m_uv_valid = false;

@@ -11,6 +11,7 @@
 
 #include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
 #include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Flat_edge_flips.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Mesh_surgery.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -121,6 +122,14 @@ public:
       for(halfedge_descriptor b : halfedges_around_face(m_loops[r], m_tm))
         if(target(b, m_tm) == s) m_base = r;
   }
+  /// The planar point (1 - t) * uv(source(e)) + t * uv(target(e)).
+  Uv uv_on_edge(halfedge_descriptor e, double t) const
+  {
+    const Uv a = uv(source(e, m_tm)), b = uv(target(e, m_tm));
+    return Uv{(1. - t) * a[0] + t * b[0], (1. - t) * a[1] + t * b[1]};
+  }
+  /// Vertices moved onto link paths by the surgery (`Surgery_options::move_tolerance`).
+  std::size_t number_of_moved_vertices() const { return m_vertices_moved; }
   /// Link paths inserted so far, and their summed 3D length.
   std::size_t number_of_link_paths() const { return m_step; }
   double link_path_length() const { return m_link_path_length; }
@@ -256,6 +265,18 @@ public:
     return splits;
   }
 
+  /// Raises the smallest angle of the refined faces without moving the surface: flips the
+  /// interior edges between coplanar faces (`flip_flat_edges`), never making a face whose three
+  /// corners lie on the border. Labels, uncut points and the border are unchanged. Returns the
+  /// number of flips. Cost: O(m).
+  std::size_t flip_flat_edges()
+  {
+    auto keep = [&](vertex_descriptor a, vertex_descriptor b, vertex_descriptor c) {
+      return !(is_border(a, m_tm) && is_border(b, m_tm) && is_border(c, m_tm));
+    };
+    return internal::flip_flat_edges(m_tm, m_vpm, keep);
+  }
+
 private:
   // Labels the unlabelled border halfedges of the boundary through `start`; returns their number.
   std::size_t label_new_sides(vertex_descriptor start, std::size_t first, std::size_t last, bool shared_start)
@@ -307,6 +328,24 @@ private:
         else if(!disk.is_labelled(h) && disk.is_labelled(n)) disk.set_label(h, disk.label(n));
       }
     }
+    // A vertex moves onto a link path only if its faces keep their orientation in the plane too.
+    bool allow_vertex_move(vertex_descriptor v, halfedge_descriptor e, double t) const
+    {
+      const Uv p = disk.uv_on_edge(e, t);
+      for(halfedge_descriptor h : halfedges_around_target(v, disk.m_tm))
+      {
+        if(is_border(h, disk.m_tm)) return false;
+        const Uv a = disk.uv(source(h, disk.m_tm)), b = disk.uv(target(next(h, disk.m_tm), disk.m_tm)), o = disk.uv(v);
+        auto area = [&](const Uv& x) { return (x[0] - a[0]) * (b[1] - a[1]) - (x[1] - a[1]) * (b[0] - a[0]); };
+        if(!(area(o) * area(p) > 0.)) return false;
+      }
+      return true;
+    }
+    void before_vertex_move(vertex_descriptor v, halfedge_descriptor e, double t)
+    {
+      disk.set_uv(v, disk.uv_on_edge(e, t));
+      ++disk.m_vertices_moved;
+    }
     void after_vertex_duplicated(vertex_descriptor original, vertex_descriptor copy)
     {
       disk.set_uv(copy, disk.uv(original));
@@ -343,6 +382,7 @@ private:
   Vertex_flag_map m_is_source;
   std::size_t m_next_uncut_id = 0;
   std::size_t m_step = 0;
+  std::size_t m_vertices_moved = 0;
   double m_link_path_length = 0.;
   std::vector<halfedge_descriptor> m_loops;
   std::size_t m_base = npos;
