@@ -80,7 +80,8 @@ enum class Embedding_schedule
   paper,
   /// One embedding of M* for all links; the uv of the vertices created by the surgery is
   /// interpolated, so later segments see earlier link paths as slits. Valid for the bifurcation
-  /// variant by the closest-pair argument (METHOD_NOTES "One embedding can serve several links").
+  /// variant: each segment joins a closest pair of points between the part already linked (its
+  /// boundaries and link paths) and another boundary, and such a segment crosses no earlier slit.
   /// For the other variants a segment may have to cross a slit: the builder then re-embeds for that
   /// step (counted in `Cut_graph_statistics::number_of_embeddings`). The argument needs an embedding
   /// that double precision resolves everywhere, so with bifurcations and no outer boundary given the
