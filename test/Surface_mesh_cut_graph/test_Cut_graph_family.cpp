@@ -263,6 +263,7 @@ TEST(Cut_graph_family_search, ends_no_worse_than_its_start_and_no_single_change_
   EXPECT_DOUBLE_EQ(best.unfolding.distortion.l2_stretch, visited[found].l2_stretch);
   // No member one meridian away from the result is better.
   const std::vector<std::vector<std::size_t> > candidates = family.meridian_candidates(start);
+  ASSERT_EQ(visited[found].options.handle_meridians.size(), candidates.size());
   SMCG::Cut_graph_result<Surface_mesh> scratch;
   for(std::size_t k = 0; k < candidates.size(); ++k)
     for(std::size_t c : candidates[k])

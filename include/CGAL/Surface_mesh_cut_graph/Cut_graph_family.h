@@ -700,6 +700,7 @@ public:
     Cut_graph_options current = start;
     current.handle_meridians.resize((std::max)(current.handle_meridians.size(), candidates.size()),
                                     Handle_cutter_options::rule_meridian);
+    all[0].options = current; // the same member, with an entry per handle like the others
     seen[key_of(current)] = 0;
     std::size_t at = 0;
     for(bool improved = true; improved && all.size() < maximum_members;)
