@@ -281,6 +281,18 @@ inline std::vector<std::string> pipeline_problems(Surface_mesh& mesh, Input_note
   if(polygons > 0)
     PMP::triangulate_faces(mesh);
   notes.triangulated_faces = polygons;
+  // A polygon that triangulate_faces could not split (its corners collinear or coincident) stays:
+  // CGAL's repairs and checks require triangles.
+  for(Surface_mesh::Face_index f : faces(mesh))
+    if(mesh.degree(f) > 3)
+    {
+      std::ostringstream message;
+      message.precision(17);
+      message << "face " << std::size_t(f) << " has " << mesh.degree(f) << " corners and cannot be triangulated "
+              << "(they are collinear or coincide, first at (" << mesh.point(mesh.target(mesh.halfedge(f))) << "))";
+      problems.push_back(message.str());
+      return problems;
+    }
   if(options.repair)
     notes.removed_faces = remove_degenerate_and_needle_faces(mesh);
   bool degenerate = false;
