@@ -249,6 +249,24 @@ TEST(Cut_graph_builder_real, GeodesicAndStripLinkPaths)
   }
 }
 
+// The faces of a disk whose three corners lie on its border but that are not alone (one edge at
+// least is interior): those an unfolding with a fixed border flattens.
+std::size_t faces_with_three_corners_on_the_cut(const Surface_mesh& disk)
+{
+  std::size_t count = 0;
+  for(auto f : faces(disk))
+  {
+    bool all_border = true, has_interior_edge = false;
+    for(auto h : halfedges_around_face(halfedge(f, disk), disk))
+    {
+      all_border = all_border && bool(is_border(target(h, disk), disk));
+      has_interior_edge = has_interior_edge || !is_border(opposite(h, disk), disk);
+    }
+    if(all_border && has_interior_edge) ++count;
+  }
+  return count;
+}
+
 // Faces with all three corners on the cut are split: after the build no face of the disk has three
 // border corners (but a lone face), the surface is the same (area of the refined mesh), and without
 // the option such faces are there on these meshes.
@@ -269,17 +287,7 @@ TEST(Cut_graph_builder_real, NoDiskFaceHasThreeCornersOnTheCut)
       SMCG::Cut_graph<Surface_mesh> out;
       ASSERT_NO_THROW(builder.build(options, out)) << name;
       check_cut_graph(m_star, out, Case{options.variant, options.schedule, Source_kind::none}, name);
-      std::size_t squeezed = 0;
-      for(auto f : faces(out.disk))
-      {
-        bool all_border = true, has_interior_edge = false;
-        for(auto h : halfedges_around_face(halfedge(f, out.disk), out.disk))
-        {
-          all_border = all_border && bool(is_border(target(h, out.disk), out.disk));
-          has_interior_edge = has_interior_edge || !is_border(opposite(h, out.disk), out.disk);
-        }
-        if(all_border && has_interior_edge) ++squeezed;
-      }
+      const std::size_t squeezed = faces_with_three_corners_on_the_cut(out.disk);
       EXPECT_NEAR(CGAL::Polygon_mesh_processing::area(out.refined_mesh), CGAL::Polygon_mesh_processing::area(m_star),
                   1e-9 * CGAL::Polygon_mesh_processing::area(m_star)) << name;
       if(split)
@@ -342,16 +350,7 @@ TEST(Cut_graph_builder_real, FlatFlipsRaiseTheSmallestAngleWithoutMovingTheSurfa
                       name + (flip ? " flips" : " no flips"));
       EXPECT_NEAR(CGAL::Polygon_mesh_processing::area(out.refined_mesh), CGAL::Polygon_mesh_processing::area(m_star),
                   1e-9 * CGAL::Polygon_mesh_processing::area(m_star)) << name;
-      for(auto f : faces(out.disk))
-      {
-        bool all_border = true, has_interior_edge = false;
-        for(auto h : halfedges_around_face(halfedge(f, out.disk), out.disk))
-        {
-          all_border = all_border && bool(is_border(target(h, out.disk), out.disk));
-          has_interior_edge = has_interior_edge || !is_border(opposite(h, out.disk), out.disk);
-        }
-        EXPECT_FALSE(all_border && has_interior_edge) << name;
-      }
+      EXPECT_EQ(faces_with_three_corners_on_the_cut(out.disk), 0u) << name;
       face_angles(out.refined_mesh, smallest[flip], under_5[flip]);
       cut_length[flip] = out.statistics.cut_length;
       vertices[flip] = num_vertices(out.refined_mesh);
