@@ -225,28 +225,25 @@ inline std::size_t remove_degenerate_and_needle_faces(Surface_mesh& mesh)
   return before - std::min(before, std::size_t(mesh.number_of_faces()));
 }
 
-/// Two edges between the same two points, as a message, or empty. Only the split of non-manifold
-/// edges makes them: a face beyond two keeps its copy of the edge when the faces around each end
-/// are still one fan (two triangles each twice on one edge: a hole of two edges; or a copy inside
-/// a surface). Neither CGAL (PMP::remove_degenerate_faces, polygon_soup_to_polygon_mesh) nor the
-/// gluing of the cut takes such a mesh. Cost: O(n) plus a sort of each vertex's neighbours.
-inline std::string edge_between_the_same_points(const Surface_mesh& mesh)
+/// Two edges between the same two points, as a message, or empty. The split of non-manifold edges
+/// makes them (a face beyond two keeps its copy of the edge when the faces around each end are still
+/// one fan: two triangles each twice on one edge, or a copy inside a surface), and so does the
+/// triangulation of a polygon whose diagonal is already an edge. Neither CGAL's repairs
+/// (PMP::remove_degenerate_faces) nor the pipeline takes such a mesh. Cost: O(n) plus a sort of each
+/// vertex's neighbours.
+inline std::string edge_between_the_same_points(const Surface_mesh& mesh, const Input_notes& notes)
 {
-  std::vector<Surface_mesh::Vertex_index> neighbours;
-  for(Surface_mesh::Vertex_index v : mesh.vertices())
-  {
-    neighbours.clear();
-    for(Surface_mesh::Halfedge_index h : CGAL::halfedges_around_source(v, mesh)) neighbours.push_back(mesh.target(h));
-    std::sort(neighbours.begin(), neighbours.end());
-    const auto twice = std::adjacent_find(neighbours.begin(), neighbours.end());
-    if(twice == neighbours.end()) continue;
-    std::ostringstream message;
-    message.precision(17);
-    message << "splitting the non-manifold edges left two edges between the points (" << mesh.point(v) << ") and ("
-            << mesh.point(*twice) << "): faces on the same three points (the same triangle twice?) meet there";
-    return message.str();
-  }
-  return std::string();
+  const auto twice = CGAL::Surface_mesh_cut_graph::internal::vertices_joined_twice(mesh);
+  if(twice.first == twice.second)
+    return std::string();
+  std::ostringstream message;
+  message.precision(17);
+  message << (notes.split_non_manifold_edges > 0 ? "splitting the non-manifold edges" : "triangulating the polygons")
+          << " left two edges between the points (" << mesh.point(Surface_mesh::Vertex_index(twice.first))
+          << ") and (" << mesh.point(Surface_mesh::Vertex_index(twice.second)) << ")"
+          << (notes.split_non_manifold_edges > 0 ? ": faces on the same three points (the same triangle twice?) meet there"
+                                                 : ": a polygon's diagonal is an edge of other faces");
+  return message.str();
 }
 
 /// What keeps the main job from taking `mesh` (as read_input_mesh gave it, with its `notes`), at most
@@ -257,8 +254,8 @@ inline std::string edge_between_the_same_points(const Surface_mesh& mesh)
 /// each face in its best-fitting plane; counted in `notes.triangulated_faces`). With `options.repair`
 /// the degenerate and needle faces are removed first (remove_degenerate_and_needle_faces, counted in
 /// `notes.removed_faces`); without it, a degenerate face gets a message proposing --repair. Two edges
-/// between the same points left by the split of non-manifold edges (edge_between_the_same_points) is
-/// the only message then.
+/// between the same points left by the split of non-manifold edges or by the triangulation
+/// (edge_between_the_same_points) is the only message then.
 inline std::vector<std::string> pipeline_problems(Surface_mesh& mesh, Input_notes& notes, std::size_t maximum,
                                                   const Input_options& options = Input_options())
 {
@@ -266,15 +263,6 @@ inline std::vector<std::string> pipeline_problems(Surface_mesh& mesh, Input_note
   std::vector<std::string> problems;
   if(!notes.coincident_boundaries.empty())
     problems.push_back(notes.coincident_boundaries);
-  if(notes.split_non_manifold_edges > 0)
-  {
-    const std::string twice = edge_between_the_same_points(mesh);
-    if(!twice.empty()) // not a polygon mesh: CGAL's repairs would stop on an assertion
-    {
-      problems.push_back(twice);
-      return problems;
-    }
-  }
   std::size_t polygons = 0;
   for(Surface_mesh::Face_index f : faces(mesh))
     if(mesh.degree(f) > 3) ++polygons;
@@ -293,6 +281,15 @@ inline std::vector<std::string> pipeline_problems(Surface_mesh& mesh, Input_note
       problems.push_back(message.str());
       return problems;
     }
+  if(notes.split_non_manifold_edges > 0 || polygons > 0)
+  {
+    const std::string twice = edge_between_the_same_points(mesh, notes);
+    if(!twice.empty()) // not a polygon mesh: CGAL's repairs would stop on an assertion
+    {
+      problems.push_back(twice);
+      return problems;
+    }
+  }
   if(options.repair)
     notes.removed_faces = remove_degenerate_and_needle_faces(mesh);
   bool degenerate = false;

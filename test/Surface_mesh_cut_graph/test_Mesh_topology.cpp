@@ -101,18 +101,33 @@ TYPED_TEST(Mesh_topology_test, unsupported_input_is_reported_with_its_element)
     EXPECT_EQ(problems[0].kind, SMCG::Mesh_problem::non_finite_coordinate);
   }
   {
-    // Two triangles sharing only one vertex (a bow tie): a pinched, non-manifold vertex.
-    Surface_mesh pinched;
-    auto a = pinched.add_vertex(Point_3(0, 0, 0));
-    auto b = pinched.add_vertex(Point_3(1, 0, 0)), c = pinched.add_vertex(Point_3(1, 1, 0));
-    auto d = pinched.add_vertex(Point_3(-1, 0, 0)), e = pinched.add_vertex(Point_3(-1, -1, 0));
-    ASSERT_NE(pinched.add_face(a, b, c), Surface_mesh::null_face());
-    ASSERT_NE(pinched.add_face(a, d, e), Surface_mesh::null_face());
+    const Surface_mesh pinched = bow_tie();
+    ASSERT_EQ(num_faces(pinched), 2u);
     const TypeParam mesh = convert<TypeParam>(pinched);
     const auto problems = SMCG::check_mesh(mesh);
     bool found = false;
     for(const auto& problem : problems)
       found = found || problem.kind == SMCG::Mesh_problem::non_manifold_vertex;
     EXPECT_TRUE(found);
+  }
+  {
+    // A triangle abc beside a quad axcb on two of its edges; the quad split along its diagonal ac
+    // (a valid halfedge mesh) gives a second edge between a and c.
+    Surface_mesh twice;
+    auto a = twice.add_vertex(Point_3(0, 0, 0)), b = twice.add_vertex(Point_3(1, 0, 0));
+    auto c = twice.add_vertex(Point_3(1, 1, 0)), x = twice.add_vertex(Point_3(2, 2, 1));
+    ASSERT_NE(twice.add_face(a, b, c), Surface_mesh::null_face());
+    const auto quad = twice.add_face(a, x, c, b);
+    ASSERT_NE(quad, Surface_mesh::null_face());
+    Surface_mesh::Halfedge_index to_a = twice.halfedge(quad), to_c = to_a;
+    while(twice.target(to_a) != a) to_a = twice.next(to_a);
+    while(twice.target(to_c) != c) to_c = twice.next(to_c);
+    CGAL::Euler::split_face(to_a, to_c, twice);
+    ASSERT_TRUE(CGAL::is_valid_polygon_mesh(twice));
+    const TypeParam mesh = convert<TypeParam>(twice);
+    const auto problems = SMCG::check_mesh(mesh);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].kind, SMCG::Mesh_problem::multiple_edge);
+    EXPECT_NE(problems[0].message.find("joined by two edges"), std::string::npos) << problems[0].message;
   }
 }

@@ -231,3 +231,21 @@ TEST(Atlas, a_bad_margin_and_a_failing_component_are_named)
     EXPECT_EQ(std::string(e.what()), "component 1: no field on a triangle");
   }
 }
+
+TEST(Atlas, a_mesh_its_components_cannot_be_split_from_is_refused_with_the_vertex)
+{
+  // Two triangles on one vertex (a bow tie): the vertex belongs to two fans, which a component
+  // rebuilt from its polygons cannot hold.
+  const Surface_mesh pinched = bow_tie();
+  ASSERT_EQ(num_faces(pinched), 2u);
+  SMCG::Cut_graph_atlas<Surface_mesh> atlas;
+  try
+  {
+    SMCG::compute_cut_graph_atlas(pinched, Height_field(), atlas);
+    ADD_FAILURE() << "the pinched vertex was not reported";
+  }
+  catch(const std::invalid_argument& error)
+  {
+    EXPECT_EQ(std::string(error.what()), "the mesh cannot be cut: vertex 0 is non-manifold (pinched)");
+  }
+}

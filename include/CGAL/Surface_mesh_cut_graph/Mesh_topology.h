@@ -12,10 +12,12 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -152,12 +154,37 @@ Mesh_topology compute_mesh_topology(const FaceGraph& graph)
   return result;
 }
 
+namespace internal {
+
+// The indices of two vertices joined by more than one edge, the first such pair found; (0, 0) when
+// there is none. Cost: O(V + E) plus a sort of each vertex's neighbours.
+template <class FaceGraph>
+std::pair<std::size_t, std::size_t> vertices_joined_twice(const FaceGraph& graph)
+{
+  auto vertex_index = CGAL::get_initialized_vertex_index_map(graph);
+  std::vector<std::size_t> neighbours;
+  for(auto v : vertices(graph))
+  {
+    if(halfedge(v, graph) == boost::graph_traits<FaceGraph>::null_halfedge()) continue;
+    neighbours.clear();
+    for(auto h : CGAL::halfedges_around_target(v, graph))
+      neighbours.push_back(get(vertex_index, source(h, graph)));
+    std::sort(neighbours.begin(), neighbours.end());
+    const auto twice = std::adjacent_find(neighbours.begin(), neighbours.end());
+    if(twice != neighbours.end())
+      return std::make_pair(std::size_t(get(vertex_index, v)), *twice);
+  }
+  return std::make_pair(std::size_t(0), std::size_t(0));
+}
+
+} // namespace internal
+
 /// What the pipeline cannot take, with the index of the element concerned.
 struct Mesh_problem
 {
   /// What is wrong (one value per check of `check_mesh()`).
   enum Kind { empty_mesh, non_triangle_face, non_manifold_vertex, degenerate_face,
-              non_finite_coordinate, several_components, invalid_connectivity };
+              non_finite_coordinate, several_components, invalid_connectivity, multiple_edge };
   /// What is wrong.
   Kind kind;
   /// The index of the vertex or face concerned (as `CGAL::get_initialized_vertex_index_map()` /
@@ -168,11 +195,12 @@ struct Mesh_problem
 };
 
 /// Lists what makes `graph` unsuitable for the cut-graph pipeline: an empty mesh, invalid
-/// connectivity, non-triangle faces, non-manifold (pinched) vertices, degenerate faces (zero area),
+/// connectivity, non-triangle faces, non-manifold (pinched) vertices, two edges between the same two
+/// vertices (`multiple_edge`, indexed by the first vertex), degenerate faces (zero area),
 /// non-finite coordinates, and (if `require_connected`) several connected components.
 /// Non-manifold edges cannot be represented by a halfedge data structure: they are reported by the
 /// file reader (`cut_graph` reads a polygon soup first). At most `maximum_problems` are listed.
-/// Cost: O(V + E + F).
+/// Cost: O(V + E + F), plus a sort of each vertex's neighbours.
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{the points of the vertices of the mesh}
@@ -239,6 +267,10 @@ std::vector<Mesh_problem> check_mesh(const FaceGraph& graph,
       add(Mesh_problem::non_manifold_vertex, get(vertex_index, v),
           "vertex " + std::to_string(get(vertex_index, v)) + " is non-manifold (pinched)");
   }
+  const auto twice = internal::vertices_joined_twice(graph);
+  if(twice.first != twice.second)
+    add(Mesh_problem::multiple_edge, twice.first, "vertices " + std::to_string(twice.first) + " and " +
+        std::to_string(twice.second) + " are joined by two edges");
   for(auto f : faces(graph))
   {
     const std::size_t fi = get(face_index, f);

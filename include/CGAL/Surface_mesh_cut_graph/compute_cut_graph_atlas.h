@@ -10,6 +10,7 @@
 #ifndef CGAL_SURFACE_MESH_CUT_GRAPH_COMPUTE_CUT_GRAPH_ATLAS_H
 #define CGAL_SURFACE_MESH_CUT_GRAPH_COMPUTE_CUT_GRAPH_ATLAS_H
 
+#include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
 
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -355,7 +356,9 @@ void assemble_atlas(Cut_graph_atlas<TriangleMesh>& atlas)
 /// Cost: the split O(n), the pipeline of each component, the packing O(n + k log k) for k charts.
 /// \tparam FieldFunction a functor
 ///         `void(const TriangleMesh& component, Field_map f, const std::vector<std::size_t>& input_vertices)`.
-/// \throws std::invalid_argument if `options.margin` is outside [0, 0.25), or (from the family) a
+/// \throws std::invalid_argument if `options.margin` is outside [0, 0.25), if `tm` has invalid
+///         connectivity, a pinched vertex or two edges between the same vertices (`check_mesh()`;
+///         the message starts with "the mesh cannot be cut: "), or (from the family) a
 ///         component is not a manifold triangle mesh without degenerate faces; the message of a
 ///         component's failure starts with "component K: ".
 /// \throws std::runtime_error if a component's unfolding fails ("component K: the unfolding failed: ...").
@@ -370,6 +373,11 @@ void compute_cut_graph_atlas(const TriangleMesh& tm, FieldFunction field, Cut_gr
   atlas = Cut_graph_atlas<TriangleMesh>();
   if(faces(tm).empty())
     throw std::invalid_argument("the mesh cannot be cut: the mesh has no faces");
+  // The split rebuilds each component from its polygons, which must form a polygon mesh.
+  for(const Mesh_problem& problem : check_mesh(tm, false))
+    if(problem.kind == Mesh_problem::invalid_connectivity || problem.kind == Mesh_problem::non_manifold_vertex ||
+       problem.kind == Mesh_problem::multiple_edge)
+      throw std::invalid_argument("the mesh cannot be cut: " + problem.message);
   internal::split_into_charts(tm, atlas.charts);
   for(std::size_t c = 0; c < atlas.charts.size(); ++c)
   {

@@ -184,6 +184,18 @@ inline Surface_mesh generate_strip(int length, int width)
   return mesh;
 }
 
+/// Two triangles that share only their vertex 0 (a bow tie): a pinched, non-manifold vertex.
+inline Surface_mesh bow_tie()
+{
+  Surface_mesh mesh;
+  const auto a = mesh.add_vertex(Point_3(0, 0, 0));
+  const auto b = mesh.add_vertex(Point_3(1, 0, 0)), c = mesh.add_vertex(Point_3(1, 1, 0));
+  const auto d = mesh.add_vertex(Point_3(-1, 0, 0)), e = mesh.add_vertex(Point_3(-1, -1, 0));
+  mesh.add_face(a, b, c);
+  mesh.add_face(a, d, e);
+  return mesh;
+}
+
 /// Copies a mesh into another FaceGraph model (e.g. Polyhedron_3) for typed tests.
 template <class TriangleMesh>
 TriangleMesh convert(const Surface_mesh& mesh)
