@@ -51,6 +51,8 @@ const char* cut_help =
   "                           of a planar embedding through faces (default); shortest edge paths weighted\n"
   "                           by LAMBDA x length + (1 - LAMBDA) x inverse stretch (default 0.5), along the\n"
   "                           edges of the mesh; or shortest edge paths with no embedding at all\n"
+  "  --edges-only             the whole cut along input edges, the mesh not refined: each handle cut\n"
+  "                           beside its meridian, link paths by --linker dijkstra (the default then)\n"
   "  --join bifurcations|no-bifurcations|source:VERTEX   how the boundaries are linked (default\n"
   "                           bifurcations); source:V makes every link path start at vertex V\n"
   "  --weights mean-value|floater|uniform|cotangent|symmetric-mean-value\n"
@@ -302,6 +304,13 @@ void parse_member_options(const Arguments& arguments, Cut_job& job)
   else if(link_paths != "geodesic")
     throw Usage_error("--link-paths must be geodesic, shortened or segment, not '" + link_paths + "'");
   parse_linker(arguments.value("--linker", "planar"), options);
+  options.edges_only = arguments.has("--edges-only");
+  if(options.edges_only && options.linker == SMCG::Linker::planar)
+  {
+    if(arguments.has("--linker"))
+      throw Usage_error("--edges-only needs --linker dijkstra[:LAMBDA] or dijkstra-no-param: the planar linker cuts through faces");
+    options.linker = SMCG::Linker::dijkstra;
+  }
   options.join = parse_join(arguments.value("--join", "bifurcations"), options.source_vertex);
   options.weights = parse_weights(arguments.value("--weights", "mean-value"));
   const std::string schedule = arguments.value("--schedule", "single");
@@ -322,7 +331,7 @@ Cut_job parse_cut_job(std::vector<std::string> raw)
                        "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select", "--margin",
                        "--png", "--seam-ply", "--svg-reeb", "--view-svg", "--view-png", "--family", "--vary",
                        "--gallery", "--threads"},
-                      {"--quiet", "--timings", "--repair", "--svg-stretch", "--search"}, {{"-o", "--output"}});
+                      {"--quiet", "--timings", "--repair", "--svg-stretch", "--search", "--edges-only"}, {{"-o", "--output"}});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
   if(!arguments.has("--output"))
@@ -367,6 +376,7 @@ Json options_json(const Cut_job& job, const SMCG::Cut_graph_options& options)
   settings["snap_tolerance"] = options.snap_tolerance;
   settings["linker"] = SMCG::linker_name(options.linker);
   if(options.linker == SMCG::Linker::dijkstra) settings["dijkstra_lambda"] = options.dijkstra_lambda;
+  settings["edges_only"] = options.edges_only;
   settings["join"] = SMCG::link_variant_name(options.join);
   if(options.join == SMCG::Link_variant::source_point)
     settings["source_vertex"] = options.source_vertex;
@@ -394,6 +404,7 @@ Json member_options_json(const SMCG::Cut_graph_options& options)
   j["schedule"] = SMCG::embedding_schedule_name(options.schedule);
   j["weights"] = weights_name(options.weights);
   j["linker"] = SMCG::linker_name(options.linker);
+  j["edges_only"] = options.edges_only;
   j["unfold"] = SMCG::parameterization_method_name(options.unfolding.method);
   return j;
 }
@@ -455,6 +466,7 @@ void add_member_json(Json& report, const ReebGraph& reeb, const Result& result, 
     c["closed"] = cut.is_closed;
     c["level"] = cut.level;
     c["kind"] = cut.kind == SMCG::Handle_cut::merging ? "merging" : "genus-lowering";
+    c["along_edges"] = cut.along_edges;
     cuts.push_back(c);
   }
   report["genus0"] = topology_json(result.genus0_topology);
@@ -472,6 +484,9 @@ void add_member_json(Json& report, const ReebGraph& reeb, const Result& result, 
   cut_graph["vertices_moved"] = statistics.vertices_moved;
   cut_graph["edge_path_fallbacks"] = statistics.edge_path_fallbacks;
   cut_graph["seam_edges"] = result.cut_graph.seam_edges.size();
+  // What the refinement added to the input (0 when the whole cut runs along input edges).
+  cut_graph["refined_vertices_added"] =
+    long(num_vertices(result.cut_graph.refined_mesh)) - long(result.input_topology.vertices);
   cut_graph["embedding_flipped_triangles"] = statistics.flipped_triangles;
   cut_graph["cotangent_fallbacks"] = statistics.cotangent_fallbacks;
   cut_graph["cotangent_fallback"] = statistics.cotangent_fallbacks > 0 ? cotangent_fallback_note(statistics) : "";

@@ -29,7 +29,7 @@ std::string handles_help()
 {
   return "Usage: cut_graph handles MESH [--function KIND[:ARGS]] [--levels N]\n"
          "                              [--meridian shortest|sliced|middle|index:K] [--snap T]\n"
-         "                              --out MSTAR.off [--json]\n"
+         "                              [--edges-only] --out MSTAR.off [--json]\n"
          "Cuts the g handles of the triangle mesh MESH along meridian iso-contours of a scalar field\n"
          "(section 2.1 of the paper): the Reeb graph of the field is walked from its branching nodes,\n"
          "and on each handle path one contour whose cut keeps the surface connected and lowers the\n"
@@ -44,6 +44,8 @@ std::string handles_help()
          "                          index:K (the K-th contour along the path, from 0, clamped)\n"
          "  --snap T                crossings closer than T (relative, along an edge) to a vertex\n"
          "                          snap to it (default 0.05)\n"
+         "  --edges-only            cut each handle along the mesh edges beside its contour (the\n"
+         "                          faces are not refined where every contour has such a walk)\n"
          "  --out MSTAR.off         the cut surface (.off, .obj or .ply), written atomically\n"
          "  --json                  print a JSON report instead of text\n"
          "Exit codes: 0 success, 1 bad input (unreadable mesh, or no contour of the field can cut\n"
@@ -88,7 +90,7 @@ bool write_mesh_atomically(const std::string& path, const Surface_mesh& mesh, st
 
 int run_handles(const std::vector<std::string>& raw)
 {
-  Arguments arguments(raw, {"--function", "--levels", "--meridian", "--snap", "--out"}, {"--json"}, {{"-o", "--out"}});
+  Arguments arguments(raw, {"--function", "--levels", "--meridian", "--snap", "--out"}, {"--json", "--edges-only"}, {{"-o", "--out"}});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
   if(!arguments.has("--out"))
@@ -134,6 +136,7 @@ int run_handles(const std::vector<std::string>& raw)
     options.snap_tolerance = t;
   }
   options.reeb_graph_options.number_of_levels = std::size_t(levels);
+  options.along_edges = arguments.has("--edges-only");
 
   Surface_mesh mesh;
   std::string error;
@@ -218,6 +221,7 @@ int run_handles(const std::vector<std::string>& raw)
         c["level"] = cut.level;
         c["length"] = cut.length;
         c["edges"] = cut.number_of_edges;
+        c["along_edges"] = cut.along_edges;
         c["round"] = cut.round;
         c["path_position"] = cut.path_position;
         c["path_size"] = cut.path_size;

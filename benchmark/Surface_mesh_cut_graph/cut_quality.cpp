@@ -7,7 +7,8 @@
 // stretch, flipped triangles, time.
 //
 //   cut_quality [--remesh] [--write DIR] [--methods M,...] [mesh ...]
-//   --methods    a subset of paper,package,dijkstra,dijkstra-no-param,tree-cotree (default: all)
+//   --methods    a subset of paper,strip,package,dijkstra,dijkstra-no-param,edges-only,edges-only-no-param,
+//                tree-cotree (default: paper,package,dijkstra,dijkstra-no-param,tree-cotree)
 //   --remesh     also cut two other meshings of each surface (isotropic remeshing at about the same
 //                vertex count, one Loop subdivision step) and print the distances between the cuts
 //   --write DIR  write every unfolding as DIR/NAME-METHOD[-MESHING].obj (v, vt, f v/vt), and with
@@ -78,6 +79,11 @@ Cut_run run_package(const Surface_mesh& input, const std::string& method)
   if(method == "strip") options.geodesic_links = false;
   if(method == "dijkstra") options.linker = SMCG::Linker::dijkstra;
   if(method == "dijkstra-no-param") options.linker = SMCG::Linker::dijkstra_without_parameterization;
+  if(method == "edges-only" || method == "edges-only-no-param")
+  {
+    options.edges_only = true;
+    options.linker = method == "edges-only" ? SMCG::Linker::dijkstra : SMCG::Linker::dijkstra_without_parameterization;
+  }
   const auto start = std::chrono::steady_clock::now();
   try
   {

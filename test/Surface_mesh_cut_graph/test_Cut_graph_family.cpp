@@ -164,7 +164,8 @@ TEST(Cut_graph_family_enumeration, the_first_member_is_the_base_and_the_draw_is_
   vary.join = vary.weights = vary.linker = vary.unfolding = true;
   const std::vector<std::vector<std::size_t> > candidates = family.meridian_candidates(base);
   ASSERT_EQ(candidates.size(), 2u); // eight.off: genus 2
-  std::size_t product = 3 * 5 * 2 * 7; // joins (no source point given), weights, linkers, unfoldings
+  // joins (no source point given), weights, linkers (planar, Dijkstra, Dijkstra along edges only), unfoldings
+  std::size_t product = 3 * 5 * 3 * 7;
   for(const auto& handle : candidates)
   {
     ASSERT_GE(handle.size(), 2u);
@@ -184,6 +185,7 @@ TEST(Cut_graph_family_enumeration, the_first_member_is_the_base_and_the_draw_is_
     EXPECT_EQ(sample[k].handle_meridians, again[k].handle_meridians);
     EXPECT_EQ(sample[k].weights, again[k].weights);
     EXPECT_EQ(sample[k].linker, again[k].linker);
+    EXPECT_EQ(sample[k].edges_only, again[k].edges_only);
     EXPECT_EQ(sample[k].unfolding.method, again[k].unfolding.method);
     EXPECT_EQ(sample[k].join, again[k].join);
   }

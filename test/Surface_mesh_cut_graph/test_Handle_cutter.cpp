@@ -421,6 +421,55 @@ TEST(Handle_cutter_data_set, EveryMeshOfGenusAtLeastOne)
     EXPECT_TRUE(done.count(required)) << required << " was not cut: " << reasons[required];
 }
 
+// Cut along edges (Handle_cutter_options::along_edges): every invariant of the contour cuts holds,
+// and where every cut runs along edges, M* has the input's faces (nothing refined) and one more
+// vertex per vertex of a closed cut. Generated surfaces must all be cut along edges; of the data
+// set, the meshes are counted.
+std::size_t cut_along_edges_and_check(const Surface_mesh& tm, const std::string& what)
+{
+  SMCG::Handle_cutter_options options;
+  options.along_edges = true;
+  const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
+  auto f = height(tm);
+  SMCG::Reeb_graph_2_manifold<Surface_mesh, Height_map<Surface_mesh> > reeb(tm, f);
+  SMCG::Handle_cutter<Surface_mesh, Height_map<Surface_mesh> > cutter(reeb, options);
+  check_cutter<Surface_mesh>(cutter, input, PMP::area(tm), what);
+  check_input_locations(cutter, tm);
+  std::size_t along = 0;
+  for(const auto& cut : cutter.cuts()) along += cut.along_edges ? 1 : 0;
+  if(along == cutter.number_of_cuts())
+    EXPECT_EQ(num_faces(cutter.mesh()), num_faces(tm)) << what;
+  else
+    std::cout << "  " << what << ": " << along << " of " << cutter.number_of_cuts() << " handle cuts along edges\n";
+  return along == cutter.number_of_cuts() ? 1 : 0;
+}
+
+TEST(Handle_cutter, AlongEdgesLeavesTheFacesOfGeneratedSurfaces)
+{
+  for(int genus = 1; genus <= 6; ++genus)
+    for(int boundaries = 0; boundaries <= 4; ++boundaries)
+    {
+      const std::string what = "generated g " + std::to_string(genus) + " b " + std::to_string(boundaries);
+      EXPECT_EQ(cut_along_edges_and_check(generate_surface(genus, boundaries, 4), what), 1u) << what;
+    }
+}
+
+TEST(Handle_cutter_data_set, AlongEdgesOnEveryMeshOfGenusAtLeastOne)
+{
+  std::size_t meshes = 0, along = 0;
+  for(const std::string& name : cgal_mesh_names())
+  {
+    Surface_mesh tm;
+    if(!read_mesh(cgal_data_path(name), tm)) continue;
+    PMP::duplicate_non_manifold_vertices(tm);
+    if(!SMCG::check_mesh(tm, false, 1).empty() || SMCG::compute_mesh_topology(tm).genus < 1) continue;
+    ++meshes;
+    along += cut_along_edges_and_check(tm, name);
+  }
+  std::cout << "  " << along << " of " << meshes << " meshes cut along edges only\n";
+  EXPECT_GE(4 * along, 3 * meshes); // at least three quarters
+}
+
 // A genus-0 mesh of many components (boeing.off): nothing to cut, M* is the input.
 TEST(Handle_cutter_data_set, GenusZeroManyComponents)
 {

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <gtest/gtest.h>
@@ -68,10 +69,12 @@ struct Check
 
 template <class TriangleMesh, class FunctionMap>
 Check check_member(const TriangleMesh& tm, SMCG::Cut_graph_family<TriangleMesh, FunctionMap>& family,
-                   SMCG::Link_variant variant, SMCG::Embedding_schedule schedule, std::string& summary_line)
+                   SMCG::Link_variant variant, SMCG::Embedding_schedule schedule, std::string& summary_line,
+                   bool edges_only = false)
 {
   Check check;
   SMCG::Cut_graph_options options;
+  options.edges_only = edges_only;
   options.join = variant;
   options.schedule = schedule;
   options.source_vertex = interior_vertex(tm);
@@ -100,6 +103,15 @@ Check check_member(const TriangleMesh& tm, SMCG::Cut_graph_family<TriangleMesh, 
   check.equal(refined.components, std::size_t(1), "components of the refined surface");
   const double area = PMP::area(tm), refined_area = PMP::area(result.cut_graph.refined_mesh);
   check.holds(std::abs(refined_area - area) <= 1e-6 * area, "area of the refined surface");
+  // Along edges only: where every handle was cut beside its contour and no link had to leave the
+  // edges (copies of a source point short of edges), nothing is refined.
+  bool along_edges = edges_only && result.cut_graph.statistics.edge_path_fallbacks == 0;
+  for(const SMCG::Handle_cut& cut : result.handle_cuts) along_edges = along_edges && cut.along_edges;
+  if(along_edges)
+  {
+    check.equal(refined.vertices, input.vertices, "vertices of the refined surface along edges only");
+    check.equal(refined.faces, input.faces, "faces of the refined surface along edges only");
+  }
 
   // The unfolding: one disk, nothing flipped.
   check.holds(result.unfolding.status == SMCG::Unfolding_status::ok, "unfolding: " + result.unfolding.message);
@@ -144,14 +156,15 @@ Check check_member(const TriangleMesh& tm, SMCG::Cut_graph_family<TriangleMesh, 
   std::ostringstream summary;
   summary << "g " << input.genus << " b " << input.boundaries << " V " << input.vertices << " "
           << SMCG::link_variant_name(variant) << ": |cut| " << result.cut_graph.statistics.cut_length << ", L2 "
-          << result.unfolding.distortion.l2_stretch << ", sides " << sides << ", " << result.timings.total << " ms";
+          << result.unfolding.distortion.l2_stretch << ", sides " << sides << ", " << result.timings.total << " ms"
+          << (edges_only ? along_edges ? ", along edges" : ", not all along edges" : "");
   summary_line = summary.str();
   return check;
 }
 
 template <class TriangleMesh>
 void check_all_variants(const TriangleMesh& tm, const std::string& name,
-                        SMCG::Embedding_schedule schedule = SMCG::Embedding_schedule::single)
+                        SMCG::Embedding_schedule schedule = SMCG::Embedding_schedule::single, bool edges_only = false)
 {
   auto f = get(CGAL::dynamic_vertex_property_t<double>(), tm);
   SMCG::compute_scalar_function(tm, "height", f);
@@ -161,7 +174,7 @@ void check_all_variants(const TriangleMesh& tm, const std::string& name,
   {
     const std::string key = name + " " + SMCG::link_variant_name(variant);
     std::string summary;
-    const Check check = check_member(tm, family, variant, schedule, summary);
+    const Check check = check_member(tm, family, variant, schedule, summary, edges_only);
     if(check.problems.empty())
       std::cout << name << " " << summary << "\n";
     for(const std::string& problem : check.problems)
@@ -194,6 +207,24 @@ TEST(Compute_cut_graph, generated_meshes_of_genus_up_to_12_with_up_to_6_boundari
                          "generated g" + std::to_string(genus) + " b" + std::to_string(boundaries));
   for(int boundaries : {4, 5, 6})
     check_all_variants(generate_surface(0, boundaries, 4), "generated g0 b" + std::to_string(boundaries));
+}
+
+// The whole cut along input edges (Cut_graph_options::edges_only, the Dijkstra linker): every check
+// of the other members, and the refined surface is the input where the handles are cut along edges.
+TEST(Compute_cut_graph, edges_only_gives_a_disk_on_the_input_mesh)
+{
+  for(int genus = 0; genus <= 4; ++genus)
+    for(int boundaries : {0, 1, 3})
+      check_all_variants(generate_surface(genus, boundaries, 4),
+                         "generated g" + std::to_string(genus) + " b" + std::to_string(boundaries) + " edges only",
+                         SMCG::Embedding_schedule::single, true);
+  for(const char* name : {"eight.off", "knot1.off", "rotor.off", "pinion.off", "couplingdown.off", "femur.off",
+                          "elephant-with-holes.off", "joint.off", "helmet.off"})
+  {
+    Surface_mesh mesh;
+    ASSERT_TRUE(read_mesh(cgal_data_path(name), mesh)) << name;
+    check_all_variants(mesh, std::string(name) + " edges only", SMCG::Embedding_schedule::single, true);
+  }
 }
 
 TEST(Compute_cut_graph, both_schedules_give_a_disk)
@@ -245,6 +276,79 @@ TEST(Compute_cut_graph, facade_writes_the_refined_mesh_and_its_seam)
   EXPECT_GT(seam_edges, 0u);
   EXPECT_EQ(SMCG::compute_mesh_topology(refined).genus, 2);
   EXPECT_NEAR(PMP::area(refined), PMP::area(mesh), 1e-9 * PMP::area(mesh));
+}
+
+TEST(Compute_cut_graph, facade_writes_a_uv_map_that_a_seam_mesh_reads)
+{
+  // Genus 2 with a boundary: the seam mesh's vertices on the input's boundary are border halfedges.
+  typedef Surface_mesh::Halfedge_index Halfedge_index;
+  typedef Surface_mesh::Property_map<Surface_mesh::Edge_index, bool> Seam_edge_map;
+  typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, bool> Seam_vertex_map;
+  typedef CGAL::Seam_mesh<Surface_mesh, Seam_edge_map, Seam_vertex_map> Seam_mesh;
+  typedef SMCG::Cut_graph_result<Surface_mesh>::Point_2 Point_2;
+  const Surface_mesh mesh = generate_surface(2, 1, 5);
+  auto f = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+  SMCG::compute_scalar_function(mesh, "height", f);
+  Surface_mesh refined;
+  Seam_edge_map seam = refined.add_property_map<Surface_mesh::Edge_index, bool>("e:seam", false).first;
+  auto uv = refined.add_property_map<Halfedge_index, Point_2>("h:uv", Point_2(-7, -7)).first;
+  const auto result = SMCG::compute_cut_graph(mesh, f, refined, seam, uv);
+  ASSERT_TRUE(result.unfolding.ok()) << result.unfolding.message;
+  Seam_vertex_map seam_vertex = refined.add_property_map<Surface_mesh::Vertex_index, bool>("v:seam", false).first;
+  for(auto e : refined.edges())
+    if(seam[e]) seam_vertex[refined.vertex(e, 0)] = seam_vertex[refined.vertex(e, 1)] = true;
+  Seam_mesh seam_mesh(refined, seam, seam_vertex);
+  // Every corner of the seam mesh reads, through its vertex, the UV the map gives the corner's
+  // halfedge; every triangle turns left; the seam mesh is one disk of the unfolding's area.
+  double uv_area = 0.;
+  std::size_t flipped = 0;
+  for(auto face : faces(seam_mesh))
+  {
+    std::vector<Point_2> corners;
+    for(auto h : CGAL::halfedges_around_face(halfedge(face, seam_mesh), seam_mesh))
+    {
+      const Point_2 by_vertex = get(uv, Halfedge_index(target(h, seam_mesh)));
+      const Point_2 by_corner = get(uv, Halfedge_index(h));
+      EXPECT_EQ(by_vertex, by_corner);
+      corners.push_back(by_vertex);
+    }
+    ASSERT_EQ(corners.size(), 3u);
+    const double area = CGAL::area(corners[0], corners[1], corners[2]);
+    flipped += area > 0. ? 0 : 1;
+    uv_area += area;
+  }
+  EXPECT_EQ(flipped, 0u);
+  const Surface_mesh& disk = result.cut_graph.refined_mesh;
+  auto corner_uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), disk);
+  result.copy_uv(corner_uv);
+  double result_area = 0.;
+  for(auto face : faces(disk))
+  {
+    const Halfedge_index h = halfedge(face, disk);
+    result_area += CGAL::area(get(corner_uv, h), get(corner_uv, next(h, disk)), get(corner_uv, prev(h, disk)));
+  }
+  EXPECT_NEAR(uv_area, result_area, 1e-9 * result_area);
+  std::vector<boost::graph_traits<Seam_mesh>::halfedge_descriptor> border_cycles;
+  PMP::extract_boundary_cycles(seam_mesh, std::back_inserter(border_cycles));
+  EXPECT_EQ(border_cycles.size(), 1u);
+  // Euler characteristic 1, from the elements the faces reach (the seam mesh's counts are not all
+  // those of its iterated ranges).
+  std::set<boost::graph_traits<Seam_mesh>::vertex_descriptor> disk_vertices;
+  std::size_t disk_faces = 0, border = 0;
+  for(auto face : faces(seam_mesh))
+  {
+    ++disk_faces;
+    for(auto h : CGAL::halfedges_around_face(halfedge(face, seam_mesh), seam_mesh))
+      disk_vertices.insert(target(h, seam_mesh));
+  }
+  ASSERT_FALSE(border_cycles.empty());
+  for(auto h : CGAL::halfedges_around_face(border_cycles.front(), seam_mesh))
+  {
+    EXPECT_TRUE(is_border(h, seam_mesh));
+    ++border;
+  }
+  // Each edge has two halfedges: three per face, and the border's.
+  EXPECT_EQ(long(disk_vertices.size()) - long(3 * disk_faces + border) / 2 + long(disk_faces), 1);
 }
 
 TEST(Compute_cut_graph, every_unfolding_method_on_a_pipeline_disk)

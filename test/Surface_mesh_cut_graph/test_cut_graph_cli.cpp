@@ -305,6 +305,28 @@ void check_every_unfolding_method(const std::string& mesh_path, const std::strin
 
 } // namespace
 
+TEST(cut_graph_main_job, edges_only_writes_the_input_mesh_cut_along_its_edges)
+{
+  // The bundled genus-2 mesh: the OBJ has the input's vertices and faces, its UVs form one disk
+  // without folds, and the report says nothing was added. The planar linker cannot serve.
+  Surface_mesh input;
+  ASSERT_TRUE(read_mesh(SMCG_DEFAULT_MESH, input));
+  const auto run = run_with("--edges-only", "edges_only");
+  EXPECT_EQ(run.second.v.size(), std::size_t(num_vertices(input)));
+  EXPECT_EQ(run.second.faces_v.size(), std::size_t(num_faces(input)));
+  EXPECT_EQ(flipped_triangles(run.second), 0u);
+  std::vector<CGAL::Epick::Point_3> uv_points;
+  for(const auto& t : run.second.vt) uv_points.emplace_back(t[0], t[1], 0.);
+  EXPECT_TRUE(SMCG::compute_mesh_topology(mesh_from(uv_points, run.second.faces_vt)).is_disk());
+  EXPECT_EQ(json_integer(run.first, "refined_vertices_added"), 0);
+  EXPECT_EQ(json_string(run.first, "linker"), "dijkstra");
+  std::string err;
+  EXPECT_EQ(run_cut_graph(std::string("\"") + SMCG_DEFAULT_MESH + "\" --edges-only --linker planar -o \"" +
+                          output_directory + "/edges_only_planar.obj\"", &err), 2);
+  EXPECT_NE(err.find("--edges-only"), std::string::npos) << err;
+  EXPECT_FALSE(exists(output_directory + "/edges_only_planar.obj"));
+}
+
 TEST(cut_graph_main_job, every_unfolding_method_on_a_pipeline_disk)
 {
   check_every_unfolding_method(SMCG_DEFAULT_MESH, "genus2");

@@ -80,6 +80,13 @@ struct Cut_graph_options
   std::size_t source_vertex = (std::numeric_limits<std::size_t>::max)();
   /// Relative parameter along an edge under which inserted crossings snap to the vertex.
   double snap_tolerance = 0.05;
+  /// The whole cut along input edges, the refined surface being the input itself: each handle is cut
+  /// along the edges beside its meridian (`Handle_cutter_options::along_edges`) and the link paths
+  /// are Dijkstra paths (`Linker::planar` is then taken as `Linker::dijkstra`). A handle whose
+  /// contours give no simple edge walk is cut along its contour, which refines the faces it crosses
+  /// (`Handle_cut::along_edges` is false for it); so does a link from a copy of the source point
+  /// (`Link_variant::source_point`) that has no interior edge left (`Cut_graph_statistics::edge_path_fallbacks`).
+  bool edges_only = false;
   /// Shorten each link path within the faces it crosses (see `Cut_graph_builder_options`); off:
   /// the pre-image of a straight segment of the embedding, as in the paper.
   bool straighten_links = true;
@@ -290,7 +297,7 @@ struct Family_variation
   /// the base member has one.
   bool join = false;
   bool weights = false;  ///< every `Embedding_weights`
-  bool linker = false;   ///< planar and Dijkstra (λ of the base member)
+  bool linker = false;   ///< planar, Dijkstra (λ of the base member), and Dijkstra with `Cut_graph_options::edges_only`
   bool unfolding = false; ///< every `Parameterization_method`
   /// Seed of the sample drawn when the cross product is larger than the requested size.
   unsigned int seed = 1;
@@ -428,7 +435,7 @@ public:
     auto link_start = std::chrono::steady_clock::now();
     Cut_graph_builder_options<TriangleMesh> builder_options;
     builder_options.variant = options.join;
-    builder_options.linker = options.linker;
+    builder_options.linker = options.edges_only && options.linker == Linker::planar ? Linker::dijkstra : options.linker;
     builder_options.dijkstra_lambda = options.dijkstra_lambda;
     builder_options.schedule = options.schedule;
     builder_options.weights = options.weights;
@@ -781,8 +788,16 @@ private:
                                                             Embedding_weights::symmetric_mean_value},
                              [](Cut_graph_options& o, Embedding_weights w) { o.weights = w; }));
     if(vary.linker)
-      axes.push_back(axis_of(base.linker, std::vector<Linker>{Linker::planar, Linker::dijkstra},
-                             [](Cut_graph_options& o, Linker l) { o.linker = l; }));
+    {
+      typedef std::pair<Linker, bool> Linking; // the linker, and whether the cut runs along edges only
+      axes.push_back(axis_of(Linking(base.linker, base.edges_only),
+                             std::vector<Linking>{Linking(Linker::planar, false), Linking(Linker::dijkstra, false),
+                                                  Linking(Linker::dijkstra, true)},
+                             [](Cut_graph_options& o, const Linking& l) {
+                               o.linker = l.first;
+                               o.edges_only = l.second;
+                             }));
+    }
     if(vary.unfolding)
       axes.push_back(axis_of(base.unfolding.method,
                              std::vector<Parameterization_method>{
@@ -800,24 +815,26 @@ private:
     std::unique_ptr<Builder> builder;
   };
 
-  // What makes one M*: the meridian rule, its index, the meridian of each handle, the snapping.
+  // What makes one M*: the meridian rule, its index, the meridian of each handle, the snapping,
+  // and whether the handles are cut along edges.
   struct Stage_key
   {
     int choice = 0;
     std::size_t index = 0;
     std::vector<std::size_t> handles;
     double snap_tolerance = 0.;
+    bool along_edges = false;
     bool operator<(const Stage_key& other) const
     {
-      return std::tie(choice, index, handles, snap_tolerance) <
-             std::tie(other.choice, other.index, other.handles, other.snap_tolerance);
+      return std::tie(choice, index, handles, snap_tolerance, along_edges) <
+             std::tie(other.choice, other.index, other.handles, other.snap_tolerance, other.along_edges);
     }
   };
 
   // The key of equal M*s is one: an index matters only with `Meridian_choice::index`, and trailing
   // handles left to the rule are the same as absent ones.
   static Stage_key key_of(Meridian_choice choice, std::size_t index, std::vector<std::size_t> handles,
-                          double snap_tolerance)
+                          double snap_tolerance, bool along_edges = false)
   {
     while(!handles.empty() && handles.back() == Handle_cutter_options::rule_meridian) handles.pop_back();
     Stage_key key;
@@ -825,11 +842,13 @@ private:
     key.index = choice == Meridian_choice::index ? index : 0;
     key.handles = std::move(handles);
     key.snap_tolerance = snap_tolerance;
+    key.along_edges = along_edges;
     return key;
   }
   static Stage_key key_of(const Cut_graph_options& options)
   {
-    return key_of(options.meridian, options.meridian_index, options.handle_meridians, options.snap_tolerance);
+    return key_of(options.meridian, options.meridian_index, options.handle_meridians, options.snap_tolerance,
+                  options.edges_only);
   }
 
   Stage& stage_for(const Stage_key& key, double* milliseconds)
@@ -844,6 +863,7 @@ private:
     cutter_options.meridian_index = key.index;
     cutter_options.handle_meridians = key.handles;
     cutter_options.snap_tolerance = key.snap_tolerance;
+    cutter_options.along_edges = key.along_edges;
     Stage stage;
     stage.cutter.reset(new Cutter(*reeb_graph_, cutter_options));
     const TriangleMesh& m_star = stage.cutter->mesh();

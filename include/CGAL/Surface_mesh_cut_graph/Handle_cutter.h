@@ -8,6 +8,7 @@
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 #include <CGAL/Surface_mesh_cut_graph/Reeb_graph_2_manifold.h>
 #include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Edge_walk.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Meridian_search.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Mesh_surgery.h>
 
@@ -75,6 +76,12 @@ struct Handle_cutter_options
   static constexpr std::size_t rule_meridian = std::size_t(-1);
   /// Relative parameter along an edge under which a contour crossing snaps to the vertex.
   double snap_tolerance = 0.05;
+  /// Cut along mesh edges: each chosen contour is replaced by the walk along the edges beside it
+  /// (every crossing moved to the end of its edge below the level, or above it when that walk is not
+  /// simple), so that the cut surface has the input's faces. A contour without a simple walk off the
+  /// border, disjoint from the other cuts of its round, is cut as it is (`Handle_cut::along_edges`
+  /// tells which cuts run along edges).
+  bool along_edges = false;
   /// Options of the Reeb graphs rebuilt on the cut surface after a merging cut.
   Reeb_graph_options reeb_graph_options;
   /// Bound on the number of rounds (Reeb graph rebuilds + 1); each round makes progress.
@@ -102,6 +109,7 @@ struct Handle_cut
   std::size_t path_size = 0;     ///< number of contour nodes on the path
   Meridian_choice choice = Meridian_choice::shortest; ///< the rule that picked it
   std::size_t number_of_edges = 0; ///< edges of the refined mesh along the cut
+  bool along_edges = false;        ///< runs along edges of the mesh it cut (`Handle_cutter_options::along_edges`)
 };
 
 /// Where a vertex of the cut surface lies on the input mesh: in input face `face` (index in the
@@ -777,6 +785,8 @@ private:
     Work_point_map vpm = get(CGAL::vertex_point, tm);
     std::vector<Surface_curve<TriangleMesh> > curves;
     for(const Choice& c : chosen) curves.push_back(c.curve);
+    const std::vector<bool> along_edges =
+      options_.along_edges ? replace_by_edge_walks(curves) : std::vector<bool>(curves.size(), false);
     Surgery_visitor visitor;
     visitor.self = this;
     internal::Surgery_options surgery_options;
@@ -806,6 +816,7 @@ private:
       cut.path_size = chosen[c].path_size;
       cut.choice = choice_for(cut.meridian);
       cut.number_of_edges = chains[c].size();
+      cut.along_edges = along_edges[c];
       for(halfedge_descriptor h : chains[c])
       {
         cut.length += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, tm)), get(vpm, target(h, tm)))));
@@ -815,6 +826,63 @@ private:
       cuts_.push_back(cut);
     }
     internal::cut_along_edges(tm, edges_to_cut, vpm, visitor);
+  }
+
+  // Replaces each curve by the walk along the edges beside it, below its level or else above it
+  // (internal::edge_walk_beside), where that walk shares no vertex with the walks taken before it
+  // and no curve left as it is crosses one of its edges or passes through one of its vertices.
+  // Returns which curves were replaced. Cost: O(m log m) per pass for m curve points; a pass per
+  // walk given back (rare).
+  std::vector<bool> replace_by_edge_walks(std::vector<Surface_curve<TriangleMesh> >& curves) const
+  {
+    const TriangleMesh& tm = *work_;
+    const std::size_t n = curves.size();
+    std::vector<std::vector<vertex_descriptor> > walks(n);
+    std::vector<bool> replaced(n, false);
+    std::set<vertex_descriptor> used;
+    for(std::size_t c = 0; c < n; ++c)
+      for(bool below : {true, false})
+      {
+        std::vector<vertex_descriptor>& walk = walks[c];
+        if(!internal::edge_walk_beside(curves[c], values_, below, tm, walk)) continue;
+        if(std::any_of(walk.begin(), walk.end(), [&](vertex_descriptor v) { return used.count(v) != 0; })) continue;
+        used.insert(walk.begin(), walk.end());
+        replaced[c] = true;
+        break;
+      }
+    // A curve left as it is must not cross a walk: give back the walks it meets, until none is met.
+    for(bool changed = true; changed;)
+    {
+      changed = false;
+      std::set<vertex_descriptor> walk_vertices;
+      std::set<std::pair<vertex_descriptor, vertex_descriptor> > walk_edges;
+      for(std::size_t c = 0; c < n; ++c)
+        if(replaced[c])
+          for(std::size_t i = 0; i < walks[c].size(); ++i)
+          {
+            const vertex_descriptor a = walks[c][i], b = walks[c][(i + 1) % walks[c].size()];
+            walk_vertices.insert(a);
+            walk_edges.insert(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+          }
+      std::set<vertex_descriptor> met;
+      for(std::size_t c = 0; c < n; ++c)
+        if(!replaced[c])
+          for(const Edge_point<TriangleMesh>& p : curves[c].points)
+          {
+            const vertex_descriptor a = source(p.halfedge, tm), b = target(p.halfedge, tm);
+            if(p.t <= 0. || p.t >= 1.) { if(walk_vertices.count(p.t <= 0. ? a : b)) met.insert(p.t <= 0. ? a : b); }
+            else if(walk_edges.count(std::make_pair((std::min)(a, b), (std::max)(a, b)))) met.insert(a);
+          }
+      for(std::size_t c = 0; c < n && !met.empty(); ++c)
+        if(replaced[c] && std::any_of(walks[c].begin(), walks[c].end(), [&](vertex_descriptor v) { return met.count(v) != 0; }))
+        {
+          replaced[c] = false;
+          changed = true;
+        }
+    }
+    for(std::size_t c = 0; c < n; ++c)
+      if(replaced[c]) curves[c] = internal::curve_of_edge_walk(walks[c], curves[c].is_closed, tm);
+    return replaced;
   }
 
   template <class ReebGraph>
