@@ -18,20 +18,13 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
+// The BLAS that CHOLMOD and UMFPACK link, through its C interface.
+#include <cblas.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
-
-// The BLAS that CHOLMOD and UMFPACK link (Fortran interface, 32-bit integers as in Debian's
-// libblas.so.3).
-extern "C" {
-void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k, const double* alpha,
-            const double* a, const int* lda, const double* b, const int* ldb, const double* beta, double* c,
-            const int* ldc);
-void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m, const int* n,
-            const double* alpha, const double* a, const int* lda, double* b, const int* ldb);
-}
 
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
@@ -243,11 +236,12 @@ private:
     const int ld = int(F.rows());
     if(!factor_pivot_block(F, columns, first_column)) return false;
     if(below == 0) return true;
-    const double one = 1, minus_one = -1;
-    dtrsm_("R", "U", "N", "N", &below, &columns, &one, F.data(), &ld, F.data() + columns, &ld);
-    dtrsm_("L", "L", "N", "U", &columns, &below, &one, F.data(), &ld, F.data() + std::size_t(columns) * ld, &ld);
-    dgemm_("N", "N", &below, &below, &columns, &minus_one, F.data() + columns, &ld,
-           F.data() + std::size_t(columns) * ld, &ld, &one, F.data() + std::size_t(columns) * ld + columns, &ld);
+    cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, below, columns, 1., F.data(), ld,
+                F.data() + columns, ld);
+    cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasNoTrans, CblasUnit, columns, below, 1., F.data(), ld,
+                F.data() + std::size_t(columns) * ld, ld);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, below, below, columns, -1., F.data() + columns, ld,
+                F.data() + std::size_t(columns) * ld, ld, 1., F.data() + std::size_t(columns) * ld + columns, ld);
     return true;
   }
 
@@ -255,7 +249,6 @@ private:
   bool factor_pivot_block(Eigen::MatrixXd& F, int n, int first_column)
   {
     const int ld = int(F.rows()), block = 48;
-    const double one = 1, minus_one = -1;
     for(int j0 = 0; j0 < n; j0 += block)
     {
       const int width = std::min(block, n - j0), end = j0 + width, rest = n - end;
@@ -276,9 +269,10 @@ private:
       }
       if(rest == 0) break;
       double* diagonal = F.data() + std::size_t(j0) * ld + j0;
-      dtrsm_("L", "L", "N", "U", &width, &rest, &one, diagonal, &ld, diagonal + std::size_t(width) * ld, &ld);
-      dgemm_("N", "N", &rest, &rest, &width, &minus_one, diagonal + width, &ld, diagonal + std::size_t(width) * ld,
-             &ld, &one, diagonal + std::size_t(width) * ld + width, &ld);
+      cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasNoTrans, CblasUnit, width, rest, 1., diagonal, ld,
+                  diagonal + std::size_t(width) * ld, ld);
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rest, rest, width, -1., diagonal + width, ld,
+                  diagonal + std::size_t(width) * ld, ld, 1., diagonal + std::size_t(width) * ld + width, ld);
     }
     return true;
   }
