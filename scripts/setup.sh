@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every dependency of Surface_mesh_cut_graph from Debian packages.
 # Idempotent: packages already present are left alone. Runs as root, or through sudo.
+# SMCG_OPENBLAS=1 also installs Debian's serial OpenBLAS, which then becomes the system BLAS
+# (libblas.so.3, through Debian's alternatives); without it the system BLAS is left alone.
 set -euo pipefail
 
 packages=(
@@ -12,13 +14,8 @@ packages=(
   libbenchmark-dev
   libspectra-dev
   libsuitesparse-dev
-  # the BLAS interface the package links (internal/Multifrontal_lu.h calls dgemm and dtrsm)
+  # the BLAS and its C interface cblas.h (internal/Multifrontal_lu.h calls cblas_dgemm and cblas_dtrsm)
   libblas-dev
-  # An optimised BLAS/LAPACK for CHOLMOD's and UMFPACK's dense kernels, installed as the system
-  # libblas.so.3 / liblapack.so.3 (Debian alternatives). The serial build: the pthread one spins
-  # idle threads (sched_yield) between calls, which halves the speed of small factorizations on a
-  # busy 2-core machine; parallelism belongs to the family level (members in parallel).
-  libopenblas0-serial
   libtbb-dev
   libgmp-dev libmpfr-dev
   # the sanitizer and fuzzing stage of scripts/test.sh: clang, and its libFuzzer and sanitizer runtimes
@@ -29,6 +26,13 @@ packages=(
   # the manual: the doc target and its warning test (doc/Surface_mesh_cut_graph), only when found
   doxygen
 )
+# An optimised BLAS for CHOLMOD's, UMFPACK's and the package's dense kernels, on request only: it
+# replaces the system libblas.so.3. The serial build: the pthread one spins idle threads
+# (sched_yield) between calls, which halves the speed of small factorizations on a busy 2-core
+# machine; parallelism belongs to the family level (members in parallel).
+if [ "${SMCG_OPENBLAS:-0}" = 1 ]; then
+  packages+=(libopenblas0-serial)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

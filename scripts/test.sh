@@ -1,18 +1,34 @@
 #!/usr/bin/env bash
 # Sets up the dependencies, builds the tests, tools and examples, and runs the test suite (every test
-# but the label `full`: `ctest --test-dir BUILD -L full` runs the whole data set sweep). Then the
-# sanitizer stage, scripts/test_sanitized.sh: a test and the libFuzzer target built with clang under
-# AddressSanitizer and UndefinedBehaviorSanitizer, the fuzzer run for SMCG_FUZZ_SECONDS (default 60)
-# from its seed corpus (SMCG_SANITIZE=0 leaves the stage out).
-# Usage: scripts/test.sh [build-directory]   (default: build; the sanitizer build is BUILD-sanitize)
+# but the label `full`: `ctest --test-dir BUILD -L full` runs the whole data set sweep), with the
+# project's process tuning (SMCG_TUNE_PROCESS) and Debian's serial OpenBLAS as the system BLAS
+# (SMCG_OPENBLAS=1 unless set otherwise: the suite's time assumes it). Then the configuration
+# without the optional dependencies (SuiteSparse, Spectra, TBB all OFF) in BUILD-minimal: the tests
+# of label `minimal` only, which compile and run the fallbacks (SMCG_MINIMAL=0 leaves it out). Then
+# the sanitizer stage, scripts/test_sanitized.sh: a test and the libFuzzer target built with clang
+# under AddressSanitizer and UndefinedBehaviorSanitizer, the fuzzer run for SMCG_FUZZ_SECONDS
+# (default 60) from its seed corpus (SMCG_SANITIZE=0 leaves the stage out).
+# Usage: scripts/test.sh [build-directory]   (default: build; the other builds are BUILD-minimal
+# and BUILD-sanitize)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
-./scripts/setup.sh
+SMCG_OPENBLAS=${SMCG_OPENBLAS:-1} ./scripts/setup.sh
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMCG_BUILD_TESTS=ON -DSMCG_BUILD_EXAMPLES=ON \
-  -DSMCG_BUILD_TOOLS=ON -DSMCG_BUILD_BENCHMARKS=OFF
+  -DSMCG_BUILD_TOOLS=ON -DSMCG_BUILD_BENCHMARKS=OFF -DSMCG_TUNE_PROCESS=ON
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -LE full
+
+if [ "${SMCG_MINIMAL:-1}" != 0 ]; then
+  minimal="$build-minimal"
+  cmake -S . -B "$minimal" -DCMAKE_BUILD_TYPE=Release -DSMCG_BUILD_TESTS=ON -DSMCG_BUILD_EXAMPLES=OFF \
+    -DSMCG_BUILD_TOOLS=OFF -DSMCG_BUILD_BENCHMARKS=OFF \
+    -DSMCG_WITH_SUITESPARSE=OFF -DSMCG_WITH_SPECTRA=OFF -DSMCG_WITH_TBB=OFF
+  cmake --build "$minimal" -j"$(nproc)" --target test_scalar_functions test_unfold test_compute_cut_graph
+  # test_compute_cut_graph's sweep of the data set (over two minutes there) runs in the default build only
+  GTEST_FILTER='-Compute_cut_graph.every_accepted_mesh_of_the_data_set' \
+    ctest --test-dir "$minimal" --output-on-failure -j"$(nproc)" -L minimal
+fi
 
 if [ "${SMCG_SANITIZE:-1}" = 0 ]; then exit 0; fi
 ./scripts/test_sanitized.sh "$build-sanitize"

@@ -7,7 +7,7 @@
 #include "Command_registry.h"
 #include "Output_files.h"
 
-#include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
+#include "Process_tuning.h"
 
 #include <exception>
 #include <iostream>
@@ -36,8 +36,7 @@ void print_usage(std::ostream& out)
 int main(int argc, char** argv)
 {
   using namespace cut_graph_tool;
-  CGAL::Surface_mesh_cut_graph::internal::restart_with_huge_pages(argv);
-  CGAL::Surface_mesh_cut_graph::internal::keep_freed_memory_for_reuse();
+  Surface_mesh_cut_graph_tools::tune_process(argv);
   std::vector<std::string> arguments(argv + 1, argv + argc);
   if(arguments.empty())
   {

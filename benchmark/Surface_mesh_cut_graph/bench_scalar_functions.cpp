@@ -13,12 +13,13 @@
 
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
-#include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
 #include <benchmark/benchmark.h>
+
+#include "Process_tuning.h"
 
 #include <cstdlib>
 #include <map>
@@ -224,13 +225,12 @@ BENCHMARK(BM_Harmonic)->Apply(sizes);
 BENCHMARK_TEMPLATE(BM_Eigen_2, SMCG::Laplacian_eigen_method::block_krylov)->Name("BM_Eigen_2")->Apply(sizes);
 BENCHMARK_TEMPLATE(BM_Eigen_2, SMCG::Laplacian_eigen_method::lanczos)->Name("BM_Eigen_2_lanczos")->Apply(sizes);
 
-// As the cut_graph program does: transparent huge pages, and freed memory stays in the process
-// (internal/Process_memory.h), so a repeated factorization does not pay first-touch page faults
-// again; SMCG_DEFAULT_MALLOC=1 keeps glibc's defaults.
+// As the cut_graph program does (with SMCG_TUNE_PROCESS): transparent huge pages, and freed memory
+// stays in the process, so a repeated factorization does not pay first-touch page faults again;
+// SMCG_DEFAULT_MALLOC=1 keeps glibc's defaults.
 int main(int argc, char** argv)
 {
-  SMCG::internal::restart_with_huge_pages(argv);
-  if(!std::getenv("SMCG_DEFAULT_MALLOC")) SMCG::internal::keep_freed_memory_for_reuse();
+  Surface_mesh_cut_graph_tools::tune_process(argv);
   benchmark::Initialize(&argc, argv);
   if(benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -17,6 +17,7 @@
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
+#include "Process_tuning.h"
 #include "Tree_cotree_cut.h"
 #include "Whole_run.h"
 
@@ -24,7 +25,6 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
-#include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 
 #include <algorithm>
@@ -263,13 +263,12 @@ void run_whole_runs(const std::vector<std::string>& series, bool quick, const st
 
 int main(int argc, char** argv)
 {
-  SMCG::internal::restart_with_huge_pages(argv); // as the cut_graph program does
+  Surface_mesh_cut_graph_tools::tune_process(argv); // as the cut_graph program does
   bool quick = false;
   bool data_set = true;
   bool scaling = false;
   bool whole_run = false;
   std::vector<std::string> program = {SMCG_CUT_GRAPH_EXECUTABLE};
-  if(!std::getenv("SMCG_DEFAULT_MALLOC")) SMCG::internal::keep_freed_memory_for_reuse();
   std::vector<std::string> files;
   for(int i = 1; i < argc; ++i)
   {

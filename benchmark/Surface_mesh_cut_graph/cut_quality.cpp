@@ -17,13 +17,13 @@
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
 #include "Tree_cotree_cut.h"
+#include "Process_tuning.h"
 
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/measure_cut.h>
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 #include <CGAL/Surface_mesh_cut_graph/unfold.h>
 #include <CGAL/Surface_mesh_cut_graph/IO/write_unfolded_obj.h>
-#include <CGAL/Surface_mesh_cut_graph/internal/Process_memory.h>
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -243,8 +243,7 @@ std::vector<Cut_run> run_methods(const Surface_mesh& mesh, const std::vector<std
 
 int main(int argc, char** argv)
 {
-  SMCG::internal::restart_with_huge_pages(argv);
-  SMCG::internal::keep_freed_memory_for_reuse();
+  Surface_mesh_cut_graph_tools::tune_process(argv); // as the cut_graph program does
   bool remesh = false, details = false;
   std::string directory;
   std::vector<std::string> paths;

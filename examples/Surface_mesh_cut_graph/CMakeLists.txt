@@ -1,4 +1,5 @@
 # Examples: one entry point per file; the test suite runs each on the bundled mesh.
+add_compile_options(${SMCG_CHECKED_RELEASE_OPTIONS}) # CGAL's preconditions on (top-level CMakeLists.txt)
 file(GLOB SMCG_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${SMCG_EXAMPLE_SOURCES})
   get_filename_component(name ${source} NAME_WE)

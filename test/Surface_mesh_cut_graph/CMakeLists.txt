@@ -1,4 +1,5 @@
 # One GoogleTest executable per test file (test_*.cpp); each file tests one public header.
+add_compile_options(${SMCG_CHECKED_RELEASE_OPTIONS}) # CGAL's preconditions on (top-level CMakeLists.txt)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -32,6 +33,23 @@ foreach(source ${SMCG_TEST_SOURCES})
   set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+
+# Label `minimal`: the subset that scripts/test.sh also runs in a build without the optional
+# dependencies (SuiteSparse, Spectra, TBB all OFF), where the fallbacks are compiled: Eigen's
+# sparse solvers, the block Krylov eigen solver, serial loops.
+set(SMCG_MINIMAL_TESTS test_scalar_functions test_unfold test_compute_cut_graph)
+foreach(name ${SMCG_MINIMAL_TESTS})
+  set_tests_properties(${name} PROPERTIES LABELS minimal)
+endforeach()
+
+# A consumer project (test/consumer) finds the package in this build tree and links it: only its own
+# file is compiled, it defines no OpenMP entry point, and its program works.
+add_test(NAME test_consumer COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/test/consumer
+  -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DPACKAGE_DIR=${PROJECT_BINARY_DIR}
+  -DCXX=${CMAKE_CXX_COMPILER} -DNM=${CMAKE_NM} -DMESH=${SMCG_DEFAULT_MESH}
+  "-DOPTIONS=-DSMCG_WITH_SUITESPARSE=${SMCG_WITH_SUITESPARSE} -DSMCG_WITH_SPECTRA=${SMCG_WITH_SPECTRA} -DSMCG_WITH_TBB=${SMCG_WITH_TBB}"
+  -P ${PROJECT_SOURCE_DIR}/test/consumer/check_consumer.cmake)
+set_tests_properties(test_consumer PROPERTIES LABELS minimal TIMEOUT 900)
 
 # test_cut_graph_data_set runs the main job on every file of CGAL's data set but the slowest; the
 # whole set (cheese.off adds one to three minutes) is test_cut_graph_data_set_full, label `full`:

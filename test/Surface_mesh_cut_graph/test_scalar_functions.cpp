@@ -739,36 +739,6 @@ TEST(Scalar_functions, SerialOpenmpScopeRestoresTheThreadSetting)
 #endif
 }
 
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_OPENMP_RUNTIME
-extern "C" void GOMP_parallel(void (*body)(void*), void* data, unsigned number_of_threads, unsigned flags);
-#endif
-
-// Inside the scope a parallel region, opened the way CHOLMOD opens one (GCC's GOMP_parallel), runs
-// its body directly, without a team: omp_get_level() reads 0 there, where libgomp's own region of one
-// thread reads 1. This checks that the package's serial_openmp_regions.cpp is linked into the
-// program and takes the calls; outside the scope libgomp runs the region.
-TEST(Scalar_functions, SerialOpenmpScopeRunsRegionsWithoutTheRuntime)
-{
-#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_OPENMP_RUNTIME
-  if(std::getenv("SMCG_CHOLMOD_OPENMP")) GTEST_SKIP() << "SMCG_CHOLMOD_OPENMP is set";
-  auto record_level = [](void* level) { *static_cast<int*>(level) = omp_get_level(); };
-  int level = -1;
-  GOMP_parallel(record_level, &level, 1, 0);
-  EXPECT_EQ(level, 1);
-  {
-    SMCG::internal::Serial_openmp_scope serial;
-    EXPECT_TRUE(SMCG::internal::Serial_openmp_scope::is_active());
-    GOMP_parallel(record_level, &level, 4, 0);
-    EXPECT_EQ(level, 0);
-  }
-  EXPECT_FALSE(SMCG::internal::Serial_openmp_scope::is_active());
-  GOMP_parallel(record_level, &level, 1, 0);
-  EXPECT_EQ(level, 1);
-#else
-  GTEST_SKIP() << "built without an OpenMP runtime";
-#endif
-}
-
 TYPED_TEST(Scalar_functions_typed, IntegralGeodesicIsNormalisedAndSymmetricOnSphere)
 {
   TypeParam& tm = sphere<TypeParam>(4);

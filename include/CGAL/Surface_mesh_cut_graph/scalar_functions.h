@@ -35,8 +35,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
 
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_SPECTRA
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
+#endif
 
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
@@ -1002,7 +1004,8 @@ enum class Laplacian_eigen_method
   block_krylov,
   /// Spectra's shift-invert Lanczos (`SymGEigsShiftSolver`), one vector per back-solve, with
   /// `extra_eigenpairs` and a deflated verification run for repeated eigenvalues. The issue's
-  /// reference method.
+  /// reference method. Needs Spectra (`CGAL_SURFACE_MESH_CUT_GRAPH_HAS_SPECTRA`); without it
+  /// `block_krylov` runs instead, with its default sizes.
   lanczos
 };
 
@@ -1090,6 +1093,7 @@ private:
   Eigen::MatrixXd m_V, m_MV;
 };
 
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_SPECTRA
 /// One run of shift-invert Lanczos for the `nev` eigenpairs nearest sigma of the (deflated) pencil;
 /// eigenvalues ascending, eigenvectors M-normalised.
 inline std::pair<Eigen::VectorXd, Eigen::MatrixXd>
@@ -1110,6 +1114,7 @@ lanczos_run(Shift_invert_operator& op, const Sparse_matrix& M, double sigma, Eig
     vectors.col(k) /= std::sqrt(vectors.col(k).dot(M * vectors.col(k))); // Spectra's scaling is not documented
   return {solver.eigenvalues(), vectors};
 }
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_HAS_SPECTRA
 
 /// A fixed pseudo-random value in [-1, 1) for entry (i, j) of a start block (splitmix64 of the
 /// position): deterministic on every platform, unlike the standard distributions.
@@ -1274,6 +1279,7 @@ block_krylov_eigenpairs(const Sparse_matrix& L, const Eigen::VectorXd& mass, dou
                            std::to_string(options.maximum_iterations) + " steps; raise maximum_iterations or krylov_dimension");
 }
 
+#ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_SPECTRA
 /// Spectra's shift-invert Lanczos for the `wanted` smallest pairs, with the multiplicity
 /// verification rounds of `Laplacian_eigen_options::verify_multiplicities`; ascending, M-normalised.
 inline std::vector<std::pair<double, Eigen::VectorXd> >
@@ -1325,6 +1331,22 @@ lanczos_eigenpairs(const Sparse_matrix& L, const Sparse_matrix& M, double sigma,
   }
   return pairs;
 }
+#else
+/// Built without Spectra: the block Krylov solver with its default sizes and the given tolerance
+/// (the same pairs, to that tolerance); ascending, M-normalised.
+inline std::vector<std::pair<double, Eigen::VectorXd> >
+lanczos_eigenpairs(const Sparse_matrix& L, const Sparse_matrix& M, double sigma, std::size_t wanted,
+                   const Laplacian_eigen_options& options)
+{
+  Laplacian_eigen_options block;
+  block.tolerance = options.tolerance;
+  const std::pair<Eigen::VectorXd, Eigen::MatrixXd> found =
+      block_krylov_eigenpairs(L, Eigen::VectorXd(M.diagonal()), sigma, Eigen::Index(wanted), block);
+  std::vector<std::pair<double, Eigen::VectorXd> > pairs;
+  for(Eigen::Index k = 0; k < found.first.size(); ++k) pairs.emplace_back(found.first[k], found.second.col(k));
+  return pairs;
+}
+#endif // CGAL_SURFACE_MESH_CUT_GRAPH_HAS_SPECTRA
 
 } // namespace internal
 

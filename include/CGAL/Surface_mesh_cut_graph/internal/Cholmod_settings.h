@@ -20,9 +20,7 @@ namespace internal {
 /// fronts). Measured on the benchmark's genus-1 plate Laplacians (2026-12-13, serial OpenBLAS,
 /// CHOLMOD's OpenMP regions kept serial by Serial_openmp_scope), simplicial / supernodal
 /// factorization: 0.20 / 0.17 ms at 300 rows, 0.67 / 0.44 at 1k, 6.8 / 2.6 at 5k, 19 / 5.5 at 10k,
-/// 108 / 21 at 30k. (The earlier threshold of 50000 dated from before that scope, when libgomp's
-/// system call at the end of each of the supernodal factorization's OpenMP regions made it slower
-/// than the simplicial one below about 50k rows.)
+/// 108 / 21 at 30k.
 constexpr Eigen::Index cholmod_supernodal_threshold = 1000;
 
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
