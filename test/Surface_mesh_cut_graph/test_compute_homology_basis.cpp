@@ -135,9 +135,26 @@ std::size_t pieces_after_cutting(const Surface_mesh& m, const std::vector<const 
   return pieces;
 }
 
-// Checks a basis of `tm` against what a basis must be, from the refined surface and the loops only.
-void check_basis(const Surface_mesh& tm, const SMCG::Homology_basis& basis, const std::string& what)
+// The corners of every face of `tm`, in the order of the barycentric coordinates of `Input_location`.
+template <class TM>
+std::vector<std::array<Point_3, 3> > face_corners(const TM& tm)
 {
+  std::vector<std::array<Point_3, 3> > corners;
+  auto vpm = get(CGAL::vertex_point, tm);
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    corners.push_back({{get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm))}});
+  }
+  return corners;
+}
+
+// Checks a basis of `tm` against what a basis must be, from the refined surface and the loops only;
+// `corners` are those of the faces of the mesh the basis was computed on (`tm` by default).
+void check_basis(const Surface_mesh& tm, const SMCG::Homology_basis& basis, const std::string& what,
+                 std::vector<std::array<Point_3, 3> > corners = {})
+{
+  if(corners.empty()) corners = face_corners(tm);
   SCOPED_TRACE(what);
   const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
   const std::size_t g = std::size_t(input.genus);
@@ -151,21 +168,14 @@ void check_basis(const Surface_mesh& tm, const SMCG::Homology_basis& basis, cons
   EXPECT_EQ(t.boundaries, input.boundaries);
   EXPECT_EQ(t.components, input.components);
   EXPECT_NEAR(PMP::area(refined), PMP::area(tm), 1e-9 * PMP::area(tm));
-  std::vector<Vertex> by_index(vertices(tm).begin(), vertices(tm).end());
-  std::vector<std::array<std::size_t, 3> > input_faces;
-  for(auto f : faces(tm))
-  {
-    const Halfedge h = tm.halfedge(f);
-    input_faces.push_back({{std::size_t(tm.source(h)), std::size_t(tm.target(h)), std::size_t(tm.target(tm.next(h)))}});
-  }
   double worst = 0.;
   for(std::size_t k = 0; k < basis.points.size(); ++k)
   {
     const SMCG::Input_location& location = basis.locations[k];
-    ASSERT_LT(location.face, input_faces.size());
+    ASSERT_LT(location.face, corners.size());
     double p[3] = {0., 0., 0.};
     for(int c = 0; c < 3; ++c)
-      for(int i = 0; i < 3; ++i) p[i] += location.barycentric[c] * tm.point(by_index[input_faces[location.face][c]])[i];
+      for(int i = 0; i < 3; ++i) p[i] += location.barycentric[c] * corners[location.face][c][i];
     for(int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(p[i] - basis.points[k][i]));
   }
   EXPECT_LT(worst, 1e-9 * basis.diagonal);
@@ -291,6 +301,22 @@ TEST(compute_homology_basis, GeneratedMeshes)
     }
 }
 
+// On Polyhedron_3 (its halfedges in another order, so the cuts may differ).
+TEST(compute_homology_basis, Polyhedron)
+{
+  for(int boundaries : {0, 2})
+  {
+    Surface_mesh tm = generate_surface(3, boundaries, 4);
+    const Polyhedron polyhedron = convert<Polyhedron>(tm);
+    auto f = get(CGAL::dynamic_vertex_property_t<double>(), polyhedron);
+    const Height h = height(tm);
+    auto v = vertices(tm).begin();
+    for(auto w : vertices(polyhedron)) put(f, w, h[*v++]);
+    const SMCG::Homology_basis basis = SMCG::compute_homology_basis(polyhedron, f);
+    check_basis(tm, basis, "Polyhedron_3, genus 3, boundaries " + std::to_string(boundaries), face_corners(polyhedron));
+  }
+}
+
 // A genus-0 mesh has no loop a_i or b_i, only its boundaries.
 TEST(compute_homology_basis, GenusZero)
 {
@@ -300,8 +326,9 @@ TEST(compute_homology_basis, GenusZero)
   EXPECT_EQ(basis.genus, 0u);
 }
 
-// Every data-set mesh of genus 1..20 that the topology check accepts, and the length of the
-// closed ones against the greedy shortest system.
+// Every data-set mesh of genus 1..20 (up to 60000 vertices) that the topology check accepts; the
+// closed ones against the greedy shortest system: a table row each, | mesh | genus | vertices |
+// length of the basis | length of the greedy system | ratio | turning per diagonal of both |.
 TEST(compute_homology_basis, DataSetMeshes)
 {
   std::set<std::string> done;
@@ -345,6 +372,7 @@ TEST(compute_homology_basis, DataSetMeshes)
     }
   }
   for(const auto& r : reasons) std::cout << "  not computed " << r.first << ": " << r.second << "\n";
-  for(const char* required : {"eight.off", "knot1.off", "rotor.off", "pinion.off"})
+  for(const char* required : {"eight.off", "knot1.off", "rotor.off", "pinion.off", "turbine.off", "couplingdown.off",
+                              "elephant-with-holes.off", "b9_mesh.off"})
     EXPECT_TRUE(done.count(required)) << required << ": " << reasons[required];
 }

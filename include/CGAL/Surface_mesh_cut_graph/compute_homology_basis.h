@@ -158,8 +158,8 @@ double input_diagonal(const TriangleMesh& tm)
 ///
 /// b_i is the shortest edge path of the cut surface M* from one side of a_i to the point of the
 /// other side where it started, tried from `Homology_basis_options::dual_loop_tries` start points
-/// and through vertices of M* on no a_j and no side of a cut, so that it meets no other a_j (it may
-/// run along input boundaries). The
+/// and through interior vertices of M* (where there is no such path, along the input boundaries
+/// where no a_j runs, then through any of their vertices), so that it crosses no other a_j. The
 /// loops b_i are traced one after the other, each avoiding the vertices of the earlier ones, so
 /// that they are pairwise disjoint: a_i . b_j = δ_ij and a_i . a_j = b_i . b_j = 0 (algebraic
 /// intersection numbers, b_i crossing a_i from its right to its left, the surface oriented by its
@@ -194,10 +194,10 @@ Homology_basis compute_homology_basis(const TriangleMesh& tm, VertexScalarMap f,
   std::vector<std::size_t> meridians;
   for(const Handle_cut& cut : cutter.cuts())
     if(cut.kind == Handle_cut::genus_lowering) meridians.push_back(cut.meridian);
-  // The dual loops avoid the meridians (which may run along input boundaries) and each other.
-  std::vector<bool> used(tracer.number_of_cut_surface_vertices(), false);
   std::vector<std::vector<std::size_t> > a = tracer.meridian_loops(meridians);
-  for(const std::vector<std::size_t>& loop : a) tracer.mark(loop, used);
+  std::vector<bool> on_meridian(tracer.number_of_cut_surface_vertices(), false);
+  for(const std::vector<std::size_t>& loop : a) tracer.mark(loop, on_meridian);
+  std::vector<bool> used(tracer.number_of_cut_surface_vertices(), false); // by the dual loops so far
   for(std::size_t i = 0; i < meridians.size(); ++i)
   {
     Homology_loop meridian, dual;
@@ -205,7 +205,7 @@ Homology_basis compute_homology_basis(const TriangleMesh& tm, VertexScalarMap f,
     dual.kind = Homology_loop::dual;
     meridian.index = dual.index = i;
     meridian.vertices = std::move(a[i]);
-    dual.vertices = tracer.dual_loop(meridians[i], used, options.dual_loop_tries);
+    dual.vertices = tracer.dual_loop(meridians[i], on_meridian, used, options.dual_loop_tries);
     result.loops.push_back(std::move(meridian));
     result.loops.push_back(std::move(dual));
   }

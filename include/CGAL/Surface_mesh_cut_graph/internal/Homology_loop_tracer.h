@@ -121,13 +121,14 @@ public:
   }
 
   /// The dual loop of cut `cut`: the shortest edge path of M* from a vertex inside its side
-  /// gamma_i^+ to the vertex of gamma_i^- at the same point, through vertices that are not `used`
-  /// (mark the meridian loops first, see `mark`) and inside M* (else, if there is no such path,
-  /// on no side of a cut), closed across the meridian; as a cycle of R that crosses the meridian
-  /// from gamma_i^+ to gamma_i^-. Its interior vertices are marked in `used`. Tried from `tries` start
+  /// gamma_i^+ to the vertex of gamma_i^- at the same point, through vertices that are not `used`,
+  /// closed across the meridian: inside M* where it can, else along input boundaries off the
+  /// meridians (`on_meridian`, by vertex of M*, see `mark`), else through any vertex of the input
+  /// boundaries along interior edges; as a cycle of R that crosses the meridian from gamma_i^+ to gamma_i^-. Its interior vertices are marked in `used`. Tried from `tries` start
   /// vertices spread along the side and from the two ends of the shortest path between the sides.
   /// Cost: O(tries n log n). \throws `std::runtime_error` when no such path exists.
-  std::vector<std::size_t> dual_loop(std::size_t cut, std::vector<bool>& used, std::size_t tries) const
+  std::vector<std::size_t> dual_loop(std::size_t cut, const std::vector<bool>& on_meridian, std::vector<bool>& used,
+                                     std::size_t tries) const
   {
     // Vertices inside each side (both border halfedges at them on that side), by weld class.
     std::map<std::size_t, std::size_t> plus, minus;
@@ -143,10 +144,15 @@ public:
     }
     if(ends.empty())
       throw std::runtime_error("homology basis: meridian " + std::to_string(cut + 1) + " has no vertex inside its sides");
-    // Inside M* if it can, else along input boundaries too.
+    // Inside M* if it can; else along the input boundaries too where no meridian runs; else through
+    // the vertices of meridians closed along the boundary, but never along a boundary edge
+    // (touching such a meridian from inside does not cross it).
     std::vector<std::size_t> best =
-      shortest_crossing(ends, [&](std::size_t v) { return !on_border_[v] && !used[v]; }, tries);
-    if(best.empty()) best = shortest_crossing(ends, [&](std::size_t v) { return !on_cut_side_[v] && !used[v]; }, tries);
+      shortest_crossing(ends, [&](std::size_t w, std::size_t) { return !on_border_[w] && !used[w]; }, tries);
+    if(best.empty())
+      best = shortest_crossing(ends, [&](std::size_t w, std::size_t) { return !on_cut_side_[w] && !used[w] && !on_meridian[w]; }, tries);
+    if(best.empty())
+      best = shortest_crossing(ends, [&](std::size_t w, std::size_t e) { return !on_cut_side_[w] && !used[w] && !along_border_[e]; }, tries);
     if(best.empty())
       throw std::runtime_error("homology basis: no path across meridian " + std::to_string(cut + 1) +
                                " avoids the other loops (the mesh is too coarse around it)");
@@ -191,13 +197,13 @@ public:
     return result;
   }
 
-  /// Marks in `used` (by vertex of M*) the vertices of M* on `loop` (a cycle of R).
-  void mark(const std::vector<std::size_t>& loop, std::vector<bool>& used) const
+  /// Marks in `marks` (by vertex of M*) the vertices of M* on `loop` (a cycle of R).
+  void mark(const std::vector<std::size_t>& loop, std::vector<bool>& marks) const
   {
     std::vector<bool> on_loop(points_.size(), false);
     for(std::size_t v : loop) on_loop[v] = true;
     for(std::size_t v = 0; v < welded_.size(); ++v)
-      if(on_loop[welded_[v]]) used[v] = true;
+      if(on_loop[welded_[v]]) marks[v] = true;
   }
 
   /// The number of vertices of M*, the size of `used` in `dual_loop`.
@@ -262,6 +268,7 @@ private:
         for(halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, mesh), mesh))
         {
           neighbour_.push_back(get(index, source(h, mesh)));
+          along_border_.push_back(is_border_edge(h, mesh));
         }
       offset_[i + 1] = neighbour_.size();
     }
@@ -365,7 +372,8 @@ private:
   }
 
   // Dijkstra over the edges of M* from `starts` to the first vertex for which `is_target` holds,
-  // entering only targets and `passable` vertices (starts are left, never entered); returns the
+  // entering only targets and vertices w that are `passable(w, e)` along the edge of neighbour
+  // entry e (starts are left, never entered); returns the
   // target (npos if none is reached), with the predecessor of every reached vertex.
   template <class IsTarget, class Passable>
   std::size_t shortest_path(const std::vector<std::size_t>& starts, const IsTarget& is_target, const Passable& passable,
@@ -380,7 +388,7 @@ private:
       for(std::size_t e = offset_[v]; e < offset_[v + 1]; ++e)
       {
         const std::size_t w = neighbour_[e];
-        if((is_target(w) || passable(w)) && relax(w, d + distance_between(v, w))) predecessor[w] = v;
+        if((is_target(w) || passable(w, e)) && relax(w, d + distance_between(v, w))) predecessor[w] = v;
       }
     };
     return search_shortest_paths(starts, boost::make_iterator_property_map(distance.begin(), boost::typed_identity_property_map<std::size_t>()),
@@ -419,6 +427,7 @@ private:
   std::vector<std::array<double, 3> > m_points_;
   std::vector<Input_location> m_locations_;
   std::vector<std::size_t> offset_, neighbour_;
+  std::vector<bool> along_border_; // of each neighbour: the edge to it is a border edge
   std::vector<bool> on_border_, on_cut_side_; // on a border halfedge, on one of a side of a cut
   std::vector<std::array<std::size_t, 3> > mesh_triangles_;
   std::vector<Border_halfedge> border_;
