@@ -14,7 +14,7 @@
 #include <CGAL/Surface_mesh_cut_graph/compute_homology_basis.h>
 
 #include <iostream>
-#include <map>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -45,20 +45,24 @@ std::string loops_help()
          "not be written.\n";
 }
 
-// The loops as polylines: only the points they use, each loop closed by repeating its first point.
+// The loops as closed polylines (the curves drawn, `Homology_loop::points`), each closed by
+// repeating its first point.
 void write_loops_obj(std::ostream& out, const SMCG::Homology_basis& basis, const std::string& path)
 {
   out << "# cut_graph loops " << path << ": homology basis, " << basis.loops.size() << " loops\n";
-  std::map<std::size_t, std::size_t> number; // point -> OBJ vertex number
   for(const SMCG::Homology_loop& loop : basis.loops)
-    for(std::size_t v : loop.vertices)
-      if(number.emplace(v, number.size() + 1).second)
-        out << "v " << basis.points[v][0] << " " << basis.points[v][1] << " " << basis.points[v][2] << "\n";
+    for(const SMCG::Loop_point& p : loop.points)
+    {
+      const std::array<double, 3> x = SMCG::internal::position(basis.points, p);
+      out << "v " << x[0] << " " << x[1] << " " << x[2] << "\n";
+    }
+  std::size_t first = 1;
   for(const SMCG::Homology_loop& loop : basis.loops)
   {
     out << "g " << loop.name() << "\nl";
-    for(std::size_t v : loop.vertices) out << " " << number[v];
-    out << " " << number[loop.vertices.front()] << "\n";
+    for(std::size_t k = 0; k < loop.points.size(); ++k) out << " " << first + k;
+    out << " " << first << "\n";
+    first += loop.points.size();
   }
 }
 
@@ -77,7 +81,8 @@ Json loops_report(const std::string& path, const std::string& function, const SM
   {
     Json l = Json::object();
     l["name"] = loop.name();
-    l["vertices"] = loop.vertices.size();
+    l["points"] = loop.points.size();
+    l["straightened"] = loop.is_straightened;
     l["length"] = loop.length;
     l["total_turning_degrees"] = loop.total_turning;
     l["turning_per_diagonal"] = loop.turning_per_diagonal;

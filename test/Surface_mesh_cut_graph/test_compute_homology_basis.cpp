@@ -149,6 +149,97 @@ std::vector<std::array<Point_3, 3> > face_corners(const TM& tm)
   return corners;
 }
 
+// The loop's curve along its vertices.
+void run_along_vertices(SMCG::Homology_loop& loop)
+{
+  loop.points.clear();
+  for(std::size_t k = 0; k < loop.vertices.size(); ++k)
+    loop.points.push_back({loop.vertices[k], loop.vertices[(k + 1) % loop.vertices.size()], 0.});
+}
+
+// The faces of `m` a curve of loop points runs through: for two consecutive points, the faces that
+// hold both (around a vertex point, all its faces; around an edge point, the faces of its edge).
+std::set<Surface_mesh::Face_index> faces_along(const Surface_mesh& m, const std::vector<SMCG::Loop_point>& points)
+{
+  auto around = [&](const SMCG::Loop_point& p) {
+    std::set<Surface_mesh::Face_index> result;
+    if(p.t <= 0. || p.t >= 1.)
+    {
+      for(auto f : CGAL::faces_around_target(m.halfedge(Vertex(Surface_mesh::size_type(p.t <= 0. ? p.source : p.target))), m))
+        if(f != Surface_mesh::null_face()) result.insert(f);
+    }
+    else
+    {
+      const Halfedge h = halfedge_between(m, p.source, p.target);
+      for(Halfedge g : {h, m.opposite(h)})
+        if(!m.is_border(g)) result.insert(m.face(g));
+    }
+    return result;
+  };
+  std::set<Surface_mesh::Face_index> faces;
+  for(std::size_t k = 0; k < points.size(); ++k)
+  {
+    const auto here = around(points[k]), next = around(points[(k + 1) % points.size()]);
+    std::size_t common = 0;
+    for(auto f : here)
+      if(next.count(f)) { faces.insert(f); ++common; }
+    EXPECT_GT(common, 0u) << "points " << k << " and " << k + 1 << " of a curve share no face";
+  }
+  return faces;
+}
+
+// The curves drawn: on edges of the refined surface, each consecutive pair on a face, starting at
+// the loop's first vertex; a straightened b_i no longer than its path, off the meridians' edges and
+// vertices, and no two b_i through a common face.
+void check_curves(const Surface_mesh& refined, const SMCG::Homology_basis& basis, std::size_t g)
+{
+  std::set<std::pair<std::size_t, std::size_t> > meridian_edges;
+  std::set<std::size_t> meridian_vertices;
+  for(std::size_t i = 0; i < g; ++i)
+  {
+    const std::vector<std::size_t>& a = basis.loops[2 * i].vertices;
+    for(std::size_t k = 0; k < a.size(); ++k)
+    {
+      meridian_edges.insert(std::minmax(a[k], a[(k + 1) % a.size()]));
+      meridian_vertices.insert(a[k]);
+    }
+  }
+  std::vector<std::set<Surface_mesh::Face_index> > dual_faces;
+  std::size_t straightened = 0;
+  for(const SMCG::Homology_loop& loop : basis.loops)
+  {
+    ASSERT_GE(loop.points.size(), 2u) << loop.name();
+    for(const SMCG::Loop_point& p : loop.points)
+    {
+      ASSERT_NE(halfedge_between(refined, p.source, p.target), Surface_mesh::null_halfedge()) << loop.name();
+      ASSERT_TRUE(p.t >= 0. && p.t <= 1.) << loop.name();
+    }
+    const SMCG::Loop_point& first = loop.points.front();
+    EXPECT_EQ(first.t <= 0. ? first.source : first.target, loop.vertices.front()) << loop.name();
+    const std::set<Surface_mesh::Face_index> faces = faces_along(refined, loop.points);
+    if(loop.kind != SMCG::Homology_loop::dual) continue;
+    dual_faces.push_back(faces);
+    if(!loop.is_straightened) continue;
+    ++straightened;
+    SMCG::Homology_loop path = loop;
+    run_along_vertices(path);
+    SMCG::internal::measure_loop(basis.points, basis.diagonal, path);
+    EXPECT_LE(loop.length, path.length * (1. + 1e-9)) << loop.name();
+    for(std::size_t k = 1; k < loop.points.size(); ++k)
+    {
+      const SMCG::Loop_point& p = loop.points[k];
+      if(p.t <= 0. || p.t >= 1.)
+        EXPECT_FALSE(meridian_vertices.count(p.t <= 0. ? p.source : p.target)) << loop.name() << " touches a meridian";
+      else
+        EXPECT_FALSE(meridian_edges.count(std::minmax(p.source, p.target))) << loop.name() << " crosses a meridian's edge";
+    }
+  }
+  for(std::size_t i = 0; i < dual_faces.size(); ++i)
+    for(std::size_t j = i + 1; j < dual_faces.size(); ++j)
+      for(auto f : dual_faces[i]) EXPECT_FALSE(dual_faces[j].count(f)) << "b_" << i + 1 << " and b_" << j + 1 << " share a face";
+  if(g > 0) std::cout << "    " << straightened << " of " << g << " dual loops straightened\n";
+}
+
 // Checks a basis of `tm` against what a basis must be, from the refined surface and the loops only;
 // `corners` are those of the faces of the mesh the basis was computed on (`tm` by default).
 void check_basis(const Surface_mesh& tm, const SMCG::Homology_basis& basis, const std::string& what,
@@ -221,6 +312,7 @@ void check_basis(const Surface_mesh& tm, const SMCG::Homology_basis& basis, cons
   for(const auto* loop : b)
     for(std::size_t v : *loop) touches_boundary = touches_boundary || refined.is_border(Vertex(Surface_mesh::size_type(v)));
   if(!touches_boundary) EXPECT_EQ(pieces_after_cutting(refined, ab), input.components);
+  check_curves(refined, basis, g);
 }
 
 // Length and turning of a system of loops.
@@ -273,6 +365,7 @@ System_measures greedy_system(const Surface_mesh& tm, std::size_t root, double d
       for(std::size_t v = std::size_t(tm.vertex(e, 0)); v != n; v = parent[v]) loop.vertices.push_back(v);
       std::reverse(loop.vertices.begin(), loop.vertices.end());
       for(std::size_t v = std::size_t(tm.vertex(e, 1)); v != root; v = parent[v]) loop.vertices.push_back(v);
+      run_along_vertices(loop);
       SMCG::internal::measure_loop(points, diagonal, loop);
       EXPECT_NEAR(loop.length, loop_length(e), 1e-9 * loop.length);
       ++result.loops;

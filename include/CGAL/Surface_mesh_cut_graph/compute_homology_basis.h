@@ -34,7 +34,22 @@ namespace Surface_mesh_cut_graph {
 /// \addtogroup PkgSurfaceMeshCutGraphCut
 /// @{
 
-/// One loop of a `Homology_basis`: a closed edge path of the refined surface.
+/// A point of a loop on the refined surface of a `Homology_basis`: on its edge from point `source`
+/// to point `target`, at `(1 - t) * source + t * target` (`t == 0` at `source`).
+struct Loop_point
+{
+  /// The point of `Homology_basis::points` at the start of the edge.
+  std::size_t source = 0;
+  /// The point of `Homology_basis::points` at the end of the edge.
+  std::size_t target = 0;
+  /// Where the point lies along the edge, in [0, 1].
+  double t = 0.;
+};
+
+/// One loop of a `Homology_basis`: a closed edge path of the refined surface (`vertices`, the loop
+/// whose intersection numbers are those of the basis), and the curve drawn (`points`): the same
+/// path, or for a dual loop b_i that path straightened through the faces (homotopic to it on the
+/// surface cut along the meridians, and meeting no other b_j).
 struct Homology_loop
 {
   /// What the loop is.
@@ -50,9 +65,14 @@ struct Homology_loop
   std::size_t index = 0;
   /// The vertices of `Homology_basis::points` along the loop; the last one is followed by the first.
   std::vector<std::size_t> vertices;
-  /// 3D length of the loop.
+  /// The curve of the loop, closed (the last point is followed by the first), starting at `vertices[0]`;
+  /// two consecutive points lie on a common triangle.
+  std::vector<Loop_point> points;
+  /// Whether `points` is straightened (else it runs along `vertices`).
+  bool is_straightened = false;
+  /// 3D length of the curve `points`.
   double length = 0.;
-  /// Sum over the vertices of the loop of the turning angle (degrees, 0 where it goes straight on).
+  /// Sum over the points of the curve of the turning angle (degrees, 0 where it goes straight on).
   double total_turning = 0.;
   /// `total_turning / (length / diagonal)`, the diagonal of the input's bounding box: the turning
   /// per diagonal of loop length, as for cuts (`Cut_measures`).
@@ -103,17 +123,28 @@ struct Homology_basis_options
   /// Start vertices tried along each meridian for its dual loop, besides the two ends of the
   /// shortest path between its sides: more give shorter loops b_i, at one Dijkstra each.
   std::size_t dual_loop_tries = 8;
+  /// Whether the dual loops are straightened through the faces (each kept only where it then
+  /// meets no other dual loop and turns less per diagonal of length than its edge path: crossing
+  /// edges between faces at an angle turns a straightened curve too).
+  bool straighten_dual_loops = true;
 };
 
 namespace internal {
 
-// Fills the length and the turning of `loop` (closed) from the points.
+// The position of a loop point.
+inline std::array<double, 3> position(const std::vector<std::array<double, 3> >& points, const Loop_point& p)
+{
+  const auto& a = points[p.source];
+  const auto& b = points[p.target];
+  return {{(1. - p.t) * a[0] + p.t * b[0], (1. - p.t) * a[1] + p.t * b[1], (1. - p.t) * a[2] + p.t * b[2]}};
+}
+
+// Fills the length and the turning of the curve of `loop` (closed) from the points.
 inline void measure_loop(const std::vector<std::array<double, 3> >& points, double diagonal, Homology_loop& loop)
 {
-  const std::size_t n = loop.vertices.size();
+  const std::size_t n = loop.points.size();
   auto difference = [&](std::size_t k) {
-    const auto& p = points[loop.vertices[k % n]];
-    const auto& q = points[loop.vertices[(k + 1) % n]];
+    const std::array<double, 3> p = position(points, loop.points[k % n]), q = position(points, loop.points[(k + 1) % n]);
     return std::array<double, 3>{{q[0] - p[0], q[1] - p[1], q[2] - p[2]}};
   };
   auto norm = [](const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
@@ -164,10 +195,13 @@ double input_diagonal(const TriangleMesh& tm)
 /// that they are pairwise disjoint: a_i . b_j = δ_ij and a_i . a_j = b_i . b_j = 0 (algebraic
 /// intersection numbers, b_i crossing a_i from its right to its left, the surface oriented by its
 /// faces). The loops are edge cycles of the input refined along the meridians
-/// (`Homology_basis::triangles`), every vertex with its place on the input.
+/// (`Homology_basis::triangles`), every vertex with its place on the input; with
+/// `Homology_basis_options::straighten_dual_loops`, each b_i is also drawn straightened through the
+/// faces (`Homology_loop::points`, the curve the lengths and turnings measure) where that keeps it
+/// off the other b_j and makes it no less smooth.
 ///
 /// Cost: one Reeb graph and one `Handle_cutter` (see there), then O(g t n log n) for the dual loops
-/// (t the number of tries, n the size of M*).
+/// (t the number of tries, n the size of M*) and O(g m) for their straightening (m their sizes).
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` whose faces are triangles (`Surface_mesh`,
 /// `Polyhedron_3`).
@@ -198,6 +232,8 @@ Homology_basis compute_homology_basis(const TriangleMesh& tm, VertexScalarMap f,
   std::vector<bool> on_meridian(tracer.number_of_cut_surface_vertices(), false);
   for(const std::vector<std::size_t>& loop : a) tracer.mark(loop, on_meridian);
   std::vector<bool> used(tracer.number_of_cut_surface_vertices(), false); // by the dual loops so far
+  typedef typename internal::Homology_loop_tracer<TriangleMesh, Cutter>::Curve Curve;
+  std::vector<Curve> curves(meridians.size());
   for(std::size_t i = 0; i < meridians.size(); ++i)
   {
     Homology_loop meridian, dual;
@@ -205,9 +241,34 @@ Homology_basis compute_homology_basis(const TriangleMesh& tm, VertexScalarMap f,
     dual.kind = Homology_loop::dual;
     meridian.index = dual.index = i;
     meridian.vertices = std::move(a[i]);
-    dual.vertices = tracer.dual_loop(meridians[i], on_meridian, used, options.dual_loop_tries);
+    dual.vertices = tracer.dual_loop(meridians[i], on_meridian, used, options.dual_loop_tries, curves[i]);
     result.loops.push_back(std::move(meridian));
     result.loops.push_back(std::move(dual));
+  }
+  auto draw_dual = [&](std::size_t i) {
+    Homology_loop& dual = result.loops[2 * i + 1];
+    dual.points.clear();
+    for(const auto& p : tracer.points_on_refined_surface(curves[i])) dual.points.push_back({p.first[0], p.first[1], p.second});
+    internal::measure_loop(result.points, result.diagonal, dual);
+  };
+  for(std::size_t i = 0; i < curves.size(); ++i) draw_dual(i);
+  for(std::size_t i = 0; i < curves.size() && options.straighten_dual_loops; ++i)
+  {
+    std::set<typename boost::graph_traits<TriangleMesh>::face_descriptor> occupied;
+    for(std::size_t j = 0; j < curves.size(); ++j)
+      if(j != i)
+      {
+        const auto faces = tracer.faces_along(curves[j]);
+        occupied.insert(faces.begin(), faces.end());
+      }
+    const Curve path = curves[i];
+    const double turning = result.loops[2 * i + 1].turning_per_diagonal;
+    if(!tracer.straighten(curves[i], occupied)) continue;
+    draw_dual(i);
+    result.loops[2 * i + 1].is_straightened = result.loops[2 * i + 1].turning_per_diagonal <= turning;
+    if(result.loops[2 * i + 1].is_straightened) continue;
+    curves[i] = path; // the path turns less per length: keep it
+    draw_dual(i);
   }
   std::size_t j = 0;
   for(std::vector<std::size_t>& cycle : tracer.boundary_loops())
@@ -218,6 +279,10 @@ Homology_basis compute_homology_basis(const TriangleMesh& tm, VertexScalarMap f,
     h.vertices = std::move(cycle);
     result.loops.push_back(std::move(h));
   }
+  for(Homology_loop& loop : result.loops)
+    if(loop.points.empty())
+      for(std::size_t k = 0; k < loop.vertices.size(); ++k)
+        loop.points.push_back({loop.vertices[k], loop.vertices[(k + 1) % loop.vertices.size()], 0.});
   for(Homology_loop& loop : result.loops) internal::measure_loop(result.points, result.diagonal, loop);
   return result;
 }

@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
 #include <CGAL/Surface_mesh_cut_graph/Handle_cutter.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Curve_straightening.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Shortest_paths.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -25,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -46,6 +48,7 @@ class Homology_loop_tracer
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
 
   struct Border_halfedge
   {
@@ -55,6 +58,8 @@ class Homology_loop_tracer
 
 public:
   static constexpr std::size_t npos = (std::numeric_limits<std::size_t>::max)();
+  /// A curve on M*, through its faces.
+  typedef std::vector<Edge_point<TriangleMesh> > Curve;
 
   /// Reads `cutter.mesh()` and welds the sides of its cuts.
   /// \throws `std::runtime_error` if the welded surface does not have the Euler characteristic of the input.
@@ -124,11 +129,13 @@ public:
   /// gamma_i^+ to the vertex of gamma_i^- at the same point, through vertices that are not `used`,
   /// closed across the meridian: inside M* where it can, else along input boundaries off the
   /// meridians (`on_meridian`, by vertex of M*, see `mark`), else through any vertex of the input
-  /// boundaries along interior edges; as a cycle of R that crosses the meridian from gamma_i^+ to gamma_i^-. Its interior vertices are marked in `used`. Tried from `tries` start
+  /// boundaries along interior edges; as a cycle of R that crosses the meridian from gamma_i^+ to
+  /// gamma_i^-. Its interior vertices are marked in `used`; `curve` gets the path on M* (from its
+  /// end on gamma_i^- to its start on gamma_i^+), for `straighten`. Tried from `tries` start
   /// vertices spread along the side and from the two ends of the shortest path between the sides.
   /// Cost: O(tries n log n). \throws `std::runtime_error` when no such path exists.
   std::vector<std::size_t> dual_loop(std::size_t cut, const std::vector<bool>& on_meridian, std::vector<bool>& used,
-                                     std::size_t tries) const
+                                     std::size_t tries, Curve& curve) const
   {
     // Vertices inside each side (both border halfedges at them on that side), by weld class.
     std::map<std::size_t, std::size_t> plus, minus;
@@ -163,7 +170,71 @@ public:
       loop.push_back(welded_[best[k]]);
       if(k > 0) used[best[k]] = true;
     }
+    const TriangleMesh& mesh = cutter_.mesh();
+    curve.clear();
+    for(std::size_t k = 0; k + 1 < best.size(); ++k)
+      curve.push_back({halfedge(by_index_[best[k]], by_index_[best[k + 1]], mesh).first, 0.});
+    curve.push_back({curve.back().halfedge, 1.});
     return loop;
+  }
+
+  /// Straightens `curve` (a dual loop's path from `dual_loop`) on M* with its ends kept
+  /// (`straighten_curve`, the geodesic of the strip of faces it crosses, then flips over interior
+  /// vertices), unless it touches the border of M* between its ends; `occupied` are the faces of
+  /// M* along the other curves (`faces_along`): the straightened curve is kept only if it runs
+  /// through none of them. Returns whether `curve` was replaced. Cost O(m) per round for m points.
+  bool straighten(Curve& curve, const std::set<face_descriptor>& occupied) const
+  {
+    const TriangleMesh& mesh = cutter_.mesh();
+    for(std::size_t k = 1; k + 1 < curve.size(); ++k)
+      if(on_border_[index_of(source(curve[k].halfedge, mesh))]) return false;
+    Surface_curve<TriangleMesh> candidate;
+    candidate.points = curve;
+    if(!straighten_curve(mesh, get(CGAL::vertex_point, mesh), candidate)) return false;
+    for(face_descriptor f : faces_along(candidate.points))
+      if(occupied.count(f)) return false;
+    curve = std::move(candidate.points);
+    return true;
+  }
+
+  /// The faces of M* that `curve` runs through (both faces of an edge it runs along).
+  std::set<face_descriptor> faces_along(const Curve& curve) const
+  {
+    const TriangleMesh& mesh = cutter_.mesh();
+    auto around = [&](const Edge_point<TriangleMesh>& p) {
+      std::set<face_descriptor> result;
+      if(p.t <= 0. || p.t >= 1.)
+      {
+        const vertex_descriptor v = p.t <= 0. ? source(p.halfedge, mesh) : target(p.halfedge, mesh);
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, mesh), mesh))
+          if(!is_border(h, mesh)) result.insert(face(h, mesh));
+      }
+      else
+        for(halfedge_descriptor h : {p.halfedge, opposite(p.halfedge, mesh)})
+          if(!is_border(h, mesh)) result.insert(face(h, mesh));
+      return result;
+    };
+    std::set<face_descriptor> faces;
+    for(std::size_t k = 0; k + 1 < curve.size(); ++k)
+    {
+      const std::set<face_descriptor> here = around(curve[k]), next = around(curve[k + 1]);
+      std::set_intersection(here.begin(), here.end(), next.begin(), next.end(), std::inserter(faces, faces.end()));
+    }
+    return faces;
+  }
+
+  /// `curve` (from `dual_loop`, possibly straightened) as a cycle on R: per point the two vertices
+  /// of R of its edge and the parameter along it; the last point (welded to the first) left out.
+  std::vector<std::pair<std::array<std::size_t, 2>, double> > points_on_refined_surface(const Curve& curve) const
+  {
+    const TriangleMesh& mesh = cutter_.mesh();
+    std::vector<std::pair<std::array<std::size_t, 2>, double> > points;
+    for(std::size_t k = 0; k + 1 < curve.size(); ++k)
+    {
+      const Edge_point<TriangleMesh>& p = curve[k];
+      points.push_back({{{welded_[index_of(source(p.halfedge, mesh))], welded_[index_of(target(p.halfedge, mesh))]}}, p.t});
+    }
+    return points;
   }
 
   /// The input boundaries as cycles of R (border cycles of R, running like the border halfedges
@@ -256,6 +327,8 @@ private:
     for(vertex_descriptor v : vertices(mesh))
     {
       put(index, v, n++);
+      by_index_.push_back(v);
+      index_of_.emplace(v, n - 1);
       const auto p = get(vpm, v);
       m_points_.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
       m_locations_.push_back(cutter_.input_location(v));
@@ -401,6 +474,8 @@ private:
     return v;
   }
 
+  std::size_t index_of(vertex_descriptor v) const { return index_of_.at(v); }
+
   double distance_between(std::size_t v, std::size_t w) const
   {
     double s = 0;
@@ -424,6 +499,8 @@ private:
 
   const Cutter& cutter_;
   // M* by index.
+  std::vector<vertex_descriptor> by_index_;
+  std::map<vertex_descriptor, std::size_t> index_of_;
   std::vector<std::array<double, 3> > m_points_;
   std::vector<Input_location> m_locations_;
   std::vector<std::size_t> offset_, neighbour_;
