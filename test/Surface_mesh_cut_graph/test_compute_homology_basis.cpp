@@ -438,7 +438,7 @@ TEST(compute_homology_basis, DataSetMeshes)
     {
       const SMCG::Homology_basis basis = basis_of(tm);
       check_basis(tm, basis, name);
-      done.insert(name);
+      done.insert(name + " (g " + std::to_string(topology.genus) + ", b " + std::to_string(topology.boundaries) + ")");
       if(topology.boundaries > 0 || topology.components > 1) continue;
       System_measures greedy;
       greedy.length = std::numeric_limits<double>::infinity();
@@ -464,8 +464,13 @@ TEST(compute_homology_basis, DataSetMeshes)
       reasons[name] = e.what();
     }
   }
+  std::cout << "  computed " << done.size() << " meshes:";
+  for(const std::string& name : done) std::cout << " " << name;
+  std::cout << "\n";
   for(const auto& r : reasons) std::cout << "  not computed " << r.first << ": " << r.second << "\n";
   for(const char* required : {"eight.off", "knot1.off", "rotor.off", "pinion.off", "turbine.off", "couplingdown.off",
                               "elephant-with-holes.off", "b9_mesh.off"})
-    EXPECT_TRUE(done.count(required)) << required << ": " << reasons[required];
+    EXPECT_FALSE(reasons.count(required) || std::none_of(done.begin(), done.end(), [&](const std::string& d) {
+      return d.compare(0, std::string(required).size() + 1, std::string(required) + " ") == 0;
+    })) << required << ": " << reasons[required];
 }
