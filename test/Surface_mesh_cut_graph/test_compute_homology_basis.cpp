@@ -289,6 +289,22 @@ void check_basis(const Surface_mesh& tm, const SMCG::Homology_basis& basis, cons
     if(k < 2 * g) (k % 2 == 0 ? a : b).push_back(&loop.vertices);
   }
 
+  // The loops h_j run once along every border edge of the refined surface.
+  std::set<Surface_mesh::Edge_index> border_edges;
+  for(std::size_t k = 2 * g; k < basis.loops.size(); ++k)
+  {
+    const std::vector<std::size_t>& h = basis.loops[k].vertices;
+    for(std::size_t i = 0; i < h.size(); ++i)
+    {
+      const Surface_mesh::Edge_index e = refined.edge(halfedge_between(refined, h[i], h[(i + 1) % h.size()]));
+      EXPECT_TRUE(refined.is_border(e)) << basis.loops[k].name();
+      EXPECT_TRUE(border_edges.insert(e).second) << basis.loops[k].name() << " runs along an edge twice";
+    }
+  }
+  std::size_t number_of_border_edges = 0;
+  for(auto e : edges(refined)) number_of_border_edges += refined.is_border(e) ? 1 : 0;
+  EXPECT_EQ(border_edges.size(), number_of_border_edges);
+
   // The intersection matrix of a_1, b_1, ..., a_g, b_g is the symplectic identity.
   std::vector<const std::vector<std::size_t>*> ab;
   for(std::size_t i = 0; i < g; ++i) { ab.push_back(a[i]); ab.push_back(b[i]); }
