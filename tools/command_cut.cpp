@@ -92,7 +92,7 @@ const char* cut_help =
   "                           drawn from it with a fixed seed (default --select length)\n"
   "  --vary LIST              what --family varies, comma-separated (default meridian): meridian (each\n"
   "                           handle's meridian on its own, every contour of its path), join, weights,\n"
-  "                           linker (planar, dijkstra), unfold (every method)\n"
+  "                           linker (planar, dijkstra, dijkstra-no-param, edges-only), unfold (every method)\n"
   "  --search                 improve the selected member (or the given options) handle by handle: change\n"
   "                           one handle's meridian at a time, keep the best change that lowers the criterion\n"
   "                           (mix: normalised by the starting member), stop when no single change helps\n"
@@ -707,7 +707,8 @@ std::string member_choices(const SMCG::Member_summary& m)
   for(std::size_t position : m.meridian_positions) text += " " + std::to_string(position);
   return text + ", " + SMCG::link_variant_name(m.options.join) + " (" +
          SMCG::embedding_schedule_name(m.options.schedule) + "), " + weights_name(m.options.weights) + " weights, " +
-         SMCG::linker_name(m.options.linker) + " linker, " + SMCG::parameterization_method_name(m.options.unfolding.method);
+         SMCG::linker_name(m.options.linker) + " linker" + (m.options.edges_only ? " along edges only, " : ", ") +
+         SMCG::parameterization_method_name(m.options.unfolding.method);
 }
 
 // The small picture of member `k`'s unfolding: the schema's sides in their colours, two legend lines.

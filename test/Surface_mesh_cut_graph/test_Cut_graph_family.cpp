@@ -164,8 +164,9 @@ TEST(Cut_graph_family_enumeration, the_first_member_is_the_base_and_the_draw_is_
   vary.join = vary.weights = vary.linker = vary.unfolding = true;
   const std::vector<std::vector<std::size_t> > candidates = family.meridian_candidates(base);
   ASSERT_EQ(candidates.size(), 2u); // eight.off: genus 2
-  // joins (no source point given), weights, linkers (planar, Dijkstra, Dijkstra along edges only), unfoldings
-  std::size_t product = 3 * 5 * 3 * 7;
+  // joins (no source point given), weights, linkers (planar, Dijkstra, Dijkstra without parameterization,
+  // Dijkstra along edges only), unfoldings
+  std::size_t product = 3 * 5 * 4 * 7;
   for(const auto& handle : candidates)
   {
     ASSERT_GE(handle.size(), 2u);

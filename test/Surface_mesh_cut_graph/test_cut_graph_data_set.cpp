@@ -99,16 +99,17 @@ enum class Outcome { verified, refused, failed };
 // Failures recorded so far by the running test.
 int failures_so_far() { return ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count(); }
 
-// Runs the main job on one file and judges it (verified or refused as listed); every failure is a
-// gtest failure naming the file.
-Outcome judge_file(const std::string& name)
+// Runs the main job on one file with `options` and judges it (verified or refused as listed); every
+// failure is a gtest failure naming the file. `unrefined` (if given) tells whether the unfolded mesh
+// has the input's vertices.
+Outcome judge_file(const std::string& name, const std::string& options = "", bool* unrefined = nullptr)
 {
   SCOPED_TRACE(name);
   const std::string input = cgal_data_path(name), out = output_directory + "/" + name + ".obj";
   std::filesystem::remove(out);
   const auto start = std::chrono::steady_clock::now();
   const Program_run run = run_program("timeout", "-k 10 " + std::to_string(seconds_allowed(name)) + " " +
-                                        quoted(SMCG_CUT_GRAPH_EXECUTABLE) + " " + quoted(input) +
+                                        quoted(SMCG_CUT_GRAPH_EXECUTABLE) + " " + quoted(input) + " " + options +
                                         " --quiet -o " + quoted(out), output_directory);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << name << ": exit " << run.exit_code << ", " << seconds << " s" << (run.exit_code == 1 ? ": " + run.err : "\n");
@@ -143,24 +144,29 @@ Outcome judge_file(const std::string& name)
                                         << " boundaries, Euler characteristic " << check.charts.euler_characteristic;
   EXPECT_EQ(check.flipped, 0u) << "flipped or degenerate UV triangles";
   EXPECT_EQ(check.overlapping_boxes, 0u);
+  if(unrefined) *unrefined = check.surface.vertices == reference.topology.vertices;
   std::filesystem::remove(out);
   return Outcome::verified;
 }
 
-void check_files(const std::vector<std::string>& names)
+// Judges every file of `names` with `options`; returns how many verified outputs have the input's vertices.
+std::size_t check_files(const std::vector<std::string>& names, const std::string& options = "")
 {
   std::filesystem::create_directories(output_directory);
-  std::size_t counts[3] = {0, 0, 0};
+  std::size_t counts[3] = {0, 0, 0}, unrefined = 0;
   for(const std::string& name : names)
   {
     const int before = failures_so_far();
-    const Outcome outcome = judge_file(name);
+    bool same_vertices = false;
+    const Outcome outcome = judge_file(name, options, &same_vertices);
     ++counts[failures_so_far() > before ? static_cast<int>(Outcome::failed) : static_cast<int>(outcome)];
+    unrefined += outcome == Outcome::verified && same_vertices ? 1 : 0;
   }
-  std::cout << names.size() << " files: " << counts[0] << " verified, " << counts[1] << " refused as listed, "
-            << counts[2] << " failed\n";
+  std::cout << names.size() << " files: " << counts[0] << " verified (" << unrefined << " with the input's vertices), "
+            << counts[1] << " refused as listed, " << counts[2] << " failed\n";
   EXPECT_EQ(counts[2], 0u);
   EXPECT_EQ(counts[0] + counts[1], names.size());
+  return unrefined;
 }
 
 } // namespace
@@ -172,6 +178,17 @@ TEST(data_set, every_file_but_the_slowest)
     if(!slow_files.count(name)) names.push_back(name);
   EXPECT_EQ(names.size() + slow_files.size(), 143u) << "CGAL 5.5's data set has 143 mesh files";
   check_files(names);
+}
+
+// The whole cut along input edges: every file verified as with the defaults, cheese.off included (no
+// planar embedding to solve), and most outputs are the input mesh itself (127 of the 139 verified
+// files when this test was written: handles that crowd a coarse mesh, as on cheese.off, are cut
+// through faces).
+TEST(data_set, every_file_along_edges_only)
+{
+  const std::vector<std::string> names = cgal_mesh_names();
+  const std::size_t unrefined = check_files(names, "--edges-only");
+  EXPECT_GE(unrefined, 120u);
 }
 
 TEST(data_set, every_file)

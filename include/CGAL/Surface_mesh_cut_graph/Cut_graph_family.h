@@ -297,7 +297,7 @@ struct Family_variation
   /// the base member has one.
   bool join = false;
   bool weights = false;  ///< every `Embedding_weights`
-  bool linker = false;   ///< planar, Dijkstra (λ of the base member), and Dijkstra with `Cut_graph_options::edges_only`
+  bool linker = false;   ///< planar, Dijkstra (λ of the base member), Dijkstra without parameterization, and Dijkstra with `Cut_graph_options::edges_only`
   bool unfolding = false; ///< every `Parameterization_method`
   /// Seed of the sample drawn when the cross product is larger than the requested size.
   unsigned int seed = 1;
@@ -792,6 +792,7 @@ private:
       typedef std::pair<Linker, bool> Linking; // the linker, and whether the cut runs along edges only
       axes.push_back(axis_of(Linking(base.linker, base.edges_only),
                              std::vector<Linking>{Linking(Linker::planar, false), Linking(Linker::dijkstra, false),
+                                                  Linking(Linker::dijkstra_without_parameterization, false),
                                                   Linking(Linker::dijkstra, true)},
                              [](Cut_graph_options& o, const Linking& l) {
                                o.linker = l.first;
