@@ -6,8 +6,8 @@
 # without the optional dependencies (SuiteSparse, Spectra, TBB all OFF) in BUILD-minimal: the tests
 # of label `minimal` only, which compile and run the fallbacks (SMCG_MINIMAL=0 leaves it out). Then
 # the sanitizer stage, scripts/test_sanitized.sh: a test and the libFuzzer target built with clang
-# under AddressSanitizer and UndefinedBehaviorSanitizer, the fuzzer run for SMCG_FUZZ_SECONDS
-# (default 60) from its seed corpus (SMCG_SANITIZE=0 leaves the stage out).
+# under AddressSanitizer and UndefinedBehaviorSanitizer, the fuzzer run for SMCG_FUZZ_RUNS inputs
+# (default 2000, a fixed seed) from its seed corpus (SMCG_SANITIZE=0 leaves the stage out).
 # Usage: scripts/test.sh [build-directory]   (default: build; the other builds are BUILD-minimal
 # and BUILD-sanitize)
 set -euo pipefail

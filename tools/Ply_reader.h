@@ -93,7 +93,14 @@ inline bool read_ply_header(const std::string& data, Ply_format& format, std::ve
     else if(keyword == "element")
     {
       Ply_element element;
-      line >> element.name >> element.count;
+      long long count = -1;
+      line >> element.name >> count;
+      if(!line || count < 0)
+      {
+        error = "cannot parse the file as ply (no name or record count in '" + line.str() + "')";
+        return false;
+      }
+      element.count = static_cast<std::size_t>(count);
       elements.push_back(element);
     }
     else if(keyword == "property" && !elements.empty())
@@ -238,12 +245,47 @@ inline bool read_ply_element(const Ply_element& element, Ply_value_reader& reade
   return true;
 }
 
+// The fewest bytes one record of `element` takes: its binary scalars (a list at least its count), or
+// in ASCII one digit and one separator per property.
+inline std::size_t ply_smallest_record(const Ply_element& element, Ply_format format)
+{
+  std::size_t bytes = 0;
+  for(const Ply_property& property : element.properties)
+    bytes += format == Ply_format::ascii ? 2 : ply_size(property.is_list ? property.count_type : property.type);
+  return bytes;
+}
+
+// Refuses a header whose record counts the data after it cannot hold, before anything is reserved:
+// a count from a corrupt header would otherwise allocate, or loop, without bound.
+inline bool check_ply_counts(const std::vector<Ply_element>& elements, Ply_format format, std::size_t data_bytes,
+                             std::string& error)
+{
+  for(const Ply_element& element : elements)
+  {
+    const std::size_t smallest = ply_smallest_record(element, format);
+    if(element.count > 0 && smallest == 0)
+    {
+      error = "the ply header declares " + std::to_string(element.count) + " '" + element.name +
+              "' records without any property";
+      return false;
+    }
+    if(smallest > 0 && element.count > data_bytes / smallest)
+    {
+      error = "the ply header declares " + std::to_string(element.count) + " '" + element.name +
+              "' records, more than the " + std::to_string(data_bytes) + " bytes after the header can hold";
+      return false;
+    }
+  }
+  return true;
+}
+
 inline bool read_ply(const std::string& data, Flat_polygon_soup& soup, std::string& error)
 {
   Ply_format format = Ply_format::ascii;
   std::vector<Ply_element> elements;
   std::size_t begin = 0;
-  if(!read_ply_header(data, format, elements, begin, error))
+  if(!read_ply_header(data, format, elements, begin, error) ||
+     !check_ply_counts(elements, format, data.size() - begin, error))
     return false;
   Ply_value_reader reader(data, begin, format);
   for(const Ply_element& element : elements)

@@ -194,6 +194,14 @@ TEST(Mesh_input, every_refusal_names_the_file_the_element_and_the_problem)
     truncated.append(reinterpret_cast<const char*>(&i), 4);
   truncated += char(3); // face 1 announces three indices and ends
   expect_refusal(write_file("truncated.ply", truncated), {"truncated", "face 1 of 2"});
+  // A record count that the data cannot hold is refused before anything is allocated or read.
+  expect_refusal(write_file("huge_count.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4611686018427387904\n"
+                                              "property double x\nproperty double y\nproperty double z\nend_header\n0000"),
+                 {"4611686018427387904 'vertex' records", "4 bytes after the header"});
+  expect_refusal(write_file("no_properties.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000000\nend_header\n"),
+                 {"'vertex' records without any property"});
+  expect_refusal(write_file("negative_count.ply", "ply\nformat ascii 1.0\nelement vertex -3\nend_header\n"),
+                 {"no name or record count", "element vertex -3"});
   expect_refusal(write_file("truncated.stl", std::string(80, ' ') + std::string("\x05\0\0\0", 4) + std::string(60, 'x')),
                  {"truncated", "facet 1 of 5"});
 
