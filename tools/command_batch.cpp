@@ -186,7 +186,7 @@ int run_batch(const std::vector<std::string>& raw)
   return all_ok ? success : bad_input;
 }
 
-Command_registration registration("batch", {"the main job on every mesh of a list, one JSON line each "
+Command_registration batch_registration("batch", {"the main job on every mesh of a list, one JSON line each "
                                             "(resumable, --jobs N, --shard I/N)", batch_help, run_batch});
 
 } // namespace

@@ -1110,7 +1110,7 @@ int run_cut(const std::vector<std::string>& raw)
   return run_single(job, mesh, notes, start, progress);
 }
 
-Command_registration registration("cut", {"cut MESH open along a cut-graph and unfold it (the main job; "
+Command_registration cut_registration("cut", {"cut MESH open along a cut-graph and unfold it (the main job; "
                                           "'cut_graph MESH ...' runs it)", cut_help, run_cut});
 
 } // namespace

@@ -274,7 +274,7 @@ int run_handles(const std::vector<std::string>& raw)
   }
 }
 
-Command_registration registration("handles", {"cut the handles along meridian iso-contours (genus-0 surface M*)",
+Command_registration handles_registration("handles", {"cut the handles along meridian iso-contours (genus-0 surface M*)",
                                               handles_help(), run_handles});
 
 } // namespace

@@ -123,7 +123,7 @@ int run_info(const std::vector<std::string>& raw)
   return success;
 }
 
-Command_registration registration("info", {"topology summary of a mesh", info_help, run_info});
+Command_registration info_registration("info", {"topology summary of a mesh", info_help, run_info});
 
 } // namespace
 } // namespace cut_graph_tool

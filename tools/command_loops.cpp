@@ -166,7 +166,7 @@ int run_loops(const std::vector<std::string>& raw)
   }
 }
 
-Command_registration registration("loops", {"homology basis a_i, b_i and boundary loops h_j as polylines (OBJ)",
+Command_registration loops_registration("loops", {"homology basis a_i, b_i and boundary loops h_j as polylines (OBJ)",
                                             loops_help(), run_loops});
 
 } // namespace

@@ -265,7 +265,7 @@ int run_reeb(const std::vector<std::string>& raw)
   return success;
 }
 
-Command_registration registration("reeb", {"Reeb graph of a scalar field (nodes, arcs, loops)", reeb_help, run_reeb});
+Command_registration reeb_registration("reeb", {"Reeb graph of a scalar field (nodes, arcs, loops)", reeb_help, run_reeb});
 
 } // namespace
 } // namespace cut_graph_tool

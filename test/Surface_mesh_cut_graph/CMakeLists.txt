@@ -1,35 +1,107 @@
-# One GoogleTest executable per test file (test_*.cpp); each file tests one public header.
+# One GoogleTest file per public header (test_*.cpp), and one ctest test per file. The library's
+# tests are compiled in four groups, each one executable of one translation unit (CMake's unity
+# build), so that the pipeline's templates are instantiated once per group, not once per file; each
+# file's test runs its group's executable on that file's suites (--gtest_filter). A file in no group
+# (the program's tests, test_cut_graph_*, and any new file) is an executable of its own, as is every
+# file with SMCG_TEST_GROUPS=OFF (the builds of scripts/test.sh that compile single tests).
+option(SMCG_TEST_GROUPS "Compile the library's tests in four translation units" ON)
 add_compile_options(${SMCG_CHECKED_RELEASE_OPTIONS}) # CGAL's preconditions on (top-level CMakeLists.txt)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB SMCG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(source ${SMCG_TEST_SOURCES})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PRIVATE CGAL::Surface_mesh_cut_graph GTest::gtest GTest::gtest_main)
+set(SMCG_TEST_GROUP_surfaces test_Mesh_topology test_Mesh_surgery test_Mesh_input test_scalar_functions
+  test_Reeb_graph_2_manifold test_concepts)
+set(SMCG_TEST_GROUP_cuts test_Handle_cutter test_Closed_surface_slit test_Curve_straightening
+  test_Edge_path_router test_Source_tree_linker test_Dijkstra_linker test_Cut_graph_builder test_Polygonal_schema)
+set(SMCG_TEST_GROUP_unfolding test_unfold test_measure_cut test_write_unfolded_obj test_write_unfolding_svg
+  test_degenerate_geometry)
+set(SMCG_TEST_GROUP_pipeline test_compute_cut_graph test_compute_cut_graph_atlas test_Cut_graph_family
+  test_compute_homology_basis)
+set(SMCG_TEST_GROUPS_NAMES surfaces cuts unfolding pipeline)
+
+# The include path, libraries, definitions and -O1 of every test executable.
+function(smcg_test_executable target)
+  add_executable(${target} ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${target} PRIVATE CGAL::Surface_mesh_cut_graph GTest::gtest GTest::gtest_main)
   # -O1: a fifth less compile time than -O2 for each CGAL translation unit, and the tests run on
   # small meshes (the data-set sweep runs the cut_graph program, built as users build it).
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
-  target_compile_definitions(${name} PRIVATE
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  target_compile_definitions(${target} PRIVATE
     SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}"
     SMCG_DEFAULT_MESH="${SMCG_DEFAULT_MESH}"
     SMCG_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
     $<$<TARGET_EXISTS:cut_graph>:SMCG_CUT_GRAPH_EXECUTABLE="$<TARGET_FILE:cut_graph>">)
-  # Only the tests of the command-line program wait for it to be built.
-  if(TARGET cut_graph AND name MATCHES "^test_cut_graph")
-    add_dependencies(${name} cut_graph)
+endfunction()
+
+# The --gtest_filter of the suites that `source` defines, in `out`: TEST and TEST_F (Suite.name),
+# TYPED_TEST (Suite/0.name) and TEST_P (Instance/Suite.name/0).
+function(smcg_suites_filter source out)
+  file(STRINGS ${source} lines REGEX "^(TEST|TEST_F|TYPED_TEST|TEST_P)\\(")
+  set(suites)
+  foreach(line ${lines})
+    string(REGEX REPLACE "^[A-Z_]+\\(([A-Za-z0-9_]+),.*" "\\1" suite "${line}")
+    list(APPEND suites ${suite})
+  endforeach()
+  list(REMOVE_DUPLICATES suites)
+  set(patterns)
+  foreach(suite ${suites})
+    list(APPEND patterns "${suite}.*" "${suite}/*" "*/${suite}.*")
+  endforeach()
+  string(REPLACE ";" ":" filter "${patterns}")
+  set(${out} "${filter}" PARENT_SCOPE)
+endfunction()
+
+# The family on one and two threads gives different members in about 1 run of 25 on a loaded machine
+# (a known bug of the parallel evaluation, not yet found): that suite runs as its own test with label
+# `full`, out of CI, until it is fixed; the rest of test_Cut_graph_family runs as usual.
+set(SMCG_LEFT_OUT_OF_test_Cut_graph_family "Cut_graph_family_parallel.*")
+
+file(GLOB SMCG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+set(SMCG_GROUPED_TESTS)
+if(SMCG_TEST_GROUPS)
+  foreach(group ${SMCG_TEST_GROUPS_NAMES})
+    set(sources)
+    foreach(name ${SMCG_TEST_GROUP_${group}})
+      list(APPEND sources ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+      set(SMCG_EXECUTABLE_OF_${name} tests_of_${group})
+    endforeach()
+    smcg_test_executable(tests_of_${group} ${sources})
+    set_target_properties(tests_of_${group} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    # GoogleTest's fixtures in each file's anonymous namespace are fine in one translation unit.
+    target_compile_options(tests_of_${group} PRIVATE -Wno-subobject-linkage)
+    list(APPEND SMCG_GROUPED_TESTS ${SMCG_TEST_GROUP_${group}})
+  endforeach()
+endif()
+foreach(source ${SMCG_TEST_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  if(name IN_LIST SMCG_GROUPED_TESTS)
+    smcg_suites_filter(${source} filter)
+    set(exclude)
+    if(SMCG_LEFT_OUT_OF_${name})
+      set(exclude "-${SMCG_LEFT_OUT_OF_${name}}")
+    endif()
+    add_test(NAME ${name} COMMAND ${SMCG_EXECUTABLE_OF_${name}} --gtest_filter=${filter}${exclude})
+  else()
+    smcg_test_executable(${name} ${source})
+    # Only the tests of the command-line program wait for it to be built.
+    if(TARGET cut_graph AND name MATCHES "^test_cut_graph")
+      add_dependencies(${name} cut_graph)
+    endif()
+    # The outputs of the program read back by independent readers (assimp, tinygltf).
+    if(name STREQUAL "test_cut_graph_formats")
+      find_package(assimp QUIET)
+      smcg_require(assimp_FOUND "assimp" libassimp-dev)
+      find_package(TinyGLTF QUIET)
+      smcg_require(TinyGLTF_FOUND "tinygltf" libtinygltf-dev)
+      target_link_libraries(${name} PRIVATE assimp::assimp TinyGLTF::TinyGLTF)
+    endif()
+    if(SMCG_LEFT_OUT_OF_${name})
+      add_test(NAME ${name} COMMAND ${name} --gtest_filter=-${SMCG_LEFT_OUT_OF_${name}})
+    else()
+      add_test(NAME ${name} COMMAND ${name})
+    endif()
   endif()
-  # The outputs of the program read back by independent readers (assimp, tinygltf).
-  if(name STREQUAL "test_cut_graph_formats")
-    find_package(assimp QUIET)
-    smcg_require(assimp_FOUND "assimp" libassimp-dev)
-    find_package(TinyGLTF QUIET)
-    smcg_require(TinyGLTF_FOUND "tinygltf" libtinygltf-dev)
-    target_link_libraries(${name} PRIVATE assimp::assimp TinyGLTF::TinyGLTF)
-  endif()
-  add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
@@ -62,12 +134,11 @@ if(TARGET test_cut_graph_data_set)
   set_tests_properties(test_cut_graph_data_set_full PROPERTIES LABELS full TIMEOUT 1800)
 endif()
 
-# The family on one and two threads gives different members in about 1 run of 25 on a loaded machine
-# (a known bug of the parallel evaluation, not yet found): that test runs on its own with label
-# `full`, out of CI, until it is fixed; the rest of test_Cut_graph_family runs as usual.
-if(TARGET test_Cut_graph_family)
-  set_tests_properties(test_Cut_graph_family PROPERTIES ENVIRONMENT "GTEST_FILTER=-Cut_graph_family_parallel.*")
-  add_test(NAME test_Cut_graph_family_parallel COMMAND test_Cut_graph_family
-           --gtest_filter=Cut_graph_family_parallel.*)
+if(TEST test_Cut_graph_family)
+  set(family_executable test_Cut_graph_family)
+  if(SMCG_EXECUTABLE_OF_test_Cut_graph_family)
+    set(family_executable ${SMCG_EXECUTABLE_OF_test_Cut_graph_family})
+  endif()
+  add_test(NAME test_Cut_graph_family_parallel COMMAND ${family_executable} --gtest_filter=Cut_graph_family_parallel.*)
   set_tests_properties(test_Cut_graph_family_parallel PROPERTIES LABELS full TIMEOUT 600)
 endif()

@@ -25,7 +25,7 @@ using cut_graph_tool::read_input_mesh;
 
 namespace {
 
-std::string output_path(const std::string& name)
+std::string mesh_input_path(const std::string& name)
 {
   const std::filesystem::path directory = std::filesystem::path(SMCG_TEST_OUTPUT_DIR) / "mesh_input";
   std::filesystem::create_directories(directory);
@@ -34,7 +34,7 @@ std::string output_path(const std::string& name)
 
 std::string write_file(const std::string& name, const std::string& content)
 {
-  const std::string path = output_path(name);
+  const std::string path = mesh_input_path(name);
   std::ofstream(path, std::ios::binary) << content;
   return path;
 }
@@ -92,7 +92,7 @@ TEST(Mesh_input, every_format_gives_the_same_topology)
       cut_graph_tool::Surface_mesh written = original;
       if(is_stl) // STL holds triangles only
         CGAL::Polygon_mesh_processing::triangulate_faces(written);
-      const std::string path = output_path(format.file);
+      const std::string path = mesh_input_path(format.file);
       ASSERT_TRUE(CGAL::IO::write_polygon_mesh(path, written,
                                                CGAL::parameters::stream_precision(17).use_binary_mode(format.binary)));
       cut_graph_tool::Surface_mesh read;
@@ -181,7 +181,7 @@ TEST(Mesh_input, every_refusal_names_the_file_the_element_and_the_problem)
   expect_refusal(write_file("empty.stl", ""), {"stl"});
   expect_refusal(write_file("short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), {"vertex 2"});
   expect_refusal(write_file("garbage.ply", "this is not a mesh\n"), {"ply"});
-  expect_refusal(output_path("does_not_exist.obj"), {"cannot open"});
+  expect_refusal(mesh_input_path("does_not_exist.obj"), {"cannot open"});
   expect_refusal(write_file("mesh.xyz", "1 2 3\n"), {"unsupported file format 'xyz'"});
 
   std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
@@ -321,7 +321,7 @@ TEST(Mesh_input, a_split_that_leaves_two_edges_between_two_points_is_refused_wit
   // PMP::remove_degenerate_faces stopped on with an assertion (is_valid_polygon_mesh). The same
   // edge twice elsewhere (fuzz/regressions/split_edge_twice_in_a_component.stl) stopped the atlas's
   // polygon_soup_to_polygon_mesh on a precondition.
-  const std::string path = output_path("two_pillows.off");
+  const std::string path = mesh_input_path("two_pillows.off");
   std::ofstream(path) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n3 0 1 2\n3 0 2 3\n3 2 1 0\n3 3 2 0\n";
   cut_graph_tool::Input_options options;
   options.repair = true;
