@@ -405,20 +405,32 @@ private:
   Index piece(Index face, Index interval) const { return piece_offsets_[face] + (interval - face_low_[face]); }
 
   // One pass: intervals, strips (union-find over pieces), contours, Euler counts, genus.
+  // O(number of (face, interval) pieces + contour points).
   void slice()
+  {
+    const std::size_t pieces = make_pieces();
+    join_pieces_into_strips();
+    std::vector<long> chi(strips_.size(), 0);
+    std::vector<std::size_t> boundary_cycles(strips_.size(), 0);
+    count_faces_and_vertices(chi);
+    count_edges(chi);
+    trace_contours(pieces);
+    count_contour_cells(chi, boundary_cycles);
+    count_border_cycles(boundary_cycles);
+    set_strip_topology(chi, boundary_cycles);
+  }
+
+  // The interval of each vertex (the number of levels <= f(v)) and the pieces: face f meets the
+  // intervals face_low_[f] .. face_high_[f]. Returns the number of pieces.
+  // \throws std::invalid_argument if the pieces overflow 32-bit indices.
+  std::size_t make_pieces()
   {
     const std::size_t nv = mesh_.number_of_vertices();
     const std::size_t nf = mesh_.number_of_faces();
-    const std::size_t ns = 3 * nf;
-    const std::size_t L = levels_.size();
-
-    // Interval of each vertex: the number of levels <= f(v).
     intervals_.resize(nv);
     for(std::size_t v = 0; v < nv; ++v)
       intervals_[v] = static_cast<Index>(std::upper_bound(levels_.begin(), levels_.end(), values_[v]) -
                                          levels_.begin());
-
-    // Pieces: face f meets the intervals face_low_[f] .. face_high_[f].
     face_low_.resize(nf);
     face_high_.resize(nf);
     piece_offsets_.resize(nf + 1);
@@ -435,9 +447,15 @@ private:
         throw std::invalid_argument("Reeb_graph_2_manifold: too many (face, interval) pieces for 32-bit indices");
     }
     piece_offsets_[nf] = static_cast<Index>(pieces);
+    return pieces;
+  }
 
-    // Strips: pieces of one interval are joined across an interior edge whose range covers it.
-    piece_strip_.resize(pieces);
+  // Strips: pieces of one interval are joined across an interior edge whose range covers it.
+  // Sets piece_strip_ and one empty strip per class.
+  void join_pieces_into_strips()
+  {
+    const std::size_t ns = 3 * mesh_.number_of_faces();
+    piece_strip_.resize(piece_offsets_.back());
     std::iota(piece_strip_.begin(), piece_strip_.end(), Index(0));
     for(Index s = 0; s < ns; ++s)
     {
@@ -450,11 +468,15 @@ private:
       for(Index k = lo; k <= hi; ++k)
         unite(piece_strip_, piece(f1, k), piece(f2, k));
     }
-    const Index number_of_strips = relabel(piece_strip_);
+    strips_.assign(relabel(piece_strip_), Strip());
+  }
 
-    strips_.assign(number_of_strips, Strip());
-    std::vector<long> chi(number_of_strips, 0);
-    std::vector<std::size_t> boundary_cycles(number_of_strips, 0);
+  // F and V of each strip's Euler characteristic: its pieces, and each vertex in the strip of its
+  // interval among the pieces of any incident face (which sets vertex_strip_ and the strip's range).
+  void count_faces_and_vertices(std::vector<long>& chi)
+  {
+    const std::size_t nv = mesh_.number_of_vertices();
+    const std::size_t nf = mesh_.number_of_faces();
     for(std::size_t f = 0; f < nf; ++f)
       for(Index k = face_low_[f]; k <= face_high_[f]; ++k)
       {
@@ -462,10 +484,8 @@ private:
         strip.level_index = k;
         ++chi[piece_strip_[piece(Index(f), k)]]; // F
       }
-
-    // V: each vertex is in the strip of its interval among the pieces of any incident face.
     vertex_strip_.assign(nv, no_index);
-    for(Index s = 0; s < ns; ++s)
+    for(Index s = 0; s < 3 * nf; ++s)
     {
       const Index v = mesh_.corner_vertices[s];
       vertex_strip_[v] = piece_strip_[piece(s / 3, intervals_[v])];
@@ -484,8 +504,12 @@ private:
         ++strip.number_of_vertices;
         ++chi[vertex_strip_[v]];
       }
+  }
 
-    // E: the pieces of each edge (counted once, from a face that holds it).
+  // E of each strip's Euler characteristic: the pieces of each edge (counted once, from a face that holds it).
+  void count_edges(std::vector<long>& chi) const
+  {
+    const std::size_t ns = 3 * mesh_.number_of_faces();
     for(Index s = 0; s < ns; ++s)
     {
       const Index o = mesh_.opposite_slot(s);
@@ -496,64 +520,56 @@ private:
       for(Index k = lo; k <= hi; ++k)
         --chi[piece_strip_[piece(s / 3, k)]];
     }
-    // Border edge pieces, numbered for the boundary cycles below.
-    const std::vector<Index>& border_slots = mesh_.border_slots;
-    std::vector<Index> border_offsets(border_slots.size() + 1, 0);
-    for(std::size_t b = 0; b < border_slots.size(); ++b)
-    {
-      const Index s = border_slots[b];
-      const Index ia = intervals_[mesh_.slot_source(s)], ib = intervals_[mesh_.slot_target(s)];
-      border_offsets[b + 1] = border_offsets[b] + (std::max(ia, ib) - std::min(ia, ib) + 1);
-    }
-    const std::size_t border_pieces = border_offsets.back();
-    auto border_piece = [&](Index b, Index k) {
-      const Index s = border_slots[b];
-      const Index lo = std::min(intervals_[mesh_.slot_source(s)], intervals_[mesh_.slot_target(s)]);
-      return border_offsets[b] + (k - lo);
-    };
+  }
 
-    // Contours, level by level: faces crossing level j are those with low <= j < high.
+  // Contours, level by level: faces crossing level j are those with low <= j < high.
+  void trace_contours(std::size_t pieces)
+  {
+    const std::size_t nf = mesh_.number_of_faces();
+    const std::size_t L = levels_.size();
     contours_.clear();
-    {
-      std::vector<Index> count(L + 1, 0);
-      for(std::size_t f = 0; f < nf; ++f)
-        for(Index j = face_low_[f]; j < face_high_[f]; ++j)
-          ++count[j + 1];
-      std::partial_sum(count.begin(), count.end(), count.begin());
-      std::vector<Index> crossing_faces(count[L]);
-      std::vector<Index> fill(count.begin(), count.end() - 1);
-      for(std::size_t f = 0; f < nf; ++f)
-        for(Index j = face_low_[f]; j < face_high_[f]; ++j)
-          crossing_faces[fill[j]++] = Index(f);
+    std::vector<Index> count(L + 1, 0);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(Index j = face_low_[f]; j < face_high_[f]; ++j)
+        ++count[j + 1];
+    std::partial_sum(count.begin(), count.end(), count.begin());
+    std::vector<Index> crossing_faces(count[L]);
+    std::vector<Index> fill(count.begin(), count.end() - 1);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(Index j = face_low_[f]; j < face_high_[f]; ++j)
+        crossing_faces[fill[j]++] = Index(f);
 
-      internal::Large_vector<char> visited(pieces, 0); // piece (f, j) stands for the crossing of level j in face f
-      internal::Contour_trace trace;
-      for(Index j = 0; j < L; ++j)
+    internal::Large_vector<char> visited(pieces, 0); // piece (f, j) stands for the crossing of level j in face f
+    internal::Contour_trace trace;
+    for(Index j = 0; j < L; ++j)
+    {
+      auto is_above = [&](Index v) { return intervals_[v] > j; };
+      auto mark = [&](Index f) { visited[piece(f, j)] = 1; };
+      for(Index i = count[j]; i < count[j + 1]; ++i)
       {
-        auto is_above = [&](Index v) { return intervals_[v] > j; };
-        auto mark = [&](Index f) { visited[piece(f, j)] = 1; };
-        for(Index i = count[j]; i < count[j + 1]; ++i)
+        const Index f = crossing_faces[i];
+        if(visited[piece(f, j)])
+          continue;
+        internal::trace_contour(mesh_, f, is_above, mark, trace);
+        contours_.emplace_back();
+        Contour& c = contours_.back();
+        c.level_index = j;
+        c.strip_below = piece_strip_[piece(f, j)];
+        c.strip_above = piece_strip_[piece(f, j + 1)];
+        internal::make_contour_curve(*tm_, mesh_, values_, vpm_, levels_[j], trace, c.curve, c.length, c.centroid);
+        if(!trace.is_closed)
         {
-          const Index f = crossing_faces[i];
-          if(visited[piece(f, j)])
-            continue;
-          internal::trace_contour(mesh_, f, is_above, mark, trace);
-          contours_.emplace_back();
-          Contour& c = contours_.back();
-          c.level_index = j;
-          c.strip_below = piece_strip_[piece(f, j)];
-          c.strip_above = piece_strip_[piece(f, j + 1)];
-          internal::make_contour_curve(*tm_, mesh_, values_, vpm_, levels_[j], trace, c.curve, c.length, c.centroid);
-          if(!trace.is_closed)
-          {
-            c.first_border_slot = trace.first_entry_slot;
-            c.last_border_slot = trace.exit_slots.back();
-          }
+          c.first_border_slot = trace.first_entry_slot;
+          c.last_border_slot = trace.exit_slots.back();
         }
       }
     }
+  }
 
-    // Contour cells: a closed contour has as many points as segments, an open one one point more.
+  // Contour cells: a closed contour has as many points as segments, an open one one point more. A
+  // closed contour is a boundary cycle of both its strips. Lists the contours of each strip.
+  void count_contour_cells(std::vector<long>& chi, std::vector<std::size_t>& boundary_cycles)
+  {
     for(const Contour& c : contours_)
     {
       if(c.curve.is_closed)
@@ -569,49 +585,68 @@ private:
       strips_[c.strip_below].contours.push_back(&c - contours_.data());
       strips_[c.strip_above].contours.push_back(&c - contours_.data());
     }
+  }
 
-    // Boundary cycles through the mesh border: union-find over border pieces and the two sides of
-    // each open contour (below: element 2c, above: 2c + 1 after the border pieces).
-    if(border_pieces > 0)
+  // Boundary cycles through the mesh border: union-find over the border edge pieces and the two sides
+  // of each open contour (below: element 2c, above: 2c + 1 after the border pieces).
+  void count_border_cycles(std::vector<std::size_t>& boundary_cycles) const
+  {
+    const std::vector<Index>& border_slots = mesh_.border_slots;
+    std::vector<Index> border_offsets(border_slots.size() + 1, 0);
+    for(std::size_t b = 0; b < border_slots.size(); ++b)
     {
-      std::vector<Index> open;
-      for(std::size_t c = 0; c < contours_.size(); ++c)
-        if(!contours_[c].curve.is_closed) open.push_back(Index(c));
-      std::vector<Index> parent(border_pieces + 2 * open.size());
-      std::iota(parent.begin(), parent.end(), Index(0));
-      for(std::size_t b = 0; b < border_slots.size(); ++b)
+      const Index s = border_slots[b];
+      const Index ia = intervals_[mesh_.slot_source(s)], ib = intervals_[mesh_.slot_target(s)];
+      border_offsets[b + 1] = border_offsets[b] + (std::max(ia, ib) - std::min(ia, ib) + 1);
+    }
+    const std::size_t border_pieces = border_offsets.back();
+    if(border_pieces == 0)
+      return;
+    auto border_piece = [&](Index b, Index k) {
+      const Index s = border_slots[b];
+      const Index lo = std::min(intervals_[mesh_.slot_source(s)], intervals_[mesh_.slot_target(s)]);
+      return border_offsets[b] + (k - lo);
+    };
+    std::vector<Index> open;
+    for(std::size_t c = 0; c < contours_.size(); ++c)
+      if(!contours_[c].curve.is_closed) open.push_back(Index(c));
+    std::vector<Index> parent(border_pieces + 2 * open.size());
+    std::iota(parent.begin(), parent.end(), Index(0));
+    for(std::size_t b = 0; b < border_slots.size(); ++b)
+    {
+      const Index k = intervals_[mesh_.slot_source(border_slots[b])];
+      unite(parent, border_piece(Index(b), k), border_piece(mesh_.next_border_edges[b], k));
+    }
+    for(std::size_t i = 0; i < open.size(); ++i)
+    {
+      const Contour& c = contours_[open[i]];
+      const Index below = Index(border_pieces + 2 * i), above = below + 1;
+      const Index j = Index(c.level_index);
+      for(Index s : {c.first_border_slot, c.last_border_slot})
       {
-        const Index s = border_slots[b];
-        const Index shared = mesh_.slot_source(s);
-        const Index k = intervals_[shared];
-        unite(parent, border_piece(Index(b), k), border_piece(mesh_.next_border_edges[b], k));
-      }
-      for(std::size_t i = 0; i < open.size(); ++i)
-      {
-        const Contour& c = contours_[open[i]];
-        const Index below = Index(border_pieces + 2 * i), above = below + 1;
-        const Index j = Index(c.level_index);
-        for(Index s : {c.first_border_slot, c.last_border_slot})
-        {
-          const Index b = mesh_.border_number(s);
-          unite(parent, below, border_piece(b, j));
-          unite(parent, above, border_piece(b, j + 1));
-        }
-      }
-      for(std::size_t b = 0; b < border_slots.size(); ++b)
-      {
-        const Index s = border_slots[b];
-        const Index lo = std::min(intervals_[mesh_.slot_source(s)], intervals_[mesh_.slot_target(s)]);
-        const Index hi = std::max(intervals_[mesh_.slot_source(s)], intervals_[mesh_.slot_target(s)]);
-        for(Index k = lo; k <= hi; ++k)
-        {
-          const Index x = border_offsets[b] + (k - lo);
-          if(find(parent, x) == x) // roots are the smallest element: a border piece
-            ++boundary_cycles[piece_strip_[piece(s / 3, k)]];
-        }
+        const Index b = mesh_.border_number(s);
+        unite(parent, below, border_piece(b, j));
+        unite(parent, above, border_piece(b, j + 1));
       }
     }
+    for(std::size_t b = 0; b < border_slots.size(); ++b)
+    {
+      const Index s = border_slots[b];
+      const Index lo = std::min(intervals_[mesh_.slot_source(s)], intervals_[mesh_.slot_target(s)]);
+      const Index hi = std::max(intervals_[mesh_.slot_source(s)], intervals_[mesh_.slot_target(s)]);
+      for(Index k = lo; k <= hi; ++k)
+      {
+        const Index x = border_offsets[b] + (k - lo);
+        if(find(parent, x) == x) // roots are the smallest element: a border piece
+          ++boundary_cycles[piece_strip_[piece(s / 3, k)]];
+      }
+    }
+  }
 
+  // The Euler characteristic, boundary cycles and genus of each strip.
+  // \throws std::runtime_error if a strip's counts give no genus (an internal error).
+  void set_strip_topology(const std::vector<long>& chi, const std::vector<std::size_t>& boundary_cycles)
+  {
     for(std::size_t s = 0; s < strips_.size(); ++s)
     {
       Strip& strip = strips_[s];

@@ -271,6 +271,490 @@ bool is_flat_move(typename boost::graph_traits<TriangleMesh>::vertex_descriptor 
   return std::abs(dot(minus(new_v, old_v), normal)) <= 1e-9 * size * normal_length;
 }
 
+// The steps of `insert_curves()`, sharing the curve points and their snapping state. Each step reads
+// what the previous ones left: `make_items()`, `check_forced_vertices()`, `choose_snaps()`,
+// `make_locations()`, `move_vertices()`, `check_locations()`, `split_edges()`, `draw_chains()`.
+template <class TriangleMesh, class VertexPointMap, class Visitor>
+class Curve_insertion
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+
+  // One item per curve point: its edge (parameter w.r.t. halfedge(edge)), the vertex it is at
+  // (forced when t is 0 or 1), the vertex it may snap to, and whether it snapped.
+  struct Item
+  {
+    halfedge_descriptor e;       // the canonical halfedge of the edge (see canonical())
+    double t = 0.;               // w.r.t. e
+    vertex_descriptor forced;    // null unless the point is a vertex
+    vertex_descriptor candidate; // snapping target or null
+    bool snapped = false;
+  };
+  // A maximal group of cyclically consecutive items of one curve with the same candidate vertex.
+  struct Run { std::size_t curve, first, size; vertex_descriptor v; bool accepted; };
+  // An accepted run whose vertex moves onto the crossing `item` of `curve`.
+  struct Move { std::size_t curve, item; vertex_descriptor v; };
+  // A location of a curve is a vertex of tm, or an index into the list of edge points.
+  struct Location { vertex_descriptor v; std::size_t edge_point; };
+  struct Edge_point_record { halfedge_descriptor e; double t; vertex_descriptor v; };
+  typedef std::vector<std::pair<double, std::pair<std::size_t, std::size_t> > > Points_on_edge;
+
+public:
+  Curve_insertion(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >& curves, VertexPointMap vpm,
+                  const Surgery_options& options, Visitor& visitor)
+    : m_tm(tm), m_curves(curves), m_vpm(vpm), m_options(options), m_visitor(visitor),
+      m_null_vertex(GT::null_vertex()), m_items(curves.size()), m_locations(curves.size())
+  {}
+
+  /// Runs every step; see `insert_curves()` for the result and what is thrown.
+  std::vector<std::vector<halfedge_descriptor> > insert()
+  {
+    make_items();
+    check_forced_vertices();
+    choose_snaps();
+    make_locations();
+    move_vertices();
+    check_locations();
+    split_edges();
+    return draw_chains();
+  }
+
+private:
+  // Edges are keyed by the smaller of their two halfedges: edge descriptors of some models
+  // (Polyhedron_3) compare by the halfedge they were made from.
+  halfedge_descriptor canonical(halfedge_descriptor h) const { return (std::min)(h, opposite(h, m_tm)); }
+
+  // An end point of an open curve, which may be shared with other curves' ends (see the option).
+  bool is_shareable_end(std::size_t c, std::size_t i, std::size_t n) const
+  {
+    return m_options.open_curves_may_share_ends && !m_curves[c].is_closed && (i == 0 || i + 1 == n);
+  }
+
+  bool is_incident(halfedge_descriptor h, vertex_descriptor v) const
+  {
+    return source(h, m_tm) == v || target(h, m_tm) == v;
+  }
+
+  vertex_descriptor location_vertex(const Item& item) const
+  {
+    return item.forced != m_null_vertex ? item.forced : (item.snapped ? item.candidate : m_null_vertex);
+  }
+
+  // The number of pieces of curve c with n locations.
+  std::size_t number_of_segments(std::size_t c, std::size_t n) const
+  {
+    return m_curves[c].is_closed ? n : (n == 0 ? 0 : n - 1);
+  }
+
+  // The distance, in edge parameter, from item to the end v of its edge.
+  double distance_to(const Item& item, vertex_descriptor v) const
+  {
+    return v == source(item.e, m_tm) ? item.t : 1. - item.t;
+  }
+
+  // True when no other curve point lies on item (c, i)'s edge between it and the end vertex v.
+  bool is_first_from(std::size_t c, std::size_t i, vertex_descriptor v)
+  {
+    const Item& item = m_items[c][i];
+    const bool toward_source = (v == source(item.e, m_tm));
+    for(const auto& entry : m_on_edge[item.e])
+    {
+      if(entry.second == std::make_pair(c, i)) continue;
+      if(toward_source ? entry.first <= item.t : entry.first >= item.t) return false;
+    }
+    return true;
+  }
+
+  // The items of every curve, their snapping candidates (within the larger of the snapping and moving
+  // tolerances), and every edge point per edge, sorted by parameter. O(m log m).
+  void make_items()
+  {
+    const double reach = (std::max)(m_options.snap_tolerance, m_options.move_tolerance); // of a snap or a move
+    for(std::size_t c = 0; c < m_curves.size(); ++c)
+    {
+      for(const Edge_point<TriangleMesh>& ep : m_curves[c].points)
+      {
+        Item item;
+        item.e = canonical(ep.halfedge);
+        const halfedge_descriptor h0 = item.e;
+        item.t = (ep.halfedge == h0) ? ep.t : 1. - ep.t;
+        if(!(ep.t >= 0. && ep.t <= 1.))
+          throw std::invalid_argument("insert_curves: curve " + std::to_string(c) +
+                                      " has a point with parameter outside [0, 1]");
+        item.forced = (item.t <= 0.) ? source(h0, m_tm) : (item.t >= 1.) ? target(h0, m_tm) : m_null_vertex;
+        item.candidate = item.forced;
+        if(item.forced == m_null_vertex)
+        {
+          if(item.t < reach) item.candidate = source(h0, m_tm);
+          else if(item.t > 1. - reach) item.candidate = target(h0, m_tm);
+        }
+        m_items[c].push_back(item);
+      }
+    }
+    // Every edge point of every curve, per edge, for the "nothing between the point and the vertex" test.
+    for(std::size_t c = 0; c < m_items.size(); ++c)
+      for(std::size_t i = 0; i < m_items[c].size(); ++i)
+        if(m_items[c][i].forced == m_null_vertex)
+          m_on_edge[m_items[c][i].e].push_back(std::make_pair(m_items[c][i].t, std::make_pair(c, i)));
+    for(auto& entry : m_on_edge) std::sort(entry.second.begin(), entry.second.end());
+  }
+
+  // Forced vertices may be used by one curve only, shared ends aside, and a shared end lies inside
+  // no curve. Fills `m_vertex_owner` and `m_shared_ends`.
+  void check_forced_vertices()
+  {
+    for(std::size_t c = 0; c < m_items.size(); ++c)
+      for(std::size_t i = 0; i < m_items[c].size(); ++i)
+        if(m_items[c][i].forced != m_null_vertex)
+        {
+          const Item& item = m_items[c][i];
+          if(is_shareable_end(c, i, m_items[c].size())) { m_shared_ends.insert(item.forced); continue; }
+          auto inserted = m_vertex_owner.insert(std::make_pair(item.forced, c));
+          if(!inserted.second && inserted.first->second != c)
+            throw std::invalid_argument("insert_curves: curves " + std::to_string(inserted.first->second) +
+                                        " and " + std::to_string(c) + " both pass through vertex " +
+                                        vertex_name(item.forced, m_tm));
+        }
+    for(vertex_descriptor v : m_shared_ends)
+      if(m_vertex_owner.count(v))
+        throw std::invalid_argument("insert_curves: vertex " + vertex_name(v, m_tm) +
+                                    " is the end of some curves and inside curve " + std::to_string(m_vertex_owner[v]));
+  }
+
+  // Runs, then their acceptance. A run that needs a move it cannot make gives back its items beyond
+  // the snapping tolerance (they stay on their edges), and the runs are made again without them.
+  void choose_snaps()
+  {
+    for(bool demoted = true; demoted;)
+    {
+      demoted = false;
+      m_runs.clear();
+      m_moves.clear();
+      m_taken = std::set<vertex_descriptor>(m_shared_ends.begin(), m_shared_ends.end());
+      for(std::vector<Item>& its : m_items)
+        for(Item& item : its) item.snapped = false;
+      make_runs();
+      for(Run& run : m_runs) demoted |= accept_run(run);
+    }
+  }
+
+  // Runs: maximal groups of cyclically consecutive items with the same candidate vertex, with at
+  // least one item on an edge.
+  void make_runs()
+  {
+    for(std::size_t c = 0; c < m_items.size(); ++c)
+    {
+      std::vector<Item>& its = m_items[c];
+      const std::size_t n = its.size();
+      if(n == 0) continue;
+      // Start after a change of candidate so that a run does not wrap around the start (closed).
+      std::size_t start = 0;
+      if(m_curves[c].is_closed)
+      {
+        std::size_t s = 0;
+        while(s < n && its[s].candidate == its[(s + n - 1) % n].candidate) ++s;
+        if(s == n) continue; // the whole curve has one candidate: never snap it to a point
+        start = s;
+      }
+      std::size_t i = 0;
+      while(i < n)
+      {
+        const std::size_t first = (start + i) % n;
+        const vertex_descriptor v = its[first].candidate;
+        std::size_t size = 1;
+        while(i + size < n && its[(start + i + size) % n].candidate == v) ++size;
+        bool has_snap = false;
+        for(std::size_t k = 0; k < size; ++k) has_snap |= (its[(first + k) % n].forced == m_null_vertex);
+        if(v != m_null_vertex && has_snap) m_runs.push_back(Run{c, first, size, v, false});
+        i += size;
+      }
+    }
+  }
+
+  // Conditions of a snap, all static (so the result does not depend on an iteration order beyond
+  // "first come, first served" for a vertex):
+  // - the vertex is free (or forced on this very run) and is not on the border, unless the run
+  //   holds an end of an open curve (a curve must not touch the border in its middle);
+  // - no other point lies on an item's edge between the item and the vertex, so the move sweeps
+  //   over no other curve;
+  // - a neighbour of the run on an edge incident to the vertex is the first point from the vertex
+  //   on that edge: the curve will then run along the piece of edge between them.
+  // Then the run snaps, moving its vertex if it needs to (`choose_move()`). Returns whether the run
+  // gave back some of its items (see `choose_snaps()`).
+  bool accept_run(Run& run)
+  {
+    const std::vector<Item>& its = m_items[run.curve];
+    const std::size_t n = its.size();
+    const bool closed = m_curves[run.curve].is_closed;
+    bool ok = m_taken.count(run.v) == 0;
+    bool forced_here = false, holds_end = false;
+    for(std::size_t k = 0; k < run.size; ++k)
+    {
+      const std::size_t idx = (run.first + k) % n;
+      forced_here |= (its[idx].forced == run.v);
+      holds_end |= (!closed && (idx == 0 || idx + 1 == n));
+    }
+    if(m_vertex_owner.find(run.v) != m_vertex_owner.end() && !forced_here) ok = false;
+    if(ok && !holds_end && !forced_here && is_border(run.v, m_tm)) ok = false;
+    for(std::size_t k = 0; ok && k < run.size; ++k)
+    {
+      const std::size_t idx = (run.first + k) % n;
+      if(its[idx].forced == m_null_vertex && !is_first_from(run.curve, idx, run.v)) ok = false;
+    }
+    const bool has_neighbor[2] = {closed || run.first > 0, closed || run.first + run.size < n};
+    const std::size_t neighbors[2] = {(run.first + n - 1) % n, (run.first + run.size) % n};
+    for(int s = 0; ok && s < 2; ++s)
+    {
+      if(!has_neighbor[s]) continue;
+      const Item& nb = its[neighbors[s]];
+      if(nb.forced == m_null_vertex && is_incident(nb.e, run.v) && !is_first_from(run.curve, neighbors[s], run.v))
+        ok = false;
+    }
+    if(!ok) return false;
+    std::size_t nearest = n;
+    bool moving = false;
+    if(!choose_move(run, forced_here || holds_end, nearest, moving))
+      return demote(run);
+    if(moving) m_moves.push_back(Move{run.curve, nearest, run.v});
+    run.accepted = true;
+    m_taken.insert(run.v);
+    for(std::size_t k = 0; k < run.size; ++k) m_items[run.curve][(run.first + k) % n].snapped = true;
+    return false;
+  }
+
+  // A run within the move tolerance only, or any run when moves are on, moves its vertex to its
+  // crossing nearest to the vertex (`nearest`), if it may (`moving`). Returns false when the run
+  // needs a move (an item beyond the snapping tolerance) that it cannot make.
+  bool choose_move(const Run& run, bool is_pinned, std::size_t& nearest, bool& moving)
+  {
+    const std::vector<Item>& its = m_items[run.curve];
+    const std::size_t n = its.size();
+    bool needs_move = false;
+    double nearest_distance = 2.;
+    for(std::size_t k = 0; k < run.size; ++k)
+    {
+      const std::size_t idx = (run.first + k) % n;
+      if(its[idx].forced != m_null_vertex) continue;
+      const double d = distance_to(its[idx], run.v);
+      needs_move |= d >= m_options.snap_tolerance;
+      if(d < nearest_distance) { nearest_distance = d; nearest = idx; }
+    }
+    if(m_options.move_tolerance > 0. && !is_pinned && nearest < n && !is_border(run.v, m_tm) &&
+       has_only_run_points_at_vertex(run))
+    {
+      const Item& item = its[nearest];
+      moving = is_flat_move(run.v, point_on_edge(item.e, item.t, m_tm, m_vpm), m_tm, m_vpm) &&
+               m_visitor.allow_vertex_move(run.v, item.e, item.t);
+    }
+    return !needs_move || moving;
+  }
+
+  // No curve point but the run's own may lie on an edge at the vertex: moving it would move them.
+  bool has_only_run_points_at_vertex(const Run& run)
+  {
+    const std::size_t n = m_items[run.curve].size();
+    for(halfedge_descriptor h : halfedges_around_target(run.v, m_tm))
+      for(const auto& entry : m_on_edge[canonical(h)])
+      {
+        const std::size_t offset = (entry.second.second + n - run.first) % n;
+        if(entry.second.first != run.curve || offset >= run.size) return false;
+      }
+    return true;
+  }
+
+  // The items of `run` beyond the snapping tolerance stay on their edges. Returns whether there was one.
+  bool demote(const Run& run)
+  {
+    bool demoted = false;
+    const std::size_t n = m_items[run.curve].size();
+    for(std::size_t k = 0; k < run.size; ++k)
+    {
+      Item& item = m_items[run.curve][(run.first + k) % n];
+      if(item.forced == m_null_vertex && distance_to(item, run.v) >= m_options.snap_tolerance)
+      {
+        item.candidate = m_null_vertex;
+        demoted = true;
+      }
+    }
+    return demoted;
+  }
+
+  // The locations of each curve, with consecutive equal vertices merged. Snapping must not shrink a
+  // curve to a point or a doubled edge: such a curve takes its snaps back.
+  void make_locations()
+  {
+    for(std::size_t c = 0; c < m_items.size(); ++c)
+    {
+      const std::size_t minimum = m_curves[c].is_closed ? 3 : 2;
+      std::vector<Edge_point_record> records;
+      make_curve_locations(c, records);
+      if(m_locations[c].size() < minimum && m_items[c].size() >= minimum)
+      {
+        for(Item& item : m_items[c]) item.snapped = false;
+        make_curve_locations(c, records);
+      }
+      for(Location& l : m_locations[c])
+        if(l.v == m_null_vertex) l.edge_point += m_edge_points.size();
+      m_edge_points.insert(m_edge_points.end(), records.begin(), records.end());
+    }
+  }
+
+  // The locations of curve c, its edge points indexed from 0 in `records`.
+  void make_curve_locations(std::size_t c, std::vector<Edge_point_record>& records)
+  {
+    std::vector<Location>& locations = m_locations[c];
+    locations.clear();
+    records.clear();
+    for(const Item& item : m_items[c])
+    {
+      const vertex_descriptor v = location_vertex(item);
+      if(v != m_null_vertex)
+      {
+        if(!locations.empty() && locations.back().v == v) continue;
+        locations.push_back(Location{v, 0});
+      }
+      else
+      {
+        locations.push_back(Location{m_null_vertex, records.size()});
+        records.push_back(Edge_point_record{item.e, item.t, m_null_vertex});
+      }
+    }
+    if(m_curves[c].is_closed && locations.size() > 1 && locations.front().v != m_null_vertex &&
+       locations.front().v == locations.back().v)
+      locations.pop_back();
+  }
+
+  // Move the vertices of the runs still snapped (a curve shrunk to a point took its snaps back),
+  // every target computed from the positions before the moves.
+  void move_vertices()
+  {
+    std::vector<std::pair<vertex_descriptor, Point> > targets;
+    for(const Move& move : m_moves)
+    {
+      const Item& item = m_items[move.curve][move.item];
+      if(!item.snapped) continue;
+      targets.emplace_back(move.v, point_on_edge(item.e, item.t, m_tm, m_vpm));
+      m_visitor.before_vertex_move(move.v, item.e, item.t);
+    }
+    for(const auto& target : targets) put(m_vpm, target.first, target.second);
+  }
+
+  // Checks: no vertex used twice, no two consecutive edge points on one edge. A vertex next to an
+  // edge point on an incident edge is fine: the curve runs along the piece of edge between them.
+  void check_locations() const
+  {
+    std::map<vertex_descriptor, std::size_t> used;
+    for(std::size_t c = 0; c < m_locations.size(); ++c)
+    {
+      const std::vector<Location>& loc = m_locations[c];
+      const std::size_t n = loc.size();
+      for(std::size_t i = 0; i < n; ++i)
+        if(loc[i].v != m_null_vertex && !(is_shareable_end(c, i, n) && m_shared_ends.count(loc[i].v)))
+        {
+          auto inserted = used.insert(std::make_pair(loc[i].v, c));
+          if(!inserted.second)
+            throw std::invalid_argument("insert_curves: curve " + std::to_string(c) + " passes through vertex " +
+                                        vertex_name(loc[i].v, m_tm) + " already used by curve " +
+                                        std::to_string(inserted.first->second));
+        }
+      for(std::size_t i = 0; i < number_of_segments(c, n); ++i)
+      {
+        const Location& a = loc[i];
+        const Location& b = loc[(i + 1) % n];
+        if(a.v == m_null_vertex && b.v == m_null_vertex && m_edge_points[a.edge_point].e == m_edge_points[b.edge_point].e)
+          throw std::invalid_argument("insert_curves: curve " + std::to_string(c) +
+                                      " has two consecutive points on one edge");
+      }
+    }
+  }
+
+  // Split the crossed edges, several points per edge in increasing parameter.
+  void split_edges()
+  {
+    std::map<halfedge_descriptor, std::vector<std::pair<double, std::size_t> > > per_edge;
+    for(std::size_t k = 0; k < m_edge_points.size(); ++k)
+      per_edge[m_edge_points[k].e].push_back(std::make_pair(m_edge_points[k].t, k));
+    for(auto& entry : per_edge)
+    {
+      std::vector<std::pair<double, std::size_t> >& list = entry.second;
+      std::sort(list.begin(), list.end());
+      for(std::size_t k = 1; k < list.size(); ++k)
+        if(list[k].first == list[k - 1].first)
+          throw std::invalid_argument("insert_curves: two curve points coincide on an edge");
+      halfedge_descriptor h = entry.first;
+      const vertex_descriptor a = source(h, m_tm), b = target(h, m_tm);
+      const Point pa = get(m_vpm, a), pb = get(m_vpm, b);
+      for(const auto& tk : list)
+      {
+        const double t = tk.first;
+        halfedge_descriptor hnew = Euler::split_edge(h, m_tm); // source(h) -> new vertex, then h
+        const vertex_descriptor v = target(hnew, m_tm);
+        put(m_vpm, v, Point((1. - t) * pa.x() + t * pb.x(), (1. - t) * pa.y() + t * pb.y(),
+                            (1. - t) * pa.z() + t * pb.z()));
+        m_edge_points[tk.second].v = v;
+        m_visitor.after_split_edge(v, a, b, t);
+      }
+    }
+  }
+
+  // Draws each curve piece inside its face, re-triangulates the faces around the curves, and returns
+  // the halfedges of each curve.
+  std::vector<std::vector<halfedge_descriptor> > draw_chains()
+  {
+    std::vector<std::vector<vertex_descriptor> > chains(m_curves.size());
+    for(std::size_t c = 0; c < m_locations.size(); ++c)
+      for(const Location& l : m_locations[c])
+        chains[c].push_back(l.v != m_null_vertex ? l.v : m_edge_points[l.edge_point].v);
+    for(std::size_t c = 0; c < chains.size(); ++c)
+    {
+      const std::size_t n = chains[c].size();
+      for(std::size_t i = 0; i < number_of_segments(c, n); ++i)
+        connect_vertices(chains[c][i], chains[c][(i + 1) % n], m_tm, m_visitor);
+    }
+
+    std::set<face_descriptor> to_triangulate;
+    for(const auto& chain : chains)
+      for(vertex_descriptor v : chain)
+        for(halfedge_descriptor h : halfedges_around_target(v, m_tm))
+          if(!is_border(h, m_tm) && degree(face(h, m_tm), m_tm) > 3) to_triangulate.insert(face(h, m_tm));
+    // Faces next to a split edge whose other side holds no curve piece also have > 3 corners;
+    // they are reached above because every split-edge vertex is on some chain.
+    for(face_descriptor f : to_triangulate) triangulate_face(halfedge(f, m_tm), m_tm, m_vpm, m_visitor);
+
+    std::vector<std::vector<halfedge_descriptor> > result(m_curves.size());
+    for(std::size_t c = 0; c < chains.size(); ++c)
+    {
+      const std::size_t n = chains[c].size();
+      for(std::size_t i = 0; i < number_of_segments(c, n); ++i)
+      {
+        std::pair<halfedge_descriptor, bool> h = halfedge(chains[c][i], chains[c][(i + 1) % n], m_tm);
+        CGAL_assertion(h.second);
+        result[c].push_back(h.first);
+      }
+    }
+    return result;
+  }
+
+  TriangleMesh& m_tm;
+  const std::vector<Surface_curve<TriangleMesh> >& m_curves;
+  VertexPointMap m_vpm;
+  const Surgery_options& m_options;
+  Visitor& m_visitor;
+  const vertex_descriptor m_null_vertex;
+  std::vector<std::vector<Item> > m_items;
+  std::map<halfedge_descriptor, Points_on_edge> m_on_edge;
+  std::set<vertex_descriptor> m_shared_ends;
+  std::map<vertex_descriptor, std::size_t> m_vertex_owner; // forced vertex -> curve
+  std::vector<Run> m_runs;
+  std::vector<Move> m_moves;
+  std::set<vertex_descriptor> m_taken;
+  std::vector<Edge_point_record> m_edge_points;
+  std::vector<std::vector<Location> > m_locations;
+};
+
 } // namespace surgery_detail
 
 /// Inserts `curves` into `tm` as chains of edges (sections 2.1 and 2.2: meridians and link paths
@@ -294,402 +778,7 @@ std::vector<std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_des
 insert_curves(TriangleMesh& tm, const std::vector<Surface_curve<TriangleMesh> >& curves, VertexPointMap vpm,
               const Surgery_options& options, Visitor& visitor)
 {
-  typedef boost::graph_traits<TriangleMesh> GT;
-  typedef typename GT::vertex_descriptor vertex_descriptor;
-  typedef typename GT::halfedge_descriptor halfedge_descriptor;
-  typedef typename GT::edge_descriptor edge_descriptor;
-  typedef typename GT::face_descriptor face_descriptor;
-  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
-  const vertex_descriptor null_vertex = GT::null_vertex();
-  const double tolerance = options.snap_tolerance;
-  const double reach = (std::max)(tolerance, options.move_tolerance); // of a snap or a move
-
-  // One item per curve point: its edge (parameter w.r.t. halfedge(edge)), the vertex it is at
-  // (forced when t is 0 or 1), the vertex it may snap to, and whether it snapped.
-  struct Item
-  {
-    halfedge_descriptor e;   // the canonical halfedge of the edge (see canonical())
-    double t = 0.;           // w.r.t. e
-    vertex_descriptor forced; // null unless the point is a vertex
-    vertex_descriptor candidate; // snapping target or null
-    bool snapped = false;
-  };
-  // Edges are keyed by the smaller of their two halfedges: edge descriptors of some models
-  // (Polyhedron_3) compare by the halfedge they were made from.
-  auto canonical = [&](halfedge_descriptor h) { return (std::min)(h, opposite(h, tm)); };
-  std::vector<std::vector<Item> > items(curves.size());
-  for(std::size_t c = 0; c < curves.size(); ++c)
-  {
-    for(const Edge_point<TriangleMesh>& ep : curves[c].points)
-    {
-      Item item;
-      item.e = canonical(ep.halfedge);
-      const halfedge_descriptor h0 = item.e;
-      item.t = (ep.halfedge == h0) ? ep.t : 1. - ep.t;
-      if(!(ep.t >= 0. && ep.t <= 1.))
-        throw std::invalid_argument("insert_curves: curve " + std::to_string(c) +
-                                    " has a point with parameter outside [0, 1]");
-      item.forced = (item.t <= 0.) ? source(h0, tm) : (item.t >= 1.) ? target(h0, tm) : null_vertex;
-      item.candidate = item.forced;
-      if(item.forced == null_vertex)
-      {
-        if(item.t < reach) item.candidate = source(h0, tm);
-        else if(item.t > 1. - reach) item.candidate = target(h0, tm);
-      }
-      items[c].push_back(item);
-    }
-  }
-
-  // Every edge point of every curve, per edge, for the "nothing between the point and the vertex" test.
-  std::map<halfedge_descriptor, std::vector<std::pair<double, std::pair<std::size_t, std::size_t> > > > on_edge;
-  for(std::size_t c = 0; c < items.size(); ++c)
-    for(std::size_t i = 0; i < items[c].size(); ++i)
-      if(items[c][i].forced == null_vertex)
-        on_edge[items[c][i].e].push_back(std::make_pair(items[c][i].t, std::make_pair(c, i)));
-  for(auto& entry : on_edge) std::sort(entry.second.begin(), entry.second.end());
-
-  // An end point of an open curve, which may be shared with other curves' ends (see the option).
-  auto is_shareable_end = [&](std::size_t c, std::size_t i, std::size_t n) {
-    return options.open_curves_may_share_ends && !curves[c].is_closed && (i == 0 || i + 1 == n);
-  };
-  std::set<vertex_descriptor> shared_ends;
-
-  // Forced vertices may be used by one curve only (shared ends aside).
-  std::map<vertex_descriptor, std::size_t> vertex_owner; // vertex -> curve
-  for(std::size_t c = 0; c < items.size(); ++c)
-    for(std::size_t i = 0; i < items[c].size(); ++i)
-      if(items[c][i].forced != null_vertex)
-      {
-        const Item& item = items[c][i];
-        if(is_shareable_end(c, i, items[c].size())) { shared_ends.insert(item.forced); continue; }
-        auto inserted = vertex_owner.insert(std::make_pair(item.forced, c));
-        if(!inserted.second && inserted.first->second != c)
-          throw std::invalid_argument("insert_curves: curves " + std::to_string(inserted.first->second) +
-                                      " and " + std::to_string(c) + " both pass through vertex " +
-                                      surgery_detail::vertex_name(item.forced, tm));
-      }
-
-  for(vertex_descriptor v : shared_ends)
-    if(vertex_owner.count(v))
-      throw std::invalid_argument("insert_curves: vertex " + surgery_detail::vertex_name(v, tm) +
-                                  " is the end of some curves and inside curve " + std::to_string(vertex_owner[v]));
-
-  auto is_incident = [&](halfedge_descriptor h, vertex_descriptor v) {
-    return source(h, tm) == v || target(h, tm) == v;
-  };
-
-  auto location_vertex = [&](const Item& item) -> vertex_descriptor {
-    return item.forced != null_vertex ? item.forced : (item.snapped ? item.candidate : null_vertex);
-  };
-
-  // True when no other curve point lies on item (c, i)'s edge between it and the end vertex v.
-  auto is_first_from = [&](std::size_t c, std::size_t i, vertex_descriptor v) {
-    const Item& item = items[c][i];
-    const bool toward_source = (v == source(item.e, tm));
-    for(const auto& entry : on_edge[item.e])
-    {
-      if(entry.second == std::make_pair(c, i)) continue;
-      if(toward_source ? entry.first <= item.t : entry.first >= item.t) return false;
-    }
-    return true;
-  };
-
-  // Runs, then their acceptance. A run that needs a move it cannot make gives back its items beyond
-  // the snapping tolerance (they stay on their edges), and the runs are made again without them.
-  struct Run { std::size_t curve, first, size; vertex_descriptor v; bool accepted; };
-  struct Move { std::size_t curve, item; vertex_descriptor v; };
-  std::vector<Run> runs;
-  std::vector<Move> moves;
-  std::set<vertex_descriptor> taken;
-  for(bool demoted = true; demoted;)
-  {
-    demoted = false;
-    runs.clear();
-    moves.clear();
-    taken = std::set<vertex_descriptor>(shared_ends.begin(), shared_ends.end());
-    for(std::vector<Item>& its : items)
-      for(Item& item : its) item.snapped = false;
-    // Runs: maximal groups of cyclically consecutive items with the same candidate vertex.
-    for(std::size_t c = 0; c < items.size(); ++c)
-    {
-      std::vector<Item>& its = items[c];
-      const std::size_t n = its.size();
-      if(n == 0) continue;
-      const bool closed = curves[c].is_closed;
-      // Start after a change of candidate so that a run does not wrap around the start (closed).
-      std::size_t start = 0;
-      if(closed)
-      {
-        std::size_t s = 0;
-        while(s < n && its[s].candidate == its[(s + n - 1) % n].candidate) ++s;
-        if(s == n) continue; // the whole curve has one candidate: never snap it to a point
-        start = s;
-      }
-      std::size_t i = 0;
-      while(i < n)
-      {
-        const std::size_t first = (start + i) % n;
-        const vertex_descriptor v = its[first].candidate;
-        std::size_t size = 1;
-        while(i + size < n && its[(start + i + size) % n].candidate == v) ++size;
-        bool has_snap = false;
-        for(std::size_t k = 0; k < size; ++k) has_snap |= (its[(first + k) % n].forced == null_vertex);
-        if(v != null_vertex && has_snap) runs.push_back(Run{c, first, size, v, false});
-        i += size;
-      }
-    }
-
-    // Conditions of a snap, all static (so the result does not depend on an iteration order beyond
-    // "first come, first served" for a vertex):
-    // - the vertex is free (or forced on this very run) and is not on the border, unless the run
-    //   holds an end of an open curve (a curve must not touch the border in its middle);
-    // - no other point lies on an item's edge between the item and the vertex, so the move sweeps
-    //   over no other curve;
-    // - a neighbour of the run on an edge incident to the vertex is the first point from the vertex
-    //   on that edge: the curve will then run along the piece of edge between them.
-    for(Run& run : runs)
-    {
-      const std::vector<Item>& its = items[run.curve];
-      const std::size_t n = its.size();
-      const bool closed = curves[run.curve].is_closed;
-      bool ok = taken.count(run.v) == 0;
-      auto owner = vertex_owner.find(run.v);
-      bool forced_here = false, holds_end = false;
-      for(std::size_t k = 0; k < run.size; ++k)
-      {
-        const std::size_t idx = (run.first + k) % n;
-        forced_here |= (its[idx].forced == run.v);
-        holds_end |= (!closed && (idx == 0 || idx + 1 == n));
-      }
-      if(owner != vertex_owner.end() && !forced_here) ok = false;
-      if(ok && !holds_end && !forced_here && is_border(run.v, tm)) ok = false;
-      for(std::size_t k = 0; ok && k < run.size; ++k)
-      {
-        const std::size_t idx = (run.first + k) % n;
-        if(its[idx].forced == null_vertex && !is_first_from(run.curve, idx, run.v)) ok = false;
-      }
-      const bool has_neighbor[2] = {closed || run.first > 0, closed || run.first + run.size < n};
-      const std::size_t neighbors[2] = {(run.first + n - 1) % n, (run.first + run.size) % n};
-      for(int s = 0; ok && s < 2; ++s)
-      {
-        if(!has_neighbor[s]) continue;
-        const Item& nb = its[neighbors[s]];
-        if(nb.forced == null_vertex && is_incident(nb.e, run.v) && !is_first_from(run.curve, neighbors[s], run.v))
-          ok = false;
-      }
-      // A run within the move tolerance only, or any run when moves are on, moves its vertex to its
-      // crossing nearest to the vertex, if it may.
-      bool moving = false;
-      std::size_t nearest = n;
-      if(ok)
-      {
-        bool needs_move = false;
-        double nearest_distance = 2.;
-        for(std::size_t k = 0; k < run.size; ++k)
-        {
-          const std::size_t idx = (run.first + k) % n;
-          if(its[idx].forced != null_vertex) continue;
-          const double d = run.v == source(its[idx].e, tm) ? its[idx].t : 1. - its[idx].t;
-          needs_move |= d >= tolerance;
-          if(d < nearest_distance) { nearest_distance = d; nearest = idx; }
-        }
-        // No curve point but the run's own may lie on an edge at the vertex: moving it would move them.
-        auto only_run_points_at_vertex = [&]() {
-          for(halfedge_descriptor h : halfedges_around_target(run.v, tm))
-            for(const auto& entry : on_edge[canonical(h)])
-            {
-              const std::size_t offset = (entry.second.second + n - run.first) % n;
-              if(entry.second.first != run.curve || offset >= run.size) return false;
-            }
-          return true;
-        };
-        if(options.move_tolerance > 0. && !forced_here && !holds_end && nearest < n && !is_border(run.v, tm) &&
-           only_run_points_at_vertex())
-        {
-          const Item& item = its[nearest];
-          moving = surgery_detail::is_flat_move(run.v, surgery_detail::point_on_edge(item.e, item.t, tm, vpm), tm, vpm) &&
-                   visitor.allow_vertex_move(run.v, item.e, item.t);
-        }
-        if(needs_move && !moving)
-        {
-          ok = false;
-          for(std::size_t k = 0; k < run.size; ++k)
-          {
-            Item& item = items[run.curve][(run.first + k) % n];
-            const double d = run.v == source(item.e, tm) ? item.t : 1. - item.t;
-            if(item.forced == null_vertex && d >= tolerance) { item.candidate = null_vertex; demoted = true; }
-          }
-        }
-      }
-      if(ok)
-      {
-        if(moving) moves.push_back(Move{run.curve, nearest, run.v});
-        run.accepted = true;
-        taken.insert(run.v);
-        for(std::size_t k = 0; k < run.size; ++k) items[run.curve][(run.first + k) % n].snapped = true;
-      }
-    }
-  }
-
-  // The locations of each curve, with consecutive equal vertices merged.
-  // A location is a vertex of tm, or an index into the list of edge points.
-  struct Location { vertex_descriptor v; std::size_t edge_point; };
-  struct Edge_point_record { halfedge_descriptor e; double t; vertex_descriptor v; };
-  std::vector<Edge_point_record> edge_points;
-  std::vector<std::vector<Location> > locations(curves.size());
-  for(std::size_t c = 0; c < items.size(); ++c)
-  {
-    const bool closed = curves[c].is_closed;
-    std::vector<Edge_point_record> records;
-    auto build = [&]() {
-      locations[c].clear();
-      records.clear();
-      for(const Item& item : items[c])
-      {
-        const vertex_descriptor v = location_vertex(item);
-        if(v != null_vertex)
-        {
-          if(!locations[c].empty() && locations[c].back().v == v) continue;
-          locations[c].push_back(Location{v, 0});
-        }
-        else
-        {
-          locations[c].push_back(Location{null_vertex, records.size()});
-          records.push_back(Edge_point_record{item.e, item.t, null_vertex});
-        }
-      }
-      if(closed && locations[c].size() > 1 && locations[c].front().v != null_vertex &&
-         locations[c].front().v == locations[c].back().v)
-        locations[c].pop_back();
-    };
-    build();
-    // Snapping must not shrink a curve to a point or a doubled edge.
-    const std::size_t minimum = closed ? 3 : 2;
-    if(locations[c].size() < minimum && items[c].size() >= minimum)
-    {
-      for(Item& item : items[c]) item.snapped = false;
-      build();
-    }
-    for(Location& l : locations[c])
-      if(l.v == null_vertex) l.edge_point += edge_points.size();
-    edge_points.insert(edge_points.end(), records.begin(), records.end());
-  }
-
-  // Move the vertices of the runs still snapped (a curve shrunk to a point took its snaps back),
-  // every target computed from the positions before the moves.
-  {
-    std::vector<std::pair<vertex_descriptor, Point> > targets;
-    for(const Move& move : moves)
-    {
-      const Item& item = items[move.curve][move.item];
-      if(!item.snapped) continue;
-      targets.emplace_back(move.v, surgery_detail::point_on_edge(item.e, item.t, tm, vpm));
-      visitor.before_vertex_move(move.v, item.e, item.t);
-    }
-    for(const auto& target : targets) put(vpm, target.first, target.second);
-  }
-
-  // Checks: no vertex used twice, no two consecutive edge points on one edge. A vertex next to an
-  // edge point on an incident edge is fine: the curve runs along the piece of edge between them.
-  {
-    std::map<vertex_descriptor, std::size_t> used;
-    for(std::size_t c = 0; c < locations.size(); ++c)
-    {
-      const std::vector<Location>& loc = locations[c];
-      const std::size_t n = loc.size();
-      for(std::size_t i = 0; i < n; ++i)
-        if(loc[i].v != null_vertex && !(is_shareable_end(c, i, n) && shared_ends.count(loc[i].v)))
-        {
-          auto inserted = used.insert(std::make_pair(loc[i].v, c));
-          if(!inserted.second)
-            throw std::invalid_argument("insert_curves: curve " + std::to_string(c) + " passes through vertex " +
-                                        surgery_detail::vertex_name(loc[i].v, tm) + " already used by curve " +
-                                        std::to_string(inserted.first->second));
-        }
-      const std::size_t segments = curves[c].is_closed ? n : (n == 0 ? 0 : n - 1);
-      for(std::size_t i = 0; i < segments; ++i)
-      {
-        const Location& a = loc[i];
-        const Location& b = loc[(i + 1) % n];
-        if(a.v == null_vertex && b.v == null_vertex)
-        {
-          const Edge_point_record& pa = edge_points[a.edge_point];
-          const Edge_point_record& pb = edge_points[b.edge_point];
-          if(pa.e == pb.e)
-            throw std::invalid_argument("insert_curves: curve " + std::to_string(c) +
-                                        " has two consecutive points on one edge");
-        }
-      }
-    }
-  }
-
-  // Split the crossed edges, several points per edge in increasing parameter.
-  {
-    std::map<halfedge_descriptor, std::vector<std::pair<double, std::size_t> > > per_edge;
-    for(std::size_t k = 0; k < edge_points.size(); ++k)
-      per_edge[edge_points[k].e].push_back(std::make_pair(edge_points[k].t, k));
-    for(auto& entry : per_edge)
-    {
-      std::vector<std::pair<double, std::size_t> >& list = entry.second;
-      std::sort(list.begin(), list.end());
-      for(std::size_t k = 1; k < list.size(); ++k)
-        if(list[k].first == list[k - 1].first)
-          throw std::invalid_argument("insert_curves: two curve points coincide on an edge");
-      halfedge_descriptor h = entry.first;
-      const vertex_descriptor a = source(h, tm), b = target(h, tm);
-      const Point pa = get(vpm, a), pb = get(vpm, b);
-      for(const auto& tk : list)
-      {
-        const double t = tk.first;
-        halfedge_descriptor hnew = Euler::split_edge(h, tm); // source(h) -> new vertex, then h
-        const vertex_descriptor v = target(hnew, tm);
-        put(vpm, v, Point((1. - t) * pa.x() + t * pb.x(), (1. - t) * pa.y() + t * pb.y(),
-                          (1. - t) * pa.z() + t * pb.z()));
-        edge_points[tk.second].v = v;
-        visitor.after_split_edge(v, a, b, t);
-      }
-    }
-  }
-
-  // Draw each curve piece inside its face.
-  std::vector<std::vector<vertex_descriptor> > chains(curves.size());
-  for(std::size_t c = 0; c < locations.size(); ++c)
-    for(const Location& l : locations[c])
-      chains[c].push_back(l.v != null_vertex ? l.v : edge_points[l.edge_point].v);
-  std::vector<std::vector<halfedge_descriptor> > result(curves.size());
-  for(std::size_t c = 0; c < chains.size(); ++c)
-  {
-    const std::size_t n = chains[c].size();
-    const std::size_t segments = curves[c].is_closed ? n : (n == 0 ? 0 : n - 1);
-    for(std::size_t i = 0; i < segments; ++i)
-      surgery_detail::connect_vertices(chains[c][i], chains[c][(i + 1) % n], tm, visitor);
-  }
-
-  // Re-triangulate the faces around the curves.
-  {
-    std::set<face_descriptor> to_triangulate;
-    for(const auto& chain : chains)
-      for(vertex_descriptor v : chain)
-        for(halfedge_descriptor h : halfedges_around_target(v, tm))
-          if(!is_border(h, tm) && degree(face(h, tm), tm) > 3) to_triangulate.insert(face(h, tm));
-    // Faces next to a split edge whose other side holds no curve piece also have > 3 corners;
-    // they are reached above because every split-edge vertex is on some chain.
-    for(face_descriptor f : to_triangulate)
-      surgery_detail::triangulate_face(halfedge(f, tm), tm, vpm, visitor);
-  }
-
-  for(std::size_t c = 0; c < chains.size(); ++c)
-  {
-    const std::size_t n = chains[c].size();
-    const std::size_t segments = curves[c].is_closed ? n : (n == 0 ? 0 : n - 1);
-    for(std::size_t i = 0; i < segments; ++i)
-    {
-      std::pair<halfedge_descriptor, bool> h = halfedge(chains[c][i], chains[c][(i + 1) % n], tm);
-      CGAL_assertion(h.second);
-      result[c].push_back(h.first);
-    }
-  }
-  return result;
+  return surgery_detail::Curve_insertion<TriangleMesh, VertexPointMap, Visitor>(tm, curves, vpm, options, visitor).insert();
 }
 
 /// Cuts `tm` open along `edges` (any set: closed loops, open paths ending on the border, trees with
