@@ -187,6 +187,258 @@ count_copy_pieces(const std::vector<Polygonal_schema_side>& sides)
   return count;
 }
 
+
+// The steps of `Polygonal_schema::glue()`, sharing the sides' curves and the union-finds of the
+// polygon's corners: `group_curves()`, `add_curve_points()`, `walk_boundary()`, `check_links()`,
+// `count_boundaries()`, then the genus.
+class Schema_gluing
+{
+  typedef Curve_position Position;
+  static constexpr std::size_t no_curve = std::size_t(-1);
+
+  struct Curve
+  {
+    // Whether the curve's position 1 is its position 0: closed meridians only (see the comment
+    // where it is set).
+    bool is_closed = false;
+    std::vector<Position> positions; // sorted split points of both copies, in [0, 1]
+  };
+  // A piece of the polygon's boundary between consecutive positions of its curve: its glued edge,
+  // whether it is walked forward along the curve, and its end points (union-find elements).
+  struct Sub_edge { std::size_t edge; bool forward; std::size_t start_vertex; std::size_t end_vertex; };
+
+public:
+  explicit Schema_gluing(const std::vector<Polygonal_schema_side>& sides)
+    : sides_(sides), n_(sides.size()), curve_of_side_(n_, no_curve), pieces_of_side_(n_, 1),
+      piece_of_side_(n_, 0), vertex_sets_(n_)
+  {
+    for(std::size_t i = 0; i < n_; ++i) piece_of_side_[i] = sides[i].piece;
+  }
+
+  // See `Polygonal_schema::glue()`.
+  Glued_surface glue()
+  {
+    if(n_ == 0)
+      throw std::invalid_argument("polygonal schema: the word is empty");
+    group_curves();
+    add_curve_points();
+    walk_boundary();
+    result_.vertices = vertex_sets_.number_of_classes();
+    result_.edges = number_of_edges_;
+    result_.faces = 1;
+    result_.euler_characteristic = static_cast<long>(result_.vertices) - static_cast<long>(result_.edges) + 1;
+    check_links();
+    count_boundaries();
+    const long two_minus = 2 - result_.euler_characteristic - static_cast<long>(result_.boundaries);
+    if(result_.is_orientable)
+    {
+      if(two_minus % 2 != 0) result_.is_manifold = false;
+      result_.genus = two_minus / 2;
+    }
+    else
+      result_.genus = two_minus;
+    return result_;
+  }
+
+private:
+  // Groups the paired sides by curve, then splits each curve into its two copies (`add_curve()`).
+  void group_curves()
+  {
+    std::map<std::pair<int, std::size_t>, std::vector<std::size_t> > curves;
+    for(std::size_t i = 0; i < n_; ++i)
+      if(sides_[i].label.kind != Boundary_label::input_boundary)
+        curves[std::make_pair(static_cast<int>(sides_[i].label.kind), sides_[i].label.index)].push_back(i);
+    for(const auto& curve : curves) add_curve(curve.second);
+  }
+
+  // The curve of the sides `members`: its two copies, their ranks, and its split positions.
+  // \throws std::invalid_argument as `Polygonal_schema::glue()` says.
+  void add_curve(const std::vector<std::size_t>& members)
+  {
+    const std::string name = side_to_string(sides_[members[0]], false);
+    std::array<std::vector<std::size_t>, 2> copies;
+    for(std::size_t i : members)
+      copies[sides_[i].label.is_reversed ? 1 : 0].push_back(i);
+    if(copies[0].empty() || copies[1].empty())
+    {
+      if(members.size() == 1)
+        throw std::invalid_argument("polygonal schema: side '" + name + "' has no partner (unpaired side)");
+      if(members.size() != 2)
+        throw std::invalid_argument("polygonal schema: the " + std::to_string(members.size()) +
+          " sides of '" + name + "' all have the same orientation: cannot tell its two copies apart");
+      copies[0] = std::vector<std::size_t>(1, members[0]);
+      copies[1] = std::vector<std::size_t>(1, members[1]);
+      piece_of_side_[members[0]] = piece_of_side_[members[1]] = 0;
+      result_.is_orientable = false;
+    }
+    Curve data;
+    const bool closed = sides_[members[0]].is_on_closed_curve;
+    for(std::size_t i : members)
+      if(sides_[i].is_on_closed_curve != closed)
+        throw std::invalid_argument("polygonal schema: the sides of '" + name +
+                                    "' disagree on whether the curve is closed");
+    // A closed link path (γ_i^+ to γ_i^-, closing into a longitude) ends at two copies of one
+    // point of meridian i; the pieces of each meridian copy are placed below at r/k
+    // independently, so those copies are in general different points here, and identifying the
+    // link path's ends would pinch the meridian (genus one too high, a non-manifold vertex).
+    // Glued as an arc, it gives the same surface up to homeomorphism. A closed meridian's pieces
+    // close up on themselves, which no other side implies.
+    data.is_closed = closed && sides_[members[0]].label.kind != Boundary_label::link_path;
+    for(std::size_t c = 0; c < 2; ++c)
+    {
+      const std::size_t k = copies[c].size();
+      std::vector<bool> seen(k, false);
+      for(std::size_t i : copies[c])
+      {
+        if(piece_of_side_[i] >= k || seen[piece_of_side_[i]])
+          throw std::invalid_argument("polygonal schema: the ranks of the " + std::to_string(k) +
+            " sides of copy '" + side_to_string(sides_[i], false) + "' are not 0.." +
+            std::to_string(k - 1));
+        seen[piece_of_side_[i]] = true;
+        pieces_of_side_[i] = k;
+      }
+      for(std::size_t r = 0; r <= k; ++r)
+        data.positions.push_back(Position{static_cast<long>(r), static_cast<long>(k)});
+    }
+    std::sort(data.positions.begin(), data.positions.end());
+    data.positions.erase(std::unique(data.positions.begin(), data.positions.end()), data.positions.end());
+    for(std::size_t i : members)
+      curve_of_side_[i] = curves_.size();
+    curves_.push_back(data);
+  }
+
+  // Union-find elements: the n polygon corners (corner i starts side i), then the points of each
+  // curve at its split positions (a closed curve's position 1 is its position 0).
+  void add_curve_points()
+  {
+    first_point_.resize(curves_.size());
+    for(std::size_t c = 0; c < curves_.size(); ++c)
+    {
+      first_point_[c] = vertex_sets_.size();
+      const std::size_t count = curves_[c].positions.size() - (curves_[c].is_closed ? 1 : 0);
+      for(std::size_t j = 0; j < count; ++j) vertex_sets_.add();
+    }
+  }
+
+  std::size_t point_index(std::size_t c, std::size_t j) const
+  {
+    if(curves_[c].is_closed && j + 1 == curves_[c].positions.size()) j = 0;
+    return first_point_[c] + j;
+  }
+
+  std::size_t position_index(std::size_t c, const Position& p) const
+  {
+    const std::vector<Position>& positions = curves_[c].positions;
+    return static_cast<std::size_t>(std::lower_bound(positions.begin(), positions.end(), p) - positions.begin());
+  }
+
+  // Subdivides the polygon boundary: every side becomes a run of sub-edges between consecutive
+  // positions of its curve, and its corners are identified with its curve's end points.
+  // Glued edge ids: first the free sides, then each curve's intervals.
+  void walk_boundary()
+  {
+    std::vector<std::size_t> first_interval(curves_.size());
+    for(std::size_t c = 0; c < curves_.size(); ++c)
+    {
+      first_interval[c] = number_of_edges_; // shifted past the free sides below
+      number_of_edges_ += curves_[c].positions.size() - 1;
+    }
+    for(std::size_t i = 0; i < n_; ++i)
+      if(curve_of_side_[i] == no_curve) ++free_edges_;
+    for(std::size_t c = 0; c < curves_.size(); ++c)
+      first_interval[c] += free_edges_;
+    number_of_edges_ += free_edges_;
+
+    std::size_t next_free_edge = 0;
+    for(std::size_t i = 0; i < n_; ++i)
+    {
+      const std::size_t start_corner = i, end_corner = (i + 1) % n_;
+      const std::size_t c = curve_of_side_[i];
+      if(c == no_curve)
+      {
+        boundary_walk_.push_back(Sub_edge{next_free_edge++, true, start_corner, end_corner});
+        continue;
+      }
+      const long k = static_cast<long>(pieces_of_side_[i]);
+      const long r = static_cast<long>(piece_of_side_[i]);
+      // A '+' side is walked along the curve, a '-' side against it.
+      const bool forward = !sides_[i].label.is_reversed;
+      const std::size_t low = position_index(c, Position{r, k});
+      const std::size_t high = position_index(c, Position{r + 1, k});
+      vertex_sets_.unite(forward ? start_corner : end_corner, point_index(c, low));
+      vertex_sets_.unite(forward ? end_corner : start_corner, point_index(c, high));
+      std::vector<Sub_edge> run;
+      for(std::size_t j = low; j < high; ++j)
+        run.push_back(Sub_edge{first_interval[c] + j, forward, point_index(c, j), point_index(c, j + 1)});
+      if(!forward)
+      {
+        std::reverse(run.begin(), run.end());
+        for(Sub_edge& sub_edge : run) std::swap(sub_edge.start_vertex, sub_edge.end_vertex);
+      }
+      boundary_walk_.insert(boundary_walk_.end(), run.begin(), run.end());
+    }
+  }
+
+  // Links of the vertices: nodes are edge ends (edge, 0 = low end / 1 = high end); each boundary
+  // point between consecutive sub-edges is a wedge joining the two ends it separates. A manifold
+  // has exactly one link (a circle or an arc) per vertex.
+  void check_links()
+  {
+    Schema_union_find link_sets(2 * number_of_edges_);
+    const std::size_t m = boundary_walk_.size();
+    for(std::size_t t = 0; t < m; ++t)
+    {
+      const Sub_edge& in_edge = boundary_walk_[t];
+      const Sub_edge& out_edge = boundary_walk_[(t + 1) % m];
+      const std::size_t in_end = 2 * in_edge.edge + (in_edge.forward ? 1 : 0);
+      const std::size_t out_end = 2 * out_edge.edge + (out_edge.forward ? 0 : 1);
+      link_sets.unite(in_end, out_end);
+      vertex_sets_.unite(in_edge.end_vertex, out_edge.start_vertex);
+    }
+    result_.is_manifold = (link_sets.number_of_classes() == result_.vertices) &&
+                          (vertex_sets_.number_of_classes() == result_.vertices);
+  }
+
+  // Boundary cycles: the free sides, joined at shared vertices. A manifold boundary vertex bounds
+  // exactly two free edge ends.
+  void count_boundaries()
+  {
+    std::map<std::size_t, std::size_t> free_vertex;
+    Schema_union_find boundary_sets(0);
+    for(const Sub_edge& sub_edge : boundary_walk_)
+    {
+      if(sub_edge.edge >= free_edges_) continue;
+      const std::size_t element = boundary_sets.add();
+      for(std::size_t v : {vertex_sets_.find(sub_edge.start_vertex), vertex_sets_.find(sub_edge.end_vertex)})
+      {
+        auto found = free_vertex.find(v);
+        if(found == free_vertex.end()) free_vertex.emplace(v, element);
+        else boundary_sets.unite(found->second, element);
+      }
+    }
+    result_.boundaries = boundary_sets.number_of_classes();
+    std::map<std::size_t, std::size_t> free_ends;
+    for(const Sub_edge& sub_edge : boundary_walk_)
+      if(sub_edge.edge < free_edges_)
+      {
+        ++free_ends[vertex_sets_.find(sub_edge.start_vertex)];
+        ++free_ends[vertex_sets_.find(sub_edge.end_vertex)];
+      }
+    for(const auto& v : free_ends)
+      if(v.second != 2) result_.is_manifold = false;
+  }
+
+  const std::vector<Polygonal_schema_side>& sides_;
+  const std::size_t n_;
+  Glued_surface result_;
+  std::vector<Curve> curves_;
+  std::vector<std::size_t> curve_of_side_, pieces_of_side_, piece_of_side_;
+  Schema_union_find vertex_sets_;
+  std::vector<std::size_t> first_point_;
+  std::vector<Sub_edge> boundary_walk_;
+  std::size_t number_of_edges_ = 0, free_edges_ = 0;
+};
+
 } // namespace internal
 
 /// A polygonal schema: the cyclic word of sides met when walking once around the boundary of a
@@ -353,210 +605,7 @@ public:
   /// (the result is then non-orientable).
   Glued_surface glue() const
   {
-    typedef internal::Curve_position Position;
-    const std::size_t n = sides.size();
-    Glued_surface result;
-    if(n == 0)
-      throw std::invalid_argument("polygonal schema: the word is empty");
-
-    // Group the paired sides by curve, then split each curve into its two copies.
-    std::map<std::pair<int, std::size_t>, std::vector<std::size_t> > curves;
-    for(std::size_t i = 0; i < n; ++i)
-      if(sides[i].label.kind != Boundary_label::input_boundary)
-        curves[std::make_pair(static_cast<int>(sides[i].label.kind), sides[i].label.index)].push_back(i);
-
-    struct Curve
-    {
-      // Whether the curve's position 1 is its position 0: closed meridians only (see the
-      // comment where it is set).
-      bool is_closed = false;
-      std::vector<Position> positions;   // sorted split points of both copies, in [0, 1]
-    };
-    std::vector<Curve> curve_data;
-    std::vector<std::size_t> curve_of_side(n, std::size_t(-1));
-    std::vector<std::size_t> pieces_of_side(n, 1), piece_of_side(n, 0);
-    for(std::size_t i = 0; i < n; ++i) piece_of_side[i] = sides[i].piece;
-
-    for(const auto& curve : curves)
-    {
-      const std::vector<std::size_t>& members = curve.second;
-      const std::string name = internal::side_to_string(sides[members[0]], false);
-      std::array<std::vector<std::size_t>, 2> copies;
-      for(std::size_t i : members)
-        copies[sides[i].label.is_reversed ? 1 : 0].push_back(i);
-      if(copies[0].empty() || copies[1].empty())
-      {
-        if(members.size() == 1)
-          throw std::invalid_argument("polygonal schema: side '" + name + "' has no partner (unpaired side)");
-        if(members.size() != 2)
-          throw std::invalid_argument("polygonal schema: the " + std::to_string(members.size()) +
-            " sides of '" + name + "' all have the same orientation: cannot tell its two copies apart");
-        copies[0] = std::vector<std::size_t>(1, members[0]);
-        copies[1] = std::vector<std::size_t>(1, members[1]);
-        piece_of_side[members[0]] = piece_of_side[members[1]] = 0;
-        result.is_orientable = false;
-      }
-      Curve data;
-      const bool closed = sides[members[0]].is_on_closed_curve;
-      for(std::size_t i : members)
-        if(sides[i].is_on_closed_curve != closed)
-          throw std::invalid_argument("polygonal schema: the sides of '" + name +
-                                      "' disagree on whether the curve is closed");
-      // A closed link path (γ_i^+ to γ_i^-, closing into a longitude) ends at two copies of one
-      // point of meridian i; the pieces of each meridian copy are placed below at r/k
-      // independently, so those copies are in general different points here, and identifying the
-      // link path's ends would pinch the meridian (genus one too high, a non-manifold vertex).
-      // Glued as an arc, it gives the same surface up to homeomorphism. A closed meridian's pieces
-      // close up on themselves, which no other side implies.
-      data.is_closed = closed && sides[members[0]].label.kind != Boundary_label::link_path;
-      for(std::size_t c = 0; c < 2; ++c)
-      {
-        const std::size_t k = copies[c].size();
-        std::vector<bool> seen(k, false);
-        for(std::size_t i : copies[c])
-        {
-          if(piece_of_side[i] >= k || seen[piece_of_side[i]])
-            throw std::invalid_argument("polygonal schema: the ranks of the " + std::to_string(k) +
-              " sides of copy '" + internal::side_to_string(sides[i], false) + "' are not 0.." +
-              std::to_string(k - 1));
-          seen[piece_of_side[i]] = true;
-          pieces_of_side[i] = k;
-        }
-        for(std::size_t r = 0; r <= k; ++r)
-          data.positions.push_back(Position{static_cast<long>(r), static_cast<long>(k)});
-      }
-      std::sort(data.positions.begin(), data.positions.end());
-      data.positions.erase(std::unique(data.positions.begin(), data.positions.end()), data.positions.end());
-      for(std::size_t i : members)
-        curve_of_side[i] = curve_data.size();
-      curve_data.push_back(data);
-    }
-
-    // Union-find elements: the n polygon corners (corner i starts side i), then the points of
-    // each curve at its split positions (a closed curve's position 1 is its position 0).
-    internal::Schema_union_find vertex_sets(n);
-    std::vector<std::size_t> first_point(curve_data.size());
-    for(std::size_t c = 0; c < curve_data.size(); ++c)
-    {
-      first_point[c] = vertex_sets.size();
-      const std::size_t count = curve_data[c].positions.size() - (curve_data[c].is_closed ? 1 : 0);
-      for(std::size_t j = 0; j < count; ++j) vertex_sets.add();
-    }
-    auto point_index = [&](std::size_t c, std::size_t j) {
-      if(curve_data[c].is_closed && j + 1 == curve_data[c].positions.size()) j = 0;
-      return first_point[c] + j;
-    };
-    auto position_index = [&](std::size_t c, const Position& p) {
-      const auto& positions = curve_data[c].positions;
-      return static_cast<std::size_t>(std::lower_bound(positions.begin(), positions.end(), p) -
-                                      positions.begin());
-    };
-
-    // Subdivide the polygon boundary: every side becomes a run of sub-edges between consecutive
-    // positions of its curve. A sub-edge is (glued edge id, walked forward along the curve?).
-    // Glued edge ids: first the free sides, then each curve's intervals.
-    struct Sub_edge { std::size_t edge; bool forward; std::size_t start_vertex; std::size_t end_vertex; };
-    std::vector<Sub_edge> boundary_walk;
-    std::size_t number_of_edges = 0;
-    std::vector<std::size_t> first_interval(curve_data.size());
-    for(std::size_t c = 0; c < curve_data.size(); ++c)
-    {
-      first_interval[c] = number_of_edges; // shifted past the free sides below
-      number_of_edges += curve_data[c].positions.size() - 1;
-    }
-    std::size_t free_edges = 0;
-    for(std::size_t i = 0; i < n; ++i)
-      if(curve_of_side[i] == std::size_t(-1)) ++free_edges;
-    for(std::size_t c = 0; c < curve_data.size(); ++c)
-      first_interval[c] += free_edges;
-    number_of_edges += free_edges;
-
-    std::size_t next_free_edge = 0;
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      const std::size_t start_corner = i, end_corner = (i + 1) % n;
-      const std::size_t c = curve_of_side[i];
-      if(c == std::size_t(-1))
-      {
-        boundary_walk.push_back(Sub_edge{next_free_edge++, true, start_corner, end_corner});
-        continue;
-      }
-      const long k = static_cast<long>(pieces_of_side[i]);
-      const long r = static_cast<long>(piece_of_side[i]);
-      // A '+' side is walked along the curve, a '-' side against it.
-      const bool forward = !sides[i].label.is_reversed;
-      const std::size_t low = position_index(c, Position{r, k});
-      const std::size_t high = position_index(c, Position{r + 1, k});
-      vertex_sets.unite(forward ? start_corner : end_corner, point_index(c, low));
-      vertex_sets.unite(forward ? end_corner : start_corner, point_index(c, high));
-      std::vector<Sub_edge> run;
-      for(std::size_t j = low; j < high; ++j)
-        run.push_back(Sub_edge{first_interval[c] + j, forward, point_index(c, j), point_index(c, j + 1)});
-      if(!forward)
-      {
-        std::reverse(run.begin(), run.end());
-        for(Sub_edge& s : run) std::swap(s.start_vertex, s.end_vertex);
-      }
-      boundary_walk.insert(boundary_walk.end(), run.begin(), run.end());
-    }
-
-    result.vertices = vertex_sets.number_of_classes();
-    result.edges = number_of_edges;
-    result.faces = 1;
-    result.euler_characteristic = static_cast<long>(result.vertices) - static_cast<long>(result.edges) + 1;
-
-    // Links of the vertices: nodes are edge ends (edge, 0 = low end / 1 = high end); each
-    // boundary point between consecutive sub-edges is a wedge joining the two ends it separates.
-    internal::Schema_union_find link_sets(2 * number_of_edges);
-    const std::size_t m = boundary_walk.size();
-    for(std::size_t t = 0; t < m; ++t)
-    {
-      const Sub_edge& in_edge = boundary_walk[t];
-      const Sub_edge& out_edge = boundary_walk[(t + 1) % m];
-      const std::size_t in_end = 2 * in_edge.edge + (in_edge.forward ? 1 : 0);
-      const std::size_t out_end = 2 * out_edge.edge + (out_edge.forward ? 0 : 1);
-      link_sets.unite(in_end, out_end);
-      vertex_sets.unite(in_edge.end_vertex, out_edge.start_vertex);
-    }
-    // A manifold has exactly one link (a circle or an arc) per vertex.
-    result.is_manifold = (link_sets.number_of_classes() == result.vertices) &&
-                         (vertex_sets.number_of_classes() == result.vertices);
-
-    // Boundary cycles: the free sides, joined at shared vertices.
-    std::map<std::size_t, std::size_t> free_vertex;
-    internal::Schema_union_find boundary_sets(0);
-    for(const Sub_edge& s : boundary_walk)
-    {
-      if(s.edge >= free_edges) continue;
-      const std::size_t element = boundary_sets.add();
-      for(std::size_t v : {vertex_sets.find(s.start_vertex), vertex_sets.find(s.end_vertex)})
-      {
-        auto found = free_vertex.find(v);
-        if(found == free_vertex.end()) free_vertex.emplace(v, element);
-        else boundary_sets.unite(found->second, element);
-      }
-    }
-    result.boundaries = boundary_sets.number_of_classes();
-    // A manifold boundary vertex bounds exactly two free edge ends.
-    std::map<std::size_t, std::size_t> free_ends;
-    for(const Sub_edge& s : boundary_walk)
-      if(s.edge < free_edges)
-      {
-        ++free_ends[vertex_sets.find(s.start_vertex)];
-        ++free_ends[vertex_sets.find(s.end_vertex)];
-      }
-    for(const auto& v : free_ends)
-      if(v.second != 2) result.is_manifold = false;
-
-    const long two_minus = 2 - result.euler_characteristic - static_cast<long>(result.boundaries);
-    if(result.is_orientable)
-    {
-      if(two_minus % 2 != 0) result.is_manifold = false;
-      result.genus = two_minus / 2;
-    }
-    else
-      result.genus = two_minus;
-    return result;
+    return internal::Schema_gluing(sides).glue();
   }
 
   /// The number of sides of the canonical schema (eq.\ (1) of the paper) of an orientable surface
@@ -580,6 +629,116 @@ public:
            canonical_number_of_sides(surface.genus, static_cast<long>(surface.boundaries));
   }
 };
+
+namespace internal {
+
+// The border halfedges of the single boundary cycle of `disk`, starting at a label change so that
+// no side straddles the start. O(n) for n halfedges.
+// \throws std::invalid_argument if `disk` has no or several boundary cycles, or an unlabelled border halfedge.
+template <class TriangleMesh, class BorderLabelMap>
+std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>
+single_border_cycle(const TriangleMesh& disk, BorderLabelMap labels)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  halfedge_descriptor start = GT::null_halfedge();
+  std::size_t cycles = 0;
+  {
+    auto visited = get(CGAL::dynamic_halfedge_property_t<bool>(), disk);
+    for(halfedge_descriptor h : halfedges(disk)) put(visited, h, false);
+    for(halfedge_descriptor h : halfedges(disk))
+    {
+      if(!is_border(h, disk) || get(visited, h)) continue;
+      ++cycles;
+      start = h;
+      for(halfedge_descriptor c : halfedges_around_face(h, disk)) put(visited, c, true);
+    }
+  }
+  if(cycles != 1)
+    throw std::invalid_argument("compute_polygonal_schema: the cut mesh has " + std::to_string(cycles) +
+                                " boundary cycles; a disk has exactly one");
+
+  std::vector<halfedge_descriptor> cycle;
+  for(halfedge_descriptor h : halfedges_around_face(start, disk)) cycle.push_back(h);
+  {
+    auto vertex_index = CGAL::get_initialized_vertex_index_map(disk);
+    for(halfedge_descriptor h : cycle)
+      if(!get(labels, h).is_set())
+        throw std::invalid_argument("compute_polygonal_schema: the border halfedge from vertex " +
+          std::to_string(get(vertex_index, source(h, disk))) + " to vertex " +
+          std::to_string(get(vertex_index, target(h, disk))) + " carries no Boundary_label");
+  }
+  const std::size_t length = cycle.size();
+  std::size_t offset = 0;
+  for(std::size_t i = 0; i < length; ++i)
+    if(!same_curve_copy(get(labels, cycle[(i + length - 1) % length]), get(labels, cycle[i])))
+    { offset = i; break; }
+  std::rotate(cycle.begin(), cycle.begin() + static_cast<std::ptrdiff_t>(offset), cycle.end());
+  return cycle;
+}
+
+// The order along its curve of the k pieces of one copy, from the curve-direction start and end
+// point of each piece: chained by equal points, or, when the chain is ambiguous, the order of a planar
+// boundary walk (word order, reversed for a '-' copy). Sets `closed` to whether the chain closes
+// (`default_closedness(kind)` when ambiguous). O(k^2).
+template <class Key>
+std::vector<std::size_t> order_pieces(const std::vector<Key>& curve_start, const std::vector<Key>& curve_end,
+                                      bool reversed, Boundary_label::Kind kind, bool& closed)
+{
+  const std::size_t k = curve_start.size();
+  std::vector<std::size_t> successor(k, std::size_t(-1));
+  std::vector<std::size_t> predecessor_count(k, 0);
+  bool chain_is_ambiguous = false;
+  for(std::size_t a = 0; a < k; ++a)
+    for(std::size_t b = 0; b < k; ++b)
+      if(curve_end[a] == curve_start[b] && (a != b || k == 1))
+      {
+        if(successor[a] != std::size_t(-1)) chain_is_ambiguous = true;
+        successor[a] = b;
+        ++predecessor_count[b];
+      }
+  std::size_t first = std::size_t(-1);
+  for(std::size_t a = 0; a < k; ++a)
+    if(predecessor_count[a] == 0) { if(first != std::size_t(-1)) chain_is_ambiguous = true; first = a; }
+  closed = (first == std::size_t(-1));
+  std::vector<std::size_t> order;
+  if(!chain_is_ambiguous)
+  {
+    std::size_t current = closed ? 0 : first;
+    for(std::size_t step = 0; step < k && current != std::size_t(-1); ++step)
+    {
+      order.push_back(current);
+      current = successor[current];
+    }
+    if(order.size() != k) chain_is_ambiguous = true;
+    if(!closed && successor[order.back()] != std::size_t(-1)) chain_is_ambiguous = true;
+  }
+  if(chain_is_ambiguous)
+  {
+    order.clear();
+    for(std::size_t j = 0; j < k; ++j) order.push_back(reversed ? (k - j) % k : j);
+    closed = default_closedness(kind);
+  }
+  return order;
+}
+
+// Both copies of a curve must agree: a curve seen closed on one copy is closed. O(n log n).
+inline void agree_on_closedness(std::vector<Polygonal_schema_side>& sides)
+{
+  std::map<std::pair<int, std::size_t>, bool> curve_closed;
+  for(const Polygonal_schema_side& side : sides)
+    if(side.label.kind != Boundary_label::input_boundary)
+    {
+      auto it = curve_closed.emplace(std::make_pair(static_cast<int>(side.label.kind), side.label.index),
+                                     side.is_on_closed_curve).first;
+      it->second = it->second || side.is_on_closed_curve;
+    }
+  for(Polygonal_schema_side& side : sides)
+    if(side.label.kind != Boundary_label::input_boundary)
+      side.is_on_closed_curve = curve_closed[std::make_pair(static_cast<int>(side.label.kind), side.label.index)];
+}
+
+} // namespace internal
 
 /// Reads the polygonal schema of the disk `disk` (the mesh cut along its cut-graph) by walking its
 /// single boundary along its border halfedges (`next()` of a halfedge with no face): consecutive border halfedges with the same label (kind, index, orientation)
@@ -620,45 +779,10 @@ Polygonal_schema compute_polygonal_schema(
   Vpm vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                              get_const_property_map(vertex_point, disk));
 
-  // Find the boundary cycle(s).
-  halfedge_descriptor start = GT::null_halfedge();
-  std::size_t cycles = 0;
-  {
-    auto visited = get(CGAL::dynamic_halfedge_property_t<bool>(), disk);
-    for(halfedge_descriptor h : halfedges(disk)) put(visited, h, false);
-    for(halfedge_descriptor h : halfedges(disk))
-    {
-      if(!is_border(h, disk) || get(visited, h)) continue;
-      ++cycles;
-      start = h;
-      for(halfedge_descriptor c : halfedges_around_face(h, disk)) put(visited, c, true);
-    }
-  }
-  if(cycles != 1)
-    throw std::invalid_argument("compute_polygonal_schema: the cut mesh has " + std::to_string(cycles) +
-                                " boundary cycles; a disk has exactly one");
-
-  std::vector<halfedge_descriptor> cycle;
-  for(halfedge_descriptor h : halfedges_around_face(start, disk)) cycle.push_back(h);
-  {
-    auto vertex_index = CGAL::get_initialized_vertex_index_map(disk);
-    for(halfedge_descriptor h : cycle)
-      if(!get(labels, h).is_set())
-        throw std::invalid_argument("compute_polygonal_schema: the border halfedge from vertex " +
-          std::to_string(get(vertex_index, source(h, disk))) + " to vertex " +
-          std::to_string(get(vertex_index, target(h, disk))) + " carries no Boundary_label");
-  }
-  const std::size_t length = cycle.size();
-  // Start the walk at a label change so that no side straddles the start.
-  std::size_t offset = 0;
-  for(std::size_t i = 0; i < length; ++i)
-    if(!internal::same_curve_copy(get(labels, cycle[(i + length - 1) % length]), get(labels, cycle[i])))
-    { offset = i; break; }
-  std::rotate(cycle.begin(), cycle.begin() + static_cast<std::ptrdiff_t>(offset), cycle.end());
-
+  const std::vector<halfedge_descriptor> cycle = internal::single_border_cycle(disk, labels);
   Polygonal_schema schema;
   std::vector<halfedge_descriptor> first_of_side, last_of_side;
-  for(std::size_t i = 0; i < length; ++i)
+  for(std::size_t i = 0; i < cycle.size(); ++i)
   {
     const Boundary_label label = get(labels, cycle[i]);
     if(i == 0 || !internal::same_curve_copy(label, schema.sides.back().label))
@@ -700,59 +824,16 @@ Polygonal_schema compute_polygonal_schema(
       curve_start.push_back(reversed ? walk_end : walk_start);
       curve_end.push_back(reversed ? walk_start : walk_end);
     }
-    const std::size_t k = members.size();
-    std::vector<std::size_t> successor(k, std::size_t(-1));
-    std::vector<std::size_t> predecessor_count(k, 0);
-    bool chain_is_ambiguous = false;
-    for(std::size_t a = 0; a < k; ++a)
-      for(std::size_t b = 0; b < k; ++b)
-        if(curve_end[a] == curve_start[b] && (a != b || k == 1))
-        {
-          if(successor[a] != std::size_t(-1)) chain_is_ambiguous = true;
-          successor[a] = b;
-          ++predecessor_count[b];
-        }
-    std::size_t first = std::size_t(-1);
-    for(std::size_t a = 0; a < k; ++a)
-      if(predecessor_count[a] == 0) { if(first != std::size_t(-1)) chain_is_ambiguous = true; first = a; }
-    bool closed = (first == std::size_t(-1));
-    std::vector<std::size_t> order;
-    if(!chain_is_ambiguous)
-    {
-      std::size_t current = closed ? 0 : first;
-      for(std::size_t step = 0; step < k && current != std::size_t(-1); ++step)
-      {
-        order.push_back(current);
-        current = successor[current];
-      }
-      if(order.size() != k) chain_is_ambiguous = true;
-      if(!closed && successor[order.back()] != std::size_t(-1)) chain_is_ambiguous = true;
-    }
-    if(chain_is_ambiguous)
-    {
-      // Fall back to the order of a planar boundary walk: word order, reversed for a '-' copy.
-      order.clear();
-      for(std::size_t j = 0; j < k; ++j) order.push_back(reversed ? (k - j) % k : j);
-      closed = internal::default_closedness(static_cast<Boundary_label::Kind>(std::get<0>(copy.first)));
-    }
-    for(std::size_t r = 0; r < k; ++r)
+    bool closed = false;
+    const std::vector<std::size_t> order = internal::order_pieces(
+      curve_start, curve_end, reversed, static_cast<Boundary_label::Kind>(std::get<0>(copy.first)), closed);
+    for(std::size_t r = 0; r < members.size(); ++r)
     {
       schema.sides[members[order[r]]].piece = r;
       schema.sides[members[order[r]]].is_on_closed_curve = closed;
     }
   }
-  // Both copies of a curve must agree: a closed curve seen closed on one copy is closed.
-  std::map<std::pair<int, std::size_t>, bool> curve_closed;
-  for(const Polygonal_schema_side& side : schema.sides)
-    if(side.label.kind != Boundary_label::input_boundary)
-    {
-      auto it = curve_closed.emplace(std::make_pair(static_cast<int>(side.label.kind), side.label.index),
-                                     side.is_on_closed_curve).first;
-      it->second = it->second || side.is_on_closed_curve;
-    }
-  for(Polygonal_schema_side& side : schema.sides)
-    if(side.label.kind != Boundary_label::input_boundary)
-      side.is_on_closed_curve = curve_closed[std::make_pair(static_cast<int>(side.label.kind), side.label.index)];
+  internal::agree_on_closedness(schema.sides);
 
   const std::size_t rotation = schema.rotate_to_canonical_start();
   if(side_halfedges != nullptr)

@@ -1013,6 +1013,200 @@ int run_arap(SeamMesh& mesh, typename boost::graph_traits<SeamMesh>::halfedge_de
   return SMP::OK;
 }
 
+
+// Sets `result.status` and `result.message`; returns false.
+inline bool unfolding_failure(Unfolding_result& result, Unfolding_status status, const std::string& message)
+{
+  result.status = status;
+  result.message = message;
+  return false;
+}
+
+// The input checks of `unfold()`: some faces, valid connectivity, triangles, no pinched vertex.
+// Returns false, with `result` saying why, when one fails. O(n).
+template <class TriangleMesh>
+bool check_unfolding_input(const TriangleMesh& tm, Unfolding_result& result)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  if(faces(tm).empty())
+    return unfolding_failure(result, Unfolding_status::empty_mesh, "the mesh has no faces");
+  if(!CGAL::is_valid_polygon_mesh(tm))
+    return unfolding_failure(result, Unfolding_status::invalid_connectivity,
+                             "the halfedge connectivity of the mesh is not valid");
+  auto vertex_index = CGAL::get_initialized_vertex_index_map(tm);
+  auto face_index = CGAL::get_initialized_face_index_map(tm);
+  for(typename GT::face_descriptor f : faces(tm))
+    if(!CGAL::is_triangle(halfedge(f, tm), tm))
+      return unfolding_failure(result, Unfolding_status::not_triangle_mesh,
+                               "face " + std::to_string(get(face_index, f)) + " is not a triangle");
+  // A pinched vertex has more incoming halfedges than its umbrella, or two border halfedges in it
+  // (PMP::is_non_manifold_vertex costs O(n) per vertex, so count instead: O(n) in all).
+  std::vector<std::size_t> incoming(num_vertices(tm), 0);
+  for(typename GT::halfedge_descriptor h : halfedges(tm))
+    ++incoming[get(vertex_index, target(h, tm))];
+  for(typename GT::vertex_descriptor v : vertices(tm))
+  {
+    if(halfedge(v, tm) == GT::null_halfedge()) continue;
+    std::size_t umbrella = 0, border_halfedges = 0;
+    for(typename GT::halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
+    {
+      ++umbrella;
+      if(is_border(h, tm)) ++border_halfedges;
+    }
+    // Two holes at one vertex pinch it even when one cycle links its fans.
+    if(umbrella != incoming[get(vertex_index, v)] || border_halfedges > 1)
+      return unfolding_failure(result, Unfolding_status::non_manifold_vertex,
+                               "vertex " + std::to_string(get(vertex_index, v)) + " is non-manifold (pinched)");
+  }
+  return true;
+}
+
+// Seam maps of the Seam_mesh: border edges are not seams; seam vertices are exactly the endpoints of
+// seam edges (Seam_mesh's precondition). Returns the number of seam edges. O(n).
+template <class TriangleMesh, class SeamEdgeMap, class SeamMeshEdgeMap, class SeamMeshVertexMap>
+std::size_t mark_seam(const TriangleMesh& tm, SeamEdgeMap seam, SeamMeshEdgeMap seam_edges,
+                      SeamMeshVertexMap seam_vertices)
+{
+  for(auto v : vertices(tm)) put(seam_vertices, v, false);
+  std::size_t number_of_seam_edges = 0;
+  for(auto e : edges(tm))
+  {
+    const bool is_seam = get(seam, e) && !is_border(e, tm);
+    put(seam_edges, e, is_seam);
+    if(is_seam)
+    {
+      ++number_of_seam_edges;
+      put(seam_vertices, source(e, tm), true);
+      put(seam_vertices, target(e, tm), true);
+    }
+  }
+  return number_of_seam_edges;
+}
+
+// The number of connected components of the faces glued along the edges that are not seams.
+// O(n log n) (union-find with path halving).
+template <class TriangleMesh, class SeamMeshEdgeMap>
+std::size_t number_of_glued_components(const TriangleMesh& tm, SeamMeshEdgeMap seam_edges)
+{
+  auto face_index = CGAL::get_initialized_face_index_map(tm);
+  std::vector<std::size_t> parent(num_faces(tm));
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t i) {
+    while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
+    return i;
+  };
+  std::size_t components = num_faces(tm);
+  for(auto e : edges(tm))
+  {
+    if(is_border(e, tm) || get(seam_edges, e)) continue;
+    const auto h = halfedge(e, tm);
+    const std::size_t a = find(get(face_index, face(h, tm)));
+    const std::size_t b = find(get(face_index, face(opposite(h, tm), tm)));
+    if(a != b) { parent[b] = a; --components; }
+  }
+  return components;
+}
+
+// The vertices, edges, faces, Euler characteristic and boundaries of `seam_mesh` into `topology`.
+// Returns a halfedge of its first boundary (a default one when it has none). O(n log n).
+template <class SeamMesh, class TriangleMesh>
+typename boost::graph_traits<SeamMesh>::halfedge_descriptor
+measure_seam_mesh(SeamMesh& seam_mesh, const TriangleMesh& tm, Unfolded_topology& topology)
+{
+  typedef boost::graph_traits<SeamMesh> SGT;
+  typedef typename SGT::halfedge_descriptor seam_halfedge_descriptor;
+  topology.vertices = static_cast<std::size_t>(num_vertices(seam_mesh));
+  topology.edges = static_cast<std::size_t>(num_edges(seam_mesh));
+  topology.faces = static_cast<std::size_t>(num_faces(seam_mesh));
+  topology.euler_characteristic = static_cast<long>(topology.vertices) - static_cast<long>(topology.edges) +
+                                  static_cast<long>(topology.faces);
+  seam_halfedge_descriptor border_halfedge;
+  bool has_border = false;
+  std::set<seam_halfedge_descriptor> visited;
+  for(seam_halfedge_descriptor h : halfedges(seam_mesh))
+  {
+    if(face(h, seam_mesh) != SGT::null_face() || visited.count(h)) continue;
+    if(!has_border) { border_halfedge = h; has_border = true; }
+    ++topology.boundaries;
+    seam_halfedge_descriptor c = h;
+    std::size_t guard = 0;
+    do
+    {
+      visited.insert(c);
+      c = next(c, seam_mesh);
+    } while(c != h && ++guard <= 2 * num_halfedges(tm));
+  }
+  return border_halfedge;
+}
+
+// Runs `options.method` on the disk `seam_mesh` with border `bhd`; `fixed_border` says whether the
+// method fixes the border first. Returns SMP's `Error_code`. Cost: the method's sparse solves.
+template <class SeamMesh, class SeamVertexUVMap>
+int parameterize_disk(SeamMesh& seam_mesh, typename boost::graph_traits<SeamMesh>::halfedge_descriptor bhd,
+                      SeamVertexUVMap uv, const Unfolding_options& options, bool& fixed_border)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  fixed_border = false;
+  switch(options.method)
+  {
+  case Parameterization_method::mean_value:
+  case Parameterization_method::symmetric_mean_value:
+  case Parameterization_method::tutte_barycentric:
+  case Parameterization_method::discrete_conformal:
+  case Parameterization_method::discrete_authalic:
+    fixed_border = true;
+    if(options.border == Border_shape::circle)
+      return run_fixed_border(seam_mesh, bhd, uv, options.method,
+                              SMP::Circular_border_arc_length_parameterizer_3<SeamMesh>());
+    return run_fixed_border(seam_mesh, bhd, uv, options.method,
+                            SMP::Square_border_arc_length_parameterizer_3<SeamMesh>());
+  case Parameterization_method::lscm:
+    return SMP::parameterize(seam_mesh, SMP::LSCM_parameterizer_3<SeamMesh>(), bhd, uv);
+  case Parameterization_method::arap:
+    return run_arap(seam_mesh, bhd, uv, options.arap_iterations);
+  }
+  return SMP::OK;
+}
+
+// The UV of every corner of `tm` (`halfedge_uv` of the Seam_mesh vertex at the corner, mapped from
+// [0, 1]^2 to [-1, 1]^2 when `rescale`) into `corner_uv`. Returns false, with `result` saying why,
+// at a non-finite UV. O(F).
+template <class TriangleMesh, class SeamMesh, class HalfedgeUVMap>
+bool read_corner_uvs(const TriangleMesh& tm, const SeamMesh& seam_mesh, HalfedgeUVMap halfedge_uv,
+                     HalfedgeUVMap corner_uv, bool rescale, Unfolding_result& result)
+{
+  typedef typename boost::graph_traits<SeamMesh>::halfedge_descriptor seam_halfedge_descriptor;
+  typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
+  auto vertex_index = CGAL::get_initialized_vertex_index_map(tm);
+  for(auto f : faces(tm))
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const auto corner = target(seam_halfedge_descriptor(h), seam_mesh);
+      Point_2 p = get(halfedge_uv, corner.hd.tmhd);
+      if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())))
+        return unfolding_failure(result, Unfolding_status::non_finite_result,
+                                 "the parameterizer produced a non-finite UV at vertex " +
+                                 std::to_string(get(vertex_index, target(h, tm))));
+      put(corner_uv, h, rescale ? Point_2(2 * p.x() - 1, 2 * p.y() - 1) : p);
+    }
+  return true;
+}
+
+// Whether the border of the unfolded `seam_mesh` (through `bhd`) is a simple polygon. O(b log b)
+// for b border vertices.
+template <class SeamMesh, class HalfedgeUVMap>
+bool has_simple_border(const SeamMesh& seam_mesh, typename boost::graph_traits<SeamMesh>::halfedge_descriptor bhd,
+                       HalfedgeUVMap halfedge_uv)
+{
+  std::vector<Eigen::Vector2d> cycle;
+  for(auto h : CGAL::halfedges_around_face(bhd, seam_mesh))
+  {
+    const auto p = get(halfedge_uv, target(h, seam_mesh).hd.tmhd);
+    cycle.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+  }
+  return is_simple_polygon(cycle);
+}
+
 } // namespace internal
 
 /// Unfolds the mesh `tm` cut along the seam edges (`get(seam, e) == true`) into the plane with
@@ -1049,8 +1243,6 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
   namespace SMP = CGAL::Surface_mesh_parameterization;
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
-  typedef typename GT::edge_descriptor edge_descriptor;
-  typedef typename GT::vertex_descriptor vertex_descriptor;
   typedef typename GT::face_descriptor face_descriptor;
   typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Vpm;
   typedef typename boost::property_traits<Vpm>::value_type Point_3;
@@ -1060,113 +1252,26 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<bool> >::const_type Seam_edge_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<bool> >::const_type Seam_vertex_map;
   typedef CGAL::Seam_mesh<TriangleMesh, Seam_edge_map, Seam_vertex_map> Seam_mesh;
-  typedef boost::graph_traits<Seam_mesh> SGT;
-  typedef typename SGT::halfedge_descriptor seam_halfedge_descriptor;
-  typedef typename SGT::vertex_descriptor seam_vertex_descriptor;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<Point_2> >::const_type
+    Halfedge_uv_map;
 
   Unfolding_result result;
   result.method = result.requested_method = options.method;
   auto fail = [&](Unfolding_status status, const std::string& message) {
-    result.status = status;
-    result.message = message;
+    internal::unfolding_failure(result, status, message);
     return result;
   };
+  if(!internal::check_unfolding_input(tm, result))
+    return result;
 
-  // Input checks.
-  if(faces(tm).empty())
-    return fail(Unfolding_status::empty_mesh, "the mesh has no faces");
-  if(!CGAL::is_valid_polygon_mesh(tm))
-    return fail(Unfolding_status::invalid_connectivity, "the halfedge connectivity of the mesh is not valid");
-  auto vertex_index = CGAL::get_initialized_vertex_index_map(tm);
-  auto face_index = CGAL::get_initialized_face_index_map(tm);
-  for(face_descriptor f : faces(tm))
-    if(!CGAL::is_triangle(halfedge(f, tm), tm))
-      return fail(Unfolding_status::not_triangle_mesh, "face " + std::to_string(get(face_index, f)) +
-                  " is not a triangle");
-  // A pinched vertex has more incoming halfedges than its umbrella, or two border halfedges in it
-  // (PMP::is_non_manifold_vertex costs O(n) per vertex, so count instead: O(n) in all).
-  {
-    std::vector<std::size_t> incoming(num_vertices(tm), 0);
-    for(halfedge_descriptor h : halfedges(tm))
-      ++incoming[get(vertex_index, target(h, tm))];
-    for(vertex_descriptor v : vertices(tm))
-    {
-      if(halfedge(v, tm) == GT::null_halfedge()) continue;
-      std::size_t umbrella = 0, border_halfedges = 0;
-      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
-      {
-        ++umbrella;
-        if(is_border(h, tm)) ++border_halfedges;
-      }
-      // Two holes at one vertex pinch it even when one cycle links its fans.
-      if(umbrella != incoming[get(vertex_index, v)] || border_halfedges > 1)
-        return fail(Unfolding_status::non_manifold_vertex, "vertex " + std::to_string(get(vertex_index, v)) +
-                    " is non-manifold (pinched)");
-    }
-  }
-
-  // Seam maps of the Seam_mesh: border edges are not seams; seam vertices are exactly the
-  // endpoints of seam edges (Seam_mesh's precondition).
+  // The Seam_mesh, and the components and boundaries of the faces glued along non-seam edges.
   Seam_edge_map seam_edges = get(CGAL::dynamic_edge_property_t<bool>(), tm);
   Seam_vertex_map seam_vertices = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
-  for(vertex_descriptor v : vertices(tm)) put(seam_vertices, v, false);
-  std::size_t number_of_seam_edges = 0;
-  for(edge_descriptor e : edges(tm))
-  {
-    const bool is_seam = get(seam, e) && !is_border(e, tm);
-    put(seam_edges, e, is_seam);
-    if(is_seam)
-    {
-      ++number_of_seam_edges;
-      put(seam_vertices, source(e, tm), true);
-      put(seam_vertices, target(e, tm), true);
-    }
-  }
-
-  // Components and boundaries of the faces glued along non-seam edges.
-  {
-    std::vector<std::size_t> parent(num_faces(tm));
-    std::iota(parent.begin(), parent.end(), std::size_t(0));
-    auto find = [&](std::size_t i) {
-      while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
-      return i;
-    };
-    std::size_t components = num_faces(tm);
-    for(edge_descriptor e : edges(tm))
-    {
-      if(is_border(e, tm) || get(seam_edges, e)) continue;
-      const halfedge_descriptor h = halfedge(e, tm);
-      const std::size_t a = find(get(face_index, face(h, tm)));
-      const std::size_t b = find(get(face_index, face(opposite(h, tm), tm)));
-      if(a != b) { parent[b] = a; --components; }
-    }
-    result.topology.components = components;
-  }
+  const std::size_t number_of_seam_edges = internal::mark_seam(tm, seam, seam_edges, seam_vertices);
+  result.topology.components = internal::number_of_glued_components(tm, seam_edges);
   Seam_mesh seam_mesh(tm, seam_edges, seam_vertices);
   seam_mesh.set_seam_edges_number(static_cast<typename Seam_mesh::edges_size_type>(number_of_seam_edges));
-  result.topology.vertices = static_cast<std::size_t>(num_vertices(seam_mesh));
-  result.topology.edges = static_cast<std::size_t>(num_edges(seam_mesh));
-  result.topology.faces = static_cast<std::size_t>(num_faces(seam_mesh));
-  result.topology.euler_characteristic = static_cast<long>(result.topology.vertices) -
-    static_cast<long>(result.topology.edges) + static_cast<long>(result.topology.faces);
-  seam_halfedge_descriptor border_halfedge;
-  bool has_border = false;
-  {
-    std::set<seam_halfedge_descriptor> visited;
-    for(seam_halfedge_descriptor h : halfedges(seam_mesh))
-    {
-      if(face(h, seam_mesh) != SGT::null_face() || visited.count(h)) continue;
-      if(!has_border) { border_halfedge = h; has_border = true; }
-      ++result.topology.boundaries;
-      seam_halfedge_descriptor c = h;
-      std::size_t guard = 0;
-      do
-      {
-        visited.insert(c);
-        c = next(c, seam_mesh);
-      } while(c != h && ++guard <= 2 * num_halfedges(tm));
-    }
-  }
+  const auto border_halfedge = internal::measure_seam_mesh(seam_mesh, tm, result.topology);
   if(result.topology.components != 1)
     return fail(Unfolding_status::several_components, "the cut mesh has " +
                 std::to_string(result.topology.components) + " connected components; one disk is needed");
@@ -1175,35 +1280,10 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
                 std::to_string(result.topology.euler_characteristic) + ", " +
                 std::to_string(result.topology.boundaries) + " boundaries (a disk has 1 and 1)");
 
-  // Parameterize.
-  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<Point_2> >::const_type
-    Halfedge_uv_map;
   Halfedge_uv_map halfedge_uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), tm);
   internal::Seam_vertex_uv_map<Seam_mesh, Halfedge_uv_map> seam_uv{halfedge_uv};
-  int code = SMP::OK;
   bool fixed_border = false;
-  switch(options.method)
-  {
-  case Parameterization_method::mean_value:
-  case Parameterization_method::symmetric_mean_value:
-  case Parameterization_method::tutte_barycentric:
-  case Parameterization_method::discrete_conformal:
-  case Parameterization_method::discrete_authalic:
-    fixed_border = true;
-    if(options.border == Border_shape::circle)
-      code = internal::run_fixed_border(seam_mesh, border_halfedge, seam_uv, options.method,
-                                        SMP::Circular_border_arc_length_parameterizer_3<Seam_mesh>());
-    else
-      code = internal::run_fixed_border(seam_mesh, border_halfedge, seam_uv, options.method,
-                                        SMP::Square_border_arc_length_parameterizer_3<Seam_mesh>());
-    break;
-  case Parameterization_method::lscm:
-    code = SMP::parameterize(seam_mesh, SMP::LSCM_parameterizer_3<Seam_mesh>(), border_halfedge, seam_uv);
-    break;
-  case Parameterization_method::arap:
-    code = internal::run_arap(seam_mesh, border_halfedge, seam_uv, options.arap_iterations);
-    break;
-  }
+  const int code = internal::parameterize_disk(seam_mesh, border_halfedge, seam_uv, options, fixed_border);
   result.parameterization_error_code = code;
   // A folded map: the policy decides (mean-value on the circle is one-to-one, so it is the fallback).
   auto fold = [&](const std::string& what) {
@@ -1227,34 +1307,17 @@ Unfolding_result unfold(const TriangleMesh& tm, SeamEdgeMap seam, CornerUVMap uv
     return fail(internal::smp_status(code), internal::smp_error_message(code));
 
   // The UVs of every corner, checked finite, then measured before they are written to `uv`.
-  const bool rescale = fixed_border && options.rescale_to_unit_circle;
   Halfedge_uv_map corner_uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), tm);
-  for(face_descriptor f : faces(tm))
-    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-    {
-      const seam_vertex_descriptor corner = target(seam_halfedge_descriptor(h), seam_mesh);
-      Point_2 p = get(halfedge_uv, corner.hd.tmhd);
-      if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())))
-        return fail(Unfolding_status::non_finite_result, "the parameterizer produced a non-finite UV at vertex " +
-                    std::to_string(get(vertex_index, target(h, tm))));
-      put(corner_uv, h, rescale ? Point_2(2 * p.x() - 1, 2 * p.y() - 1) : p);
-    }
+  if(!internal::read_corner_uvs(tm, seam_mesh, halfedge_uv, corner_uv,
+                                fixed_border && options.rescale_to_unit_circle, result))
+    return result;
   result.distortion = compute_distortion(tm, corner_uv);
   if(options.on_fold != Fold_policy::keep)
   {
     if(result.distortion.flipped_triangles > 0)
       return fold(std::to_string(result.distortion.flipped_triangles) + " flipped triangles");
-    if(!fixed_border)
-    {
-      std::vector<Eigen::Vector2d> cycle;
-      for(seam_halfedge_descriptor h : CGAL::halfedges_around_face(border_halfedge, seam_mesh))
-      {
-        const Point_2 p = get(halfedge_uv, target(h, seam_mesh).hd.tmhd);
-        cycle.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-      }
-      if(!internal::is_simple_polygon(cycle))
-        return fold("its border crosses itself");
-    }
+    if(!fixed_border && !internal::has_simple_border(seam_mesh, border_halfedge, halfedge_uv))
+      return fold("its border crosses itself");
   }
   for(face_descriptor f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))

@@ -331,32 +331,22 @@ count_flipped_triangles(const Indexed_triangle_mesh<TriangleMesh>& mesh, const s
 
 namespace planar_embedding_detail {
 
-// One solve with the given weights. Vertices 0..n-1 are the mesh's; n + h is the virtual vertex of
-// the h-th inner hole.
-template <class TriangleMesh>
-std::vector<std::array<double, 2> >
-solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t outer, Embedding_weights weights,
-                Planar_embedding_report& report)
+// Whether `weights` give a symmetric matrix (solved by Cholesky).
+inline bool is_symmetric(Embedding_weights weights)
 {
-  const std::size_t n = mesh.points.size();
-  const std::size_t loops = mesh.border_loops.size();
-  const std::size_t npos = Indexed_triangle_mesh<TriangleMesh>::npos;
+  return weights == Embedding_weights::uniform || weights == Embedding_weights::cotangent ||
+         weights == Embedding_weights::symmetric_mean_value;
+}
 
-  // Virtual vertex index of each loop (npos for the outer one).
-  std::vector<std::size_t> virtual_of_loop(loops, npos);
-  std::size_t total = n;
-  for(std::size_t k = 0; k < loops; ++k)
-    if(k != outer) virtual_of_loop[k] = total++;
-
-  // Weights w_ij, row i, as triplets (duplicates are summed by Eigen).
-  Triplet_list w;
-  w.entries.reserve(mesh.triangles.size() * 6 + 4 * n);
-  const bool symmetric = (weights == Embedding_weights::uniform || weights == Embedding_weights::cotangent ||
-                         weights == Embedding_weights::symmetric_mean_value);
+// The weights w_ij of the real triangles of `mesh`, as triplets (duplicates are summed by Eigen):
+// mean-value per corner (Floater rows of interior vertices replace them later), cotangent, or one
+// per triangle side (uniform, normalised to 1 later). O(F).
+template <class TriangleMesh>
+void add_weight_triplets(const Indexed_triangle_mesh<TriangleMesh>& mesh, Embedding_weights weights, Triplet_list& w)
+{
   if(weights == Embedding_weights::mean_value || weights == Embedding_weights::floater_shape_preserving ||
      weights == Embedding_weights::symmetric_mean_value)
   {
-    // Mean-value weights per corner; Floater rows of interior vertices replace them below.
     for(const auto& t : mesh.triangles)
       for(int c = 0; c < 3; ++c)
       {
@@ -381,7 +371,7 @@ solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t out
         w.add(j, i, 0.5 * cot);
       }
   }
-  else // uniform: one per triangle side, then normalised to 1 below
+  else
   {
     for(const auto& t : mesh.triangles)
       for(int c = 0; c < 3; ++c)
@@ -390,11 +380,22 @@ solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t out
         w.add(t[(c + 1) % 3], t[c], 1.);
       }
   }
+}
 
+// W^T for the `total` vertices (real and virtual): W is column-major, so column i of W^T is row i
+// of W, and transposing once gives row access. O(F log F).
+template <class TriangleMesh>
+Sparse_matrix transposed_weight_matrix(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t total,
+                                       Embedding_weights weights)
+{
+  const std::size_t n = mesh.points.size();
   Sparse_matrix W(static_cast<Eigen::Index>(total), static_cast<Eigen::Index>(total));
-  W.setFromTriplets(w.entries.begin(), w.entries.end());
-  w.entries.clear();
-  w.entries.shrink_to_fit();
+  {
+    Triplet_list w;
+    w.entries.reserve(mesh.triangles.size() * 6 + 4 * n);
+    add_weight_triplets(mesh, weights, w);
+    W.setFromTriplets(w.entries.begin(), w.entries.end());
+  }
   W.makeCompressed();
   if(weights == Embedding_weights::uniform)
     for(Eigen::Index k = 0; k < W.nonZeros(); ++k) W.valuePtr()[k] = 1.;
@@ -404,91 +405,95 @@ solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t out
     W = 0.5 * (W + Wt0);
     W.makeCompressed();
   }
+  return Sparse_matrix(W.transpose());
+}
 
-  // Assemble the system row by row from the columns of W^T (W is column-major: column i of W^T =
-  // row i of W). Transposing once gives row access.
-  Sparse_matrix Wt = W.transpose();
-  W.resize(0, 0);
-
-  std::vector<std::size_t> unknown(total, npos);
-  std::size_t number_of_unknowns = 0;
-  for(std::size_t i = 0; i < total; ++i)
-    if(i >= n || mesh.loop_of_vertex[i] != outer) unknown[i] = number_of_unknowns++;
-  report.number_of_unknowns = number_of_unknowns;
-
-  // Fixed vertices on the unit circle by arc length, clockwise along the border halfedges so that
-  // the faces (counter-clockwise in the mesh) come out counter-clockwise in the plane.
-  std::vector<std::array<double, 2> > uv(total, {0., 0.});
+// Fixed vertices on the unit circle by arc length, clockwise along the border halfedges so that
+// the faces (counter-clockwise in the mesh) come out counter-clockwise in the plane.
+template <class TriangleMesh>
+void place_outer_loop(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t outer,
+                      std::vector<std::array<double, 2> >& uv)
+{
+  const std::vector<std::size_t>& loop = mesh.border_loops[outer];
+  std::vector<double> arc(loop.size() + 1, 0.);
+  for(std::size_t k = 0; k < loop.size(); ++k)
+    arc[k + 1] = arc[k] + length(minus(mesh.points[loop[(k + 1) % loop.size()]], mesh.points[loop[k]]));
+  const double perimeter = arc.back();
+  for(std::size_t k = 0; k < loop.size(); ++k)
   {
-    const std::vector<std::size_t>& loop = mesh.border_loops[outer];
-    std::vector<double> arc(loop.size() + 1, 0.);
-    for(std::size_t k = 0; k < loop.size(); ++k)
-      arc[k + 1] = arc[k] + length(minus(mesh.points[loop[(k + 1) % loop.size()]], mesh.points[loop[k]]));
-    const double perimeter = arc.back();
-    for(std::size_t k = 0; k < loop.size(); ++k)
+    const double s = (perimeter > 0.) ? arc[k] / perimeter : double(k) / double(loop.size());
+    const double angle = -2. * CGAL_PI * s;
+    uv[loop[k]] = {std::cos(angle), std::sin(angle)};
+  }
+}
+
+// Floater rows of interior vertices: ring order from the triangles (corner at i: j -> k ccw). A
+// row is empty where the ring is not consistent (the mean-value row is used instead); rows whose
+// Floater weights fail are uniform and counted in `report`. O(sum of degree^2).
+template <class TriangleMesh>
+std::vector<std::vector<std::pair<std::size_t, double> > >
+floater_rows(const Indexed_triangle_mesh<TriangleMesh>& mesh, Planar_embedding_report& report)
+{
+  const std::size_t n = mesh.points.size();
+  const std::size_t npos = Indexed_triangle_mesh<TriangleMesh>::npos;
+  std::vector<std::vector<std::pair<std::size_t, double> > > rows(n);
+  std::vector<std::size_t> first(n + 1, 0);
+  for(const auto& t : mesh.triangles)
+    for(int c = 0; c < 3; ++c) ++first[t[c] + 1];
+  for(std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+  std::vector<std::pair<std::size_t, std::size_t> > corners(first[n]);
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  for(const auto& t : mesh.triangles)
+    for(int c = 0; c < 3; ++c)
+      corners[fill[t[c]]++] = std::make_pair(t[(c + 1) % 3], t[(c + 2) % 3]);
+  std::vector<std::size_t> ring;
+  std::vector<Vec3> ring_points;
+  std::vector<double> fw;
+  report.floater_rows_with_uniform_weights = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(mesh.loop_of_vertex[i] != npos)
+      continue;
+    const std::size_t begin = first[i], end = first[i + 1];
+    const std::size_t d = end - begin;
+    ring.clear();
+    ring.push_back(corners[begin].first);
+    bool ok = d >= 3;
+    for(std::size_t step = 0; step + 1 < d && ok; ++step)
     {
-      const double s = (perimeter > 0.) ? arc[k] / perimeter : double(k) / double(loop.size());
-      const double angle = -2. * CGAL_PI * s;
-      uv[loop[k]] = {std::cos(angle), std::sin(angle)};
+      const std::size_t last = ring.back();
+      ok = false;
+      for(std::size_t c = begin; c < end; ++c)
+        if(corners[c].first == last) { ring.push_back(corners[c].second); ok = true; break; }
+    }
+    ring_points.clear();
+    for(std::size_t j : ring) ring_points.push_back(mesh.points[j]);
+    if(ok && ring.size() == d && floater_weights(mesh.points[i], ring_points, fw))
+      for(std::size_t l = 0; l < d; ++l) rows[i].emplace_back(ring[l], fw[l]);
+    else
+    {
+      ++report.floater_rows_with_uniform_weights;
+      for(std::size_t l = 0; l < ring.size(); ++l) rows[i].emplace_back(ring[l], 1.);
+      if(!ok || ring.size() != d) // no consistent ring: fall back to the mean-value row
+        rows[i].clear();
     }
   }
+  return rows;
+}
 
-  // Floater rows of interior vertices: ring order from the triangles (corner at i: j -> k ccw).
-  std::vector<std::vector<std::pair<std::size_t, double> > > floater_rows;
-  if(weights == Embedding_weights::floater_shape_preserving)
-  {
-    floater_rows.resize(n);
-    std::vector<std::size_t> first(n + 1, 0);
-    for(const auto& t : mesh.triangles)
-      for(int c = 0; c < 3; ++c) ++first[t[c] + 1];
-    for(std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
-    std::vector<std::pair<std::size_t, std::size_t> > corners(first[n]);
-    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-    for(const auto& t : mesh.triangles)
-      for(int c = 0; c < 3; ++c)
-        corners[fill[t[c]]++] = std::make_pair(t[(c + 1) % 3], t[(c + 2) % 3]);
-    std::vector<std::size_t> ring;
-    std::vector<Vec3> ring_points;
-    std::vector<double> fw;
-    report.floater_rows_with_uniform_weights = 0;
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      if(mesh.loop_of_vertex[i] != npos)
-        continue;
-      const std::size_t begin = first[i], end = first[i + 1];
-      const std::size_t d = end - begin;
-      ring.clear();
-      ring.push_back(corners[begin].first);
-      bool ok = d >= 3;
-      for(std::size_t step = 0; step + 1 < d && ok; ++step)
-      {
-        const std::size_t last = ring.back();
-        ok = false;
-        for(std::size_t c = begin; c < end; ++c)
-          if(corners[c].first == last) { ring.push_back(corners[c].second); ok = true; break; }
-      }
-      ring_points.clear();
-      for(std::size_t j : ring) ring_points.push_back(mesh.points[j]);
-      if(ok && ring.size() == d && floater_weights(mesh.points[i], ring_points, fw))
-        for(std::size_t l = 0; l < d; ++l) floater_rows[i].emplace_back(ring[l], fw[l]);
-      else
-      {
-        ++report.floater_rows_with_uniform_weights;
-        for(std::size_t l = 0; l < ring.size(); ++l) floater_rows[i].emplace_back(ring[l], 1.);
-        if(!ok || ring.size() != d) // no consistent ring: fall back to the mean-value row
-          floater_rows[i].clear();
-      }
-    }
-  }
-
-  // Virtual fan weights: the edge (i, c) from a hole vertex i to its virtual vertex c gets the mean
-  // of i's real weights (absolute values for cotangent), so it is positive and of the row's scale;
-  // the virtual vertex's row is uniform (or, for the symmetric weights, mirrors the fan weights).
+// Virtual fan weights: the edge (i, c) from a hole vertex i to its virtual vertex c gets the mean
+// of i's real weights (absolute values for cotangent), so it is positive and of the row's scale.
+// Zero for the other vertices. O(nonzeros of Wt).
+template <class TriangleMesh>
+std::vector<double> fan_weights(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t outer,
+                                const Sparse_matrix& Wt)
+{
+  const std::size_t n = mesh.points.size();
   std::vector<double> fan_weight(n, 0.);
   for(std::size_t i = 0; i < n; ++i)
   {
     const std::size_t k = mesh.loop_of_vertex[i];
-    if(k == npos || k == outer)
+    if(k == Indexed_triangle_mesh<TriangleMesh>::npos || k == outer)
       continue;
     double sum = 0.;
     std::size_t count = 0;
@@ -499,16 +504,38 @@ solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t out
     }
     fan_weight[i] = (count > 0 && sum > 0.) ? sum / double(count) : 1.;
   }
+  return fan_weight;
+}
 
+// The unknowns of the embedding and their layout: vertices 0..n-1 are the mesh's, n + h is the
+// virtual vertex of the h-th inner hole.
+struct Embedding_layout
+{
+  std::size_t outer;
+  std::vector<std::size_t> virtual_of_loop; // npos for the outer loop
+  std::vector<std::size_t> unknown;         // npos for a fixed vertex
+  std::size_t number_of_unknowns = 0;
+};
+
+// The system A x = rhs of the free vertices: a row per real unknown (its Floater row, or its row of
+// W, plus its fan edge), then a row per virtual vertex, uniform (or, for the symmetric weights,
+// mirroring the fan weights). Fixed vertices move to the right-hand side. O(nonzeros of Wt).
+template <class TriangleMesh>
+Sparse_matrix assemble_embedding_system(const Indexed_triangle_mesh<TriangleMesh>& mesh, const Embedding_layout& layout,
+                                        const Sparse_matrix& Wt, bool symmetric,
+                                        const std::vector<std::vector<std::pair<std::size_t, double> > >& floater,
+                                        const std::vector<std::array<double, 2> >& uv, Eigen::MatrixXd& rhs)
+{
+  const std::size_t n = mesh.points.size();
+  const std::size_t npos = Indexed_triangle_mesh<TriangleMesh>::npos;
+  const std::vector<double> fan_weight = fan_weights(mesh, layout.outer, Wt);
   std::vector<Eigen::Triplet<double> > entries;
   entries.reserve(Wt.nonZeros() + 4 * n);
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(number_of_unknowns), 2);
+  rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(layout.number_of_unknowns), 2);
   auto add_row_entry = [&](std::size_t row, std::size_t j, double wij, double& diagonal) {
     diagonal += wij;
-    if(unknown[j] != npos)
-    {
-      entries.emplace_back(static_cast<int>(row), static_cast<int>(unknown[j]), -wij);
-    }
+    if(layout.unknown[j] != npos)
+      entries.emplace_back(static_cast<int>(row), static_cast<int>(layout.unknown[j]), -wij);
     else
     {
       rhs(static_cast<Eigen::Index>(row), 0) += wij * uv[j][0];
@@ -517,39 +544,90 @@ solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t out
   };
   for(std::size_t i = 0; i < n; ++i)
   {
-    const std::size_t row = unknown[i];
+    const std::size_t row = layout.unknown[i];
     if(row == npos)
       continue;
     double diagonal = 0.;
-    if(!floater_rows.empty() && !floater_rows[i].empty())
-      for(const auto& jw : floater_rows[i]) add_row_entry(row, jw.first, jw.second, diagonal);
+    if(!floater.empty() && !floater[i].empty())
+      for(const auto& jw : floater[i]) add_row_entry(row, jw.first, jw.second, diagonal);
     else
       for(Sparse_matrix::InnerIterator it(Wt, static_cast<Eigen::Index>(i)); it; ++it)
         add_row_entry(row, static_cast<std::size_t>(it.row()), it.value(), diagonal);
     const std::size_t k = mesh.loop_of_vertex[i];
-    if(k != npos && k != outer)
-      add_row_entry(row, virtual_of_loop[k], fan_weight[i], diagonal);
+    if(k != npos && k != layout.outer)
+      add_row_entry(row, layout.virtual_of_loop[k], fan_weight[i], diagonal);
     entries.emplace_back(static_cast<int>(row), static_cast<int>(row), diagonal);
   }
-  for(std::size_t k = 0; k < loops; ++k)
+  for(std::size_t k = 0; k < mesh.border_loops.size(); ++k)
   {
-    if(k == outer)
+    if(k == layout.outer)
       continue;
-    const std::size_t c = virtual_of_loop[k];
-    const std::size_t row = unknown[c];
+    const std::size_t row = layout.unknown[layout.virtual_of_loop[k]];
     double diagonal = 0.;
     for(std::size_t i : mesh.border_loops[k])
       add_row_entry(row, i, symmetric ? fan_weight[i] : 1., diagonal);
     entries.emplace_back(static_cast<int>(row), static_cast<int>(row), diagonal);
   }
-  Wt.resize(0, 0);
-
-  Sparse_matrix A(static_cast<Eigen::Index>(number_of_unknowns), static_cast<Eigen::Index>(number_of_unknowns));
+  Sparse_matrix A(static_cast<Eigen::Index>(layout.number_of_unknowns),
+                  static_cast<Eigen::Index>(layout.number_of_unknowns));
   A.setFromTriplets(entries.begin(), entries.end());
-  entries.clear();
-  entries.shrink_to_fit();
   A.makeCompressed();
+  return A;
+}
 
+// Fan triangles (hole vertex, next hole vertex, virtual vertex) that are not counter-clockwise: the
+// border halfedges of a hole run around it as a face would, so the fan triangle (i, i+1, c) should be. O(n).
+template <class TriangleMesh>
+std::size_t count_flipped_fan_triangles(const Indexed_triangle_mesh<TriangleMesh>& mesh, const Embedding_layout& layout,
+                                        const std::vector<std::array<double, 2> >& uv)
+{
+  std::size_t flipped = 0;
+  for(std::size_t k = 0; k < mesh.border_loops.size(); ++k)
+  {
+    if(k == layout.outer)
+      continue;
+    const std::vector<std::size_t>& loop = mesh.border_loops[k];
+    const std::size_t c = layout.virtual_of_loop[k];
+    for(std::size_t l = 0; l < loop.size(); ++l)
+      if(uv_orientation(uv[loop[l]], uv[loop[(l + 1) % loop.size()]], uv[c]) != CGAL::POSITIVE)
+        ++flipped;
+  }
+  return flipped;
+}
+
+// One solve with the given weights. Vertices 0..n-1 are the mesh's; n + h is the virtual vertex of
+// the h-th inner hole. Cost: one sparse factorization (Cholesky for symmetric weights, LU otherwise).
+// \throws what the sparse solvers throw when the factorization fails.
+template <class TriangleMesh>
+std::vector<std::array<double, 2> >
+solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t outer, Embedding_weights weights,
+                Planar_embedding_report& report)
+{
+  const std::size_t n = mesh.points.size();
+  const std::size_t npos = Indexed_triangle_mesh<TriangleMesh>::npos;
+  Embedding_layout layout;
+  layout.outer = outer;
+  layout.virtual_of_loop.assign(mesh.border_loops.size(), npos);
+  std::size_t total = n;
+  for(std::size_t k = 0; k < mesh.border_loops.size(); ++k)
+    if(k != outer) layout.virtual_of_loop[k] = total++;
+  const bool symmetric = is_symmetric(weights);
+  Sparse_matrix Wt = transposed_weight_matrix(mesh, total, weights);
+
+  layout.unknown.assign(total, npos);
+  for(std::size_t i = 0; i < total; ++i)
+    if(i >= n || mesh.loop_of_vertex[i] != outer) layout.unknown[i] = layout.number_of_unknowns++;
+  report.number_of_unknowns = layout.number_of_unknowns;
+
+  std::vector<std::array<double, 2> > uv(total, {0., 0.});
+  place_outer_loop(mesh, outer, uv);
+  std::vector<std::vector<std::pair<std::size_t, double> > > floater;
+  if(weights == Embedding_weights::floater_shape_preserving)
+    floater = floater_rows(mesh, report);
+
+  Eigen::MatrixXd rhs;
+  Sparse_matrix A = assemble_embedding_system(mesh, layout, Wt, symmetric, floater, uv, rhs);
+  Wt.resize(0, 0);
   Eigen::MatrixXd x;
   if(symmetric)
   {
@@ -564,22 +642,9 @@ solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t out
     x = solver.solve(rhs);
   }
   for(std::size_t i = 0; i < total; ++i)
-    if(unknown[i] != npos)
-      uv[i] = {x(static_cast<Eigen::Index>(unknown[i]), 0), x(static_cast<Eigen::Index>(unknown[i]), 1)};
-
-  // Fan triangles (hole vertex, next hole vertex, virtual vertex): the border halfedges of a hole
-  // run around it as a face would, so the fan triangle (i, i+1, c) is counter-clockwise.
-  report.flipped_fan_triangles = 0;
-  for(std::size_t k = 0; k < loops; ++k)
-  {
-    if(k == outer)
-      continue;
-    const std::vector<std::size_t>& loop = mesh.border_loops[k];
-    const std::size_t c = virtual_of_loop[k];
-    for(std::size_t l = 0; l < loop.size(); ++l)
-      if(uv_orientation(uv[loop[l]], uv[loop[(l + 1) % loop.size()]], uv[c]) != CGAL::POSITIVE)
-        ++report.flipped_fan_triangles;
-  }
+    if(layout.unknown[i] != npos)
+      uv[i] = {x(static_cast<Eigen::Index>(layout.unknown[i]), 0), x(static_cast<Eigen::Index>(layout.unknown[i]), 1)};
+  report.flipped_fan_triangles = count_flipped_fan_triangles(mesh, layout, uv);
   uv.resize(n);
   return uv;
 }
