@@ -47,6 +47,8 @@ def classify(before):
     s = before.rstrip()
     s = re.sub(r"\b(const|override|final|noexcept|mutable)\b\s*$", "", s).rstrip()
     s = re.sub(r"->\s*[\w:<>,\s&*]+$", "", s).rstrip()  # trailing return type
+    if s.endswith("]") and re.search(r"(^|[=(,{\s])\[[^\[\]]*\]$", s):
+        return ("lambda", "lambda")  # a lambda without a parameter list
     if not s.endswith(")"):
         return None
     depth, k = 0, len(s) - 1
@@ -67,8 +69,6 @@ def classify(before):
     name = m.group(1)
     if name.split("::")[-1] in CONTROL:
         return None
-    if re.search(r"\)\s*:\s*", s) and "(" in head:  # constructor initializer list
-        pass
     return ("function", name)
 
 

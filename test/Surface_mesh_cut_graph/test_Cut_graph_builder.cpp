@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <type_traits>
 #include <set>
 #include <string>
@@ -710,5 +711,43 @@ TYPED_TEST(Cut_graph_builder_test, TetrahedronSlitHasTwoEdges)
       EXPECT_EQ(num_vertices(out.disk), 5u + out.statistics.border_faces_split) << name;
       check_cut_graph(m_star, out, c, name);
     }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A result that is copied or moved reads its own meshes: the original is destroyed first.
+
+TYPED_TEST(Cut_graph_builder_test, CopiesAndMovesReadTheirOwnMeshes)
+{
+  typedef TypeParam TM;
+  typedef SMCG::Cut_graph<TM> Cut_graph;
+  const TM m_star = convert<TM>(generate_surface(0, 4, 6));
+  SMCG::Cut_graph_builder<TM> builder(m_star);
+  const SMCG::Cut_graph_builder_options<TM> options;
+  const Case c{options.variant, options.schedule, Source_kind::none};
+  std::unique_ptr<Cut_graph> original(new Cut_graph());
+  builder.build(options, *original);
+  const std::size_t sides = SMCG::compute_polygonal_schema(original->disk, original->labels).number_of_sides();
+
+  Cut_graph copy(*original);
+  Cut_graph assigned;
+  builder.build(options, assigned); // assigned over a built value, whose label map must be released first
+  assigned = *original;
+  Cut_graph moved(std::move(*original));
+  EXPECT_TRUE(CGAL::is_empty(original->disk));
+  builder.build(options, *original); // a moved-from value can be built into again
+  check_cut_graph(m_star, *original, c, "built into after a move");
+  original.reset();
+  Cut_graph move_assigned;
+  builder.build(options, move_assigned);
+  move_assigned = Cut_graph(copy);
+  for(const Cut_graph* out : {&copy, &assigned, &moved, &move_assigned})
+  {
+    check_cut_graph(m_star, *out, c, "a copy or a move");
+    const SMCG::Polygonal_schema schema = SMCG::compute_polygonal_schema(out->disk, out->labels);
+    EXPECT_EQ(schema.number_of_sides(), sides);
+    EXPECT_TRUE(schema.glue().is_manifold);
+    for(const auto& vv : out->disk_to_refined_vertices)
+      ASSERT_EQ(get(CGAL::vertex_point, out->disk, vv.first), get(CGAL::vertex_point, out->refined_mesh, vv.second));
   }
 }

@@ -27,6 +27,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -44,6 +45,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -238,8 +240,24 @@ struct Cut_graph_statistics
   ///@}
 };
 
+namespace internal {
+
+// Whether moving a mesh keeps its descriptors valid (Surface_mesh: indices, its property arrays
+// move with it). Polyhedron_3 has no move constructor: its "move" is a copy with new handles.
+template <class TriangleMesh>
+struct Moves_keep_descriptors : std::false_type {};
+template <class P>
+struct Moves_keep_descriptors<CGAL::Surface_mesh<P> > : std::true_type {};
+
+} // namespace internal
+
 /// The output of the builder: the disk M̄ with a label on each border halfedge, the refined (uncut)
 /// surface with γ as seam edges, γ as 3D polylines, and the figures.
+///
+/// Copies are deep and moves transfer the meshes: the labels, the boundary, the seam edges and the
+/// correspondences of a copy or of a moved-to value refer to its own meshes, so it outlives the
+/// original. (The label map is a dynamic property map of `disk`, which keeps that mesh by
+/// reference: the implicit copy and move would share it.)
 template <class TriangleMesh,
           class Point = typename boost::property_traits<
               typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type>
@@ -287,6 +305,29 @@ struct Cut_graph
   /// The figures of the run.
   Cut_graph_statistics statistics;
 
+  Cut_graph() = default;
+  /// A deep copy. O(n log n) for n elements of the two meshes.
+  Cut_graph(const Cut_graph& other) { copy_from(other); }
+  /// Takes `other`'s meshes, which is left empty. O(b) for b border halfedges of `disk` when moving a
+  /// `TriangleMesh` keeps its descriptors (`CGAL::Surface_mesh`), otherwise a deep copy.
+  Cut_graph(Cut_graph&& other) { move_from(other); }
+  /// A deep copy. O(n log n).
+  Cut_graph& operator=(const Cut_graph& other)
+  {
+    if(this != &other)
+    {
+      clear_all();
+      copy_from(other);
+    }
+    return *this;
+  }
+  /// See the move constructor.
+  Cut_graph& operator=(Cut_graph&& other)
+  {
+    if(this != &other) move_from(other);
+    return *this;
+  }
+
   /// Writes `true` on the seam edges of `refined_mesh` and `false` on the others (`seam_map`: a
   /// writable edge property map of `refined_mesh` with value type bool). O(E).
   template <class SeamEdgeMap>
@@ -294,6 +335,93 @@ struct Cut_graph
   {
     for(edge_descriptor e : edges(refined_mesh)) put(seam_map, e, false);
     for(edge_descriptor e : seam_edges) put(seam_map, e, true);
+  }
+
+private:
+  // Empties every member; the label map is released before the disk it lives in is cleared (see
+  // `Cut_graph_builder::clear_output`).
+  void clear_all()
+  {
+    labels = Label_map();
+    clear(disk);
+    clear(refined_mesh);
+    disk_boundary.clear();
+    seam_edges.clear();
+    disk_to_refined_vertices.clear();
+    disk_to_refined_faces.clear();
+    polylines.clear();
+    statistics = Cut_graph_statistics();
+  }
+
+  // Copies `from` into `to`, recording where each element went.
+  static void copy_mesh(const TriangleMesh& from, TriangleMesh& to, std::map<vertex_descriptor, vertex_descriptor>& v2v,
+                        std::map<halfedge_descriptor, halfedge_descriptor>& h2h,
+                        std::map<face_descriptor, face_descriptor>& f2f)
+  {
+    CGAL::copy_face_graph(from, to, CGAL::parameters::vertex_to_vertex_map(boost::make_assoc_property_map(v2v))
+                                      .halfedge_to_halfedge_map(boost::make_assoc_property_map(h2h))
+                                      .face_to_face_map(boost::make_assoc_property_map(f2f)));
+  }
+
+  // Copies `other` into this empty value, every descriptor mapped to the copied meshes.
+  void copy_from(const Cut_graph& other)
+  {
+    std::map<vertex_descriptor, vertex_descriptor> disk_v, refined_v;
+    std::map<halfedge_descriptor, halfedge_descriptor> disk_h, refined_h;
+    std::map<face_descriptor, face_descriptor> disk_f, refined_f;
+    copy_mesh(other.disk, disk, disk_v, disk_h, disk_f);
+    copy_mesh(other.refined_mesh, refined_mesh, refined_v, refined_h, refined_f);
+    if(!CGAL::is_empty(other.disk)) // a built value: its labels are set
+    {
+      labels = get(CGAL::dynamic_halfedge_property_t<Boundary_label>(), disk);
+      for(halfedge_descriptor h : halfedges(other.disk))
+        if(is_border(h, other.disk)) put(labels, disk_h.at(h), get(other.labels, h));
+    }
+    for(halfedge_descriptor h : other.disk_boundary) disk_boundary.push_back(disk_h.at(h));
+    for(edge_descriptor e : other.seam_edges)
+      seam_edges.push_back(edge(refined_h.at(halfedge(e, other.refined_mesh)), refined_mesh));
+    for(const auto& vv : other.disk_to_refined_vertices)
+      disk_to_refined_vertices.emplace_back(disk_v.at(vv.first), refined_v.at(vv.second));
+    for(const auto& ff : other.disk_to_refined_faces)
+      disk_to_refined_faces.emplace_back(disk_f.at(ff.first), refined_f.at(ff.second));
+    polylines = other.polylines;
+    statistics = other.statistics;
+  }
+
+  // Takes `other`'s content and leaves it empty. The labels are read, `other`'s map is released
+  // while its disk still holds the map's array, and a new map is made on the moved disk.
+  void move_from(Cut_graph& other)
+  {
+    clear_all();
+    if(!internal::Moves_keep_descriptors<TriangleMesh>::value)
+    {
+      copy_from(other);
+      other.clear_all();
+      return;
+    }
+    const bool has_labels = !CGAL::is_empty(other.disk);
+    std::vector<std::pair<halfedge_descriptor, Boundary_label> > border_labels;
+    if(has_labels)
+      for(halfedge_descriptor h : halfedges(other.disk))
+        if(is_border(h, other.disk)) border_labels.emplace_back(h, get(other.labels, h));
+    other.labels = Label_map();
+    disk = std::move(other.disk);
+    refined_mesh = std::move(other.refined_mesh);
+    if(has_labels)
+    {
+      labels = get(CGAL::dynamic_halfedge_property_t<Boundary_label>(), disk);
+      for(const auto& hl : border_labels) put(labels, hl.first, hl.second);
+    }
+    disk_boundary = std::move(other.disk_boundary);
+    seam_edges = std::move(other.seam_edges);
+    disk_to_refined_vertices = std::move(other.disk_to_refined_vertices);
+    disk_to_refined_faces = std::move(other.disk_to_refined_faces);
+    polylines = std::move(other.polylines);
+    statistics = other.statistics;
+    // A moved-from Surface_mesh keeps handles to the arrays it gave away: give it fresh ones.
+    other.disk = TriangleMesh();
+    other.refined_mesh = TriangleMesh();
+    other.clear_all();
   }
 };
 

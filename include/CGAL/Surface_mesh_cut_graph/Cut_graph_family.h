@@ -571,8 +571,8 @@ public:
   /// (`select_member()`; ties go to the earlier member).
   /// Returns the index of the selected member; `summaries` (if given) receives one entry per member.
   /// Cost: the members' link paths and unfoldings (see `compute`), and the selected member once more
-  /// into `best` (its handle cuts and embeddings are cached by then); one result per thread is held
-  /// at a time. (A result is not moved: its label maps refer to the meshes it holds.)
+  /// into `best` (its handle cuts and embeddings are cached by then): one result per thread is held
+  /// at a time, since the selection needs every member's figures first.
   /// \throws std::invalid_argument if `members` is empty, std::runtime_error if no member is valid
   ///         (the message gives each member's reason).
   std::size_t compute_best(const std::vector<Cut_graph_options>& members, const Member_selection& selection,
