@@ -310,3 +310,42 @@ TEST(Cut_graph_family_parallel, the_same_members_and_selection_on_one_and_two_th
   expect_disk_of(best_parallel, parallel.input_topology());
   EXPECT_EQ(best_serial.cut_graph.statistics.cut_length, best_parallel.cut_graph.statistics.cut_length);
 }
+
+// One derivation of the stages' options: the snapping tolerance and the Reeb graph options reach the
+// handle cutter (and the Reeb graphs it rebuilds after a merging cut), and changing either makes
+// another M*.
+TEST(Cut_graph_family_options, snap_tolerance_and_reeb_options_reach_the_stages)
+{
+  SMCG::Cut_graph_options options;
+  options.snap_tolerance = 0.1;
+  options.edges_only = true;
+  options.handle_meridians = {3, SMCG::Handle_cutter_options::rule_meridian};
+  SMCG::Reeb_graph_options reeb;
+  reeb.number_of_levels = 7;
+  const auto stages = SMCG::derive_stage_options<Surface_mesh>(options, reeb);
+  EXPECT_EQ(stages.handle_cutter.snap_tolerance, 0.1);
+  EXPECT_EQ(stages.builder.snap_tolerance, 0.1);
+  EXPECT_EQ(stages.handle_cutter.reeb_graph_options.number_of_levels, 7u);
+  EXPECT_TRUE(stages.handle_cutter.along_edges);
+  EXPECT_TRUE(stages.builder.linker == SMCG::Linker::dijkstra);
+  EXPECT_EQ(stages.handle_cutter.handle_meridians, std::vector<std::size_t>(1, 3));
+  EXPECT_EQ(SMCG::Cut_graph_options().snap_tolerance, SMCG::default_snap_tolerance);
+  EXPECT_EQ(SMCG::Handle_cutter_options().snap_tolerance, SMCG::default_snap_tolerance);
+  EXPECT_EQ(SMCG::Cut_graph_builder_options<Surface_mesh>().snap_tolerance, SMCG::default_snap_tolerance);
+
+  Surface_mesh mesh = generate_surface(2, 1, 5);
+  const Function_map f = height_field(mesh);
+  Family family(mesh, f, reeb);
+  const Family::Cutter& loose = family.handle_cutter(SMCG::Meridian_choice::shortest, 0, 0.2);
+  const Family::Cutter& tight = family.handle_cutter(SMCG::Meridian_choice::shortest, 0, 0.01);
+  EXPECT_NE(&loose, &tight);
+  EXPECT_EQ(&loose, &family.handle_cutter(SMCG::Meridian_choice::shortest, 0, 0.2)); // the same stage
+  EXPECT_EQ(loose.options().snap_tolerance, 0.2);
+  EXPECT_EQ(tight.options().snap_tolerance, 0.01);
+  EXPECT_EQ(loose.options().reeb_graph_options.number_of_levels, 7u);
+  SMCG::Reeb_graph_options other = reeb;
+  other.number_of_levels = 9;
+  Family other_family(mesh, f, other);
+  EXPECT_EQ(other_family.handle_cutter(SMCG::Meridian_choice::shortest, 0, 0.2).options().reeb_graph_options.number_of_levels,
+            9u);
+}

@@ -158,7 +158,7 @@ struct Cut_graph_builder_options
   /// With a source point on a boundary, that boundary is used instead.
   typename GT::halfedge_descriptor outer_boundary = GT::null_halfedge();
   /// Relative snapping tolerance of the inserted link paths (see `internal::Surgery_options`).
-  double snap_tolerance = 0.05;
+  double snap_tolerance = default_snap_tolerance;
   /// Where a link path crosses an edge closer than this (relative parameter) to an interior vertex,
   /// the vertex moves onto the path along that edge instead of the path bending to the vertex, so
   /// that neither a sliver nor a zigzag is left (see `internal::Surgery_options::move_tolerance`).

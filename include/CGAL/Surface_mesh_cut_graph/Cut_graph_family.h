@@ -79,7 +79,7 @@ struct Cut_graph_options
   /// Index (in the order of `vertices(input)`) of the source point s of `Link_variant::source_point`.
   std::size_t source_vertex = (std::numeric_limits<std::size_t>::max)();
   /// Relative parameter along an edge under which inserted crossings snap to the vertex.
-  double snap_tolerance = 0.05;
+  double snap_tolerance = default_snap_tolerance;
   /// The whole cut along input edges, the refined surface being the input itself: each handle is cut
   /// along the edges beside its meridian (`Handle_cutter_options::along_edges`) and the link paths
   /// are Dijkstra paths (`Linker::planar` is then taken as `Linker::dijkstra`). A handle whose
@@ -339,6 +339,49 @@ inline std::vector<Cut_graph_options> standard_family_members(const Cut_graph_op
   return members;
 }
 
+/// The options of the two stages of one member: the handle cuts (section 2.1) and the link paths
+/// (section 2.2). `derive_stage_options()` makes them from the user's options, and the stages read
+/// theirs from here only.
+template <class TriangleMesh>
+struct Cut_graph_stage_options
+{
+  /// The handle cutter's, with the options of the Reeb graphs it rebuilds after a merging cut.
+  Handle_cutter_options handle_cutter;
+  /// The builder's, but for `source_point`, a vertex of M* that the handle cuts decide.
+  Cut_graph_builder_options<TriangleMesh> builder;
+};
+
+/// The options of every stage of the member `options` of a family whose Reeb graph has the options
+/// `reeb_options`: the Reeb graphs rebuilt by the handle cutter take those too. The meridian index
+/// is kept only with `Meridian_choice::index` and trailing handles left to the rule are dropped, so
+/// that equal cuts have equal options. `Cut_graph_options::edges_only` cuts the handles along edges
+/// and takes `Linker::planar` as `Linker::dijkstra`. O(size of `options.handle_meridians`).
+template <class TriangleMesh>
+Cut_graph_stage_options<TriangleMesh> derive_stage_options(const Cut_graph_options& options,
+                                                           const Reeb_graph_options& reeb_options)
+{
+  Cut_graph_stage_options<TriangleMesh> stages;
+  Handle_cutter_options& cutter = stages.handle_cutter;
+  cutter.meridian = options.meridian;
+  cutter.meridian_index = options.meridian == Meridian_choice::index ? options.meridian_index : 0;
+  cutter.handle_meridians = options.handle_meridians;
+  while(!cutter.handle_meridians.empty() && cutter.handle_meridians.back() == Handle_cutter_options::rule_meridian)
+    cutter.handle_meridians.pop_back();
+  cutter.snap_tolerance = options.snap_tolerance;
+  cutter.along_edges = options.edges_only;
+  cutter.reeb_graph_options = reeb_options;
+  Cut_graph_builder_options<TriangleMesh>& builder = stages.builder;
+  builder.variant = options.join;
+  builder.linker = options.edges_only && options.linker == Linker::planar ? Linker::dijkstra : options.linker;
+  builder.dijkstra_lambda = options.dijkstra_lambda;
+  builder.schedule = options.schedule;
+  builder.weights = options.weights;
+  builder.snap_tolerance = options.snap_tolerance;
+  builder.straighten_links = options.straighten_links;
+  builder.geodesic_links = options.geodesic_links;
+  return stages;
+}
+
 /// \brief A family of cut-graphs of a mesh for one scalar field f (section 3 of the paper).
 ///
 /// The Reeb graph of f is built once; the handle cuts are made once per meridian choice (the rule,
@@ -381,7 +424,7 @@ public:
   ///         finite coordinates and no degenerate face (the message names the element).
   Cut_graph_family(const TriangleMesh& tm, VertexScalarMap f,
                    const Reeb_graph_options& reeb_options = Reeb_graph_options())
-    : tm_(tm)
+    : tm_(tm), reeb_options_(reeb_options)
   {
     const std::vector<Mesh_problem> problems = check_mesh(tm, true, 3);
     if(!problems.empty())
@@ -408,8 +451,11 @@ public:
   const Cutter& handle_cutter(Meridian_choice choice, std::size_t index, double snap_tolerance,
                               double* milliseconds = nullptr)
   {
-    Stage& stage = stage_for(key_of(choice, index, std::vector<std::size_t>(), snap_tolerance), milliseconds);
-    return *stage.cutter;
+    Cut_graph_options options;
+    options.meridian = choice;
+    options.meridian_index = index;
+    options.snap_tolerance = snap_tolerance;
+    return *stage_for(key_of(options), milliseconds).cutter;
   }
 
   /// Computes the member of the family for `options` into `result`.
@@ -433,15 +479,7 @@ public:
 
     // Section 2.2: link paths, the disk and γ.
     auto link_start = std::chrono::steady_clock::now();
-    Cut_graph_builder_options<TriangleMesh> builder_options;
-    builder_options.variant = options.join;
-    builder_options.linker = options.edges_only && options.linker == Linker::planar ? Linker::dijkstra : options.linker;
-    builder_options.dijkstra_lambda = options.dijkstra_lambda;
-    builder_options.schedule = options.schedule;
-    builder_options.weights = options.weights;
-    builder_options.snap_tolerance = options.snap_tolerance;
-    builder_options.straighten_links = options.straighten_links;
-    builder_options.geodesic_links = options.geodesic_links;
+    Cut_graph_builder_options<TriangleMesh> builder_options = derive_stage_options<TriangleMesh>(options, reeb_options_).builder;
     if(options.join == Link_variant::source_point)
       builder_options.source_point = source_in_m_star(stage, options.source_vertex);
     stage.builder->build(builder_options, result.cut_graph);
@@ -816,40 +854,24 @@ private:
     std::unique_ptr<Builder> builder;
   };
 
-  // What makes one M*: the meridian rule, its index, the meridian of each handle, the snapping,
-  // and whether the handles are cut along edges.
+  // What makes one M*: the options of its handle cutter, every field it reads.
   struct Stage_key
   {
-    int choice = 0;
-    std::size_t index = 0;
-    std::vector<std::size_t> handles;
-    double snap_tolerance = 0.;
-    bool along_edges = false;
-    bool operator<(const Stage_key& other) const
+    Handle_cutter_options cutter;
+    static auto fields(const Handle_cutter_options& o)
     {
-      return std::tie(choice, index, handles, snap_tolerance, along_edges) <
-             std::tie(other.choice, other.index, other.handles, other.snap_tolerance, other.along_edges);
+      const Reeb_graph_options& r = o.reeb_graph_options;
+      return std::tie(o.meridian, o.meridian_index, o.handle_meridians, o.snap_tolerance, o.along_edges,
+                      o.maximum_rounds, r.number_of_levels, r.levels, r.refine, r.maximum_refinements,
+                      r.levels_per_refinement);
     }
+    bool operator<(const Stage_key& other) const { return fields(cutter) < fields(other.cutter); }
   };
 
-  // The key of equal M*s is one: an index matters only with `Meridian_choice::index`, and trailing
-  // handles left to the rule are the same as absent ones.
-  static Stage_key key_of(Meridian_choice choice, std::size_t index, std::vector<std::size_t> handles,
-                          double snap_tolerance, bool along_edges = false)
+  // The key of equal M*s is one (see `derive_stage_options()`).
+  Stage_key key_of(const Cut_graph_options& options) const
   {
-    while(!handles.empty() && handles.back() == Handle_cutter_options::rule_meridian) handles.pop_back();
-    Stage_key key;
-    key.choice = static_cast<int>(choice);
-    key.index = choice == Meridian_choice::index ? index : 0;
-    key.handles = std::move(handles);
-    key.snap_tolerance = snap_tolerance;
-    key.along_edges = along_edges;
-    return key;
-  }
-  static Stage_key key_of(const Cut_graph_options& options)
-  {
-    return key_of(options.meridian, options.meridian_index, options.handle_meridians, options.snap_tolerance,
-                  options.edges_only);
+    return Stage_key{derive_stage_options<TriangleMesh>(options, reeb_options_).handle_cutter};
   }
 
   Stage& stage_for(const Stage_key& key, double* milliseconds)
@@ -859,14 +881,8 @@ private:
     if(it != stages_.end())
       return it->second;
     const auto start = std::chrono::steady_clock::now();
-    Handle_cutter_options cutter_options;
-    cutter_options.meridian = static_cast<Meridian_choice>(key.choice);
-    cutter_options.meridian_index = key.index;
-    cutter_options.handle_meridians = key.handles;
-    cutter_options.snap_tolerance = key.snap_tolerance;
-    cutter_options.along_edges = key.along_edges;
     Stage stage;
-    stage.cutter.reset(new Cutter(*reeb_graph_, cutter_options));
+    stage.cutter.reset(new Cutter(*reeb_graph_, key.cutter));
     const TriangleMesh& m_star = stage.cutter->mesh();
     const Cutter& cutter = *stage.cutter;
     auto labels = get(CGAL::dynamic_halfedge_property_t<Boundary_label>(), m_star);
@@ -926,6 +942,7 @@ private:
   const TriangleMesh& tm_;
   Mesh_topology input_topology_;
   std::unique_ptr<Reeb_graph> reeb_graph_;
+  Reeb_graph_options reeb_options_; // of the Reeb graph of f and of those the handle cutters rebuild
   double reeb_graph_ms_ = 0.;
   bool first_member_ = true;
   std::map<Stage_key, Stage> stages_;

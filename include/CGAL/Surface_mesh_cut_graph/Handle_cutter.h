@@ -75,7 +75,7 @@ struct Handle_cutter_options
   /// The value of `handle_meridians` that leaves a handle to the rule `meridian`.
   static constexpr std::size_t rule_meridian = std::size_t(-1);
   /// Relative parameter along an edge under which a contour crossing snaps to the vertex.
-  double snap_tolerance = 0.05;
+  double snap_tolerance = default_snap_tolerance;
   /// Cut along mesh edges: each chosen contour is replaced by the walk along the edges beside it
   /// (every crossing moved to the end of its edge below the level, or above it when that walk is not
   /// simple), so that the cut surface has the input's faces. A contour without a simple walk off the
@@ -155,8 +155,7 @@ struct No_handle_cut_error : std::runtime_error
 /// Cost: O(n) to copy the mesh and set up the input locations; per round, O(g R) for the walk
 /// with its bridge checks (R the size of the Reeb graph), O(m log m) for the surgery (m the size of
 /// the chosen contours) and O(n) for the topology check of the result; a rebuild after a merging
-/// cut costs one Reeb graph construction. Measured (bench_Handle_cutter, genus 10, height): about
-/// 2 ms at 10 k vertices, 25 ms at 100 k, 1.3 s at 1 M (CPU time; copying the mesh and its first growth dominate).
+/// cut costs one Reeb graph construction.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` whose faces are triangles, with an internal
 /// writable vertex point map (`Surface_mesh`, `Polyhedron_3`).
@@ -245,6 +244,8 @@ public:
   const TriangleMesh& mesh() const { return *work_; }
   /// The cuts, in the order they were made; cut i labels the sides gamma_i^+ and gamma_i^-.
   const std::vector<Handle_cut>& cuts() const { return cuts_; }
+  /// The options the cutter was made with.
+  const Handle_cutter_options& options() const { return options_; }
   /// The number of cuts: `cuts().size()`.
   std::size_t number_of_cuts() const { return cuts_.size(); }
   /// Number of Reeb graphs built on the cut surface (one per merging round).

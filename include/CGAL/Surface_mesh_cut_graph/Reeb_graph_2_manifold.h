@@ -88,8 +88,7 @@ struct Reeb_graph_options
 /// pieces, and a few linear passes over flat arrays (no sort of the vertices, no associative
 /// container); refinement repeats the pass (0 to 3 times on CGAL's data set with 16 levels), and sorts
 /// only the values of the vertices of the strips it splits. This is within the paper's
-/// O(n log n + m). Measured (bench_Reeb_graph, height, 16 levels, genus 4, 930k vertices): about
-/// 180 ms of CPU time, half of it to copy the mesh into flat arrays.
+/// O(n log n + m).
 ///
 /// Vertices are numbered 0..n-1 in the order of `vertices(tm)` (`value(i)` is f at vertex i).
 ///

@@ -12,6 +12,11 @@
 namespace CGAL {
 namespace Surface_mesh_cut_graph {
 
+/// The default relative snapping tolerance of the curves inserted into a mesh (the meridians and
+/// the link paths): a crossing within this fraction of an edge's length from a vertex moves to the
+/// vertex. The default of every `snap_tolerance` option.
+constexpr double default_snap_tolerance = 0.05;
+
 /// \addtogroup PkgSurfaceMeshCutGraphCut
 /// @{
 

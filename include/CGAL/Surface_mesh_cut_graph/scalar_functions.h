@@ -368,10 +368,8 @@ struct Geodesic_distance_options
 /// analysis + two numerical sparse Cholesky factorizations of the Laplacian's pattern (with
 /// `Geodesic_distance_options::parallel`, above `internal::cholmod_supernodal_threshold` vertices,
 /// the second one is made by the first `compute`, beside its heat solve: see
-/// `internal::Heat_method::factorize`); `geodesic_distance_function`, which makes the two
-/// factorizations into one factor's storage instead, took 1.87x, 1.90x and 1.65x one Cholesky of L
-/// (analysis + factorization + solve) at 10k, 100k and 1M vertices (2026-12-13,
-/// benchmark/Surface_mesh_cut_graph/README.md);
+/// `internal::Heat_method::factorize`); `geodesic_distance_function` makes the two
+/// factorizations into one factor's storage instead;
 /// `compute` = two back-solves + O(n + number of sources). CGAL's modes: construction = two factorizations from
 /// scratch (and, intrinsic Delaunay, edge flips); `compute` = two back-solves + O(n x number of
 /// sources) (CGAL 5.5 takes the minimum over the sources vertex by vertex).
@@ -999,12 +997,11 @@ enum class Laplacian_eigen_method
   /// re-orthogonalization): each step back-solves a block of `block_size` vectors at once, which on
   /// a supernodal factor costs about two single back-solves for four vectors (the factor is read
   /// once). A block of b vectors finds every member of an eigenvalue of multiplicity up to b, so no
-  /// verification run is needed. Default. 100k-vertex genus-1 plate, k = 2 (2026-12-13): 10 block
-  /// steps, 3.9x one factorization + solve; Spectra's Lanczos below: 9x.
+  /// verification run is needed. Default: fewer back-solves than Spectra's Lanczos below.
   block_krylov,
   /// Spectra's shift-invert Lanczos (`SymGEigsShiftSolver`), one vector per back-solve, with
-  /// `extra_eigenpairs` and a deflated verification run for repeated eigenvalues. The issue's
-  /// reference method. Needs Spectra (`CGAL_SURFACE_MESH_CUT_GRAPH_HAS_SPECTRA`); without it
+  /// `extra_eigenpairs` and a deflated verification run for repeated eigenvalues. The reference
+  /// method. Needs Spectra (`CGAL_SURFACE_MESH_CUT_GRAPH_HAS_SPECTRA`); without it
   /// `block_krylov` runs instead, with its default sizes.
   lanczos
 };
@@ -1016,8 +1013,7 @@ struct Laplacian_eigen_options
   Laplacian_eigen_method method = Laplacian_eigen_method::block_krylov;
   /// Block Krylov: vectors per block; 0: the number of pairs asked for + 2, within [4, 8]. It bounds
   /// the multiplicity of an eigenvalue that is surely found in full (the unit sphere's l-th
-  /// eigenvalue has multiplicity 2l + 1). Wider blocks cost more per step than they save in steps:
-  /// on the 10k plate, 9 pairs took 60 ms with blocks of 4, 99 ms with 8, 147 ms with 12.
+  /// eigenvalue has multiplicity 2l + 1). Wider blocks cost more per step than they save in steps.
   std::size_t block_size = 0;
   /// Lanczos: eigenpairs computed beyond those asked for (Lanczos can miss members of a repeated
   /// eigenvalue when it stops at exactly the requested number).

@@ -687,12 +687,11 @@ solve_inner_vertices(SeamMesh& mesh, VertexUVMap uvmap, VertexIndexMap vimap, Ve
 /// - Mean-value weights (`symmetric_weights` false, `Mean_value_parameterizer_3`): the same weights
 ///   and the same system as SMP's generic fixed-border scheme, which the base class still offers and
 ///   the tests use as the reference. Each end of an edge sees its own angles, so the system is not
-///   symmetric and is factored by LU. On the benchmark's 10k-vertex genus-1 disk the unfolding took
-///   41 ms through SMP's generic scheme, 27 ms through this one.
+///   symmetric and is factored by LU.
 /// - Symmetric mean-value weights (`Symmetric_mean_value_parameterizer_3`): w_ij = (mv_ij + mv_ji) / 2,
 ///   mv_ij the mean-value weight of the edge ij at vertex i. Every weight is positive, so the map onto
 ///   a convex border is one-to-one (Tutte-Floater), and the system is symmetric and definite, so it is
-///   factored by Cholesky instead of LU: 2-4x faster on large meshes, at the price of shape
+///   factored by Cholesky instead of LU, which is faster, at the price of shape
 ///   preservation a little below mean-value's (the weights average the two ends' views of each edge).
 ///   The package's addition to SMP's family, for `Parameterization_method::symmetric_mean_value`;
 ///   `compute_w_ij` gives these weights to SMP's generic scheme too.

@@ -155,10 +155,7 @@ public:
   /// keeps the relative accuracy of tiny entries (the far field of the heat method's step I). Cost:
   /// one pass over the factor backward, and forward over the supernodes that the right-hand
   /// side's nonzeros reach (their paths to the root: all of them for a dense column); no copy of
-  /// the factor. On the benchmark plate's heat matrix (2026-12-13), one source: 13.2-14.3 against
-  /// CHOLMOD's 16.1-16.5 ms at 100k vertices, 114-116 against 135-136 ms at 1M; a dense column,
-  /// before the forward pass skipped anything: 16.7 against 11.8 ms at 100k. The simplicial copy it
-  /// replaces cost 10-20 ms at 100k and 2.3 s at 1M before its solve. Only for a supernodal factor
+  /// the factor, which a simplicial solve beside the factorization would need. Only for a supernodal factor
   /// (`is_supernodal`).
   Eigen::MatrixXd solve_without_blas(const Eigen::MatrixXd& B) const
   {
@@ -338,8 +335,7 @@ public:
     // members): L's pattern (the connectivity alone) | the masses and face operators; then the
     // pattern's analysis (no BLAS) | L's values and the time step from L's edge graph. The
     // pattern and the analysis are what a single Cholesky factorization needs too, so the other
-    // halves should end before them. At 100k vertices (2026-12-13): pattern 5 ms | masses and
-    // operators 5; analysis 28 | values 8 and the sweep 16.
+    // halves should end before them.
     Sparse_matrix pattern;
     run_together(in_parallel, [&] { pattern = vertex_laplacian_pattern(tm, vim); },
                  [&] { prepare_face_operators(tm, vpm, vim); });
@@ -371,8 +367,8 @@ public:
   ///   L + eps M waits for the first call of `distances`: a call for one set of sources factors it
   ///   beside steps I and II, whose solve then reads M + t L's factor without the BLAS (see
   ///   `Shared_pattern_cholesky::solve_without_blas`; on one thread the first single field is
-  ///   solved that way too, for the same bits). On the benchmark's 100k plate that hides the heat
-  ///   solve and the gradient pass (about 14 ms) behind the second factorization. Later single
+  ///   solved that way too, for the same bits). That hides the heat solve and the gradient pass
+  ///   behind the second factorization. Later single
   ///   fields solve step I the same way; blocks of fields, and every step III, through CHOLMOD.
   /// Throws Linear_solver_error if a factorization fails (here or in that first call).
   void factorize() { factorize(m_in_parallel); }
@@ -397,9 +393,8 @@ public:
   /// one factor's memory instead of two: M + t L is factored and solved for step I, then its factor
   /// is overwritten by that of L + eps M (same analysis, same storage), beside step II on a second
   /// thread with `in_parallel`. Against `factorize()` + `distances()` the heat solve no longer runs
-  /// beside the second factorization, but the second factor needs no new pages, which cost more:
-  /// at 1M vertices (2026-12-13) a supernodal factorization took 2.2 s into mapped pages and 3.9 s
-  /// into new ones, against 0.15 s for the solve. For a mesh's one-off field (geodesic_distance_function).
+  /// beside the second factorization, but the second factor needs no new pages, whose first touch
+  /// costs more than the solve. For a mesh's one-off field (geodesic_distance_function).
   /// Afterwards the object holds neither factor: a call of this, `factorize` or `distances` throws
   /// Linear_solver_error. Precondition: `factorize` not called.
   Eigen::VectorXd single_field(const std::vector<std::size_t>& sources,

@@ -47,8 +47,7 @@ namespace internal {
 
 /// Allocator of the large temporary arrays (one entry per vertex, face or halfedge). On Linux, blocks
 /// of 4 MiB or more are mapped directly and marked for transparent huge pages: first-touch page
-/// faults otherwise dominate the cost of a pass over a mesh of a million vertices (measured: about
-/// 6 ms per MiB with 4 KiB pages on the development machine, 0.25 ms per MiB with huge pages).
+/// faults otherwise dominate the cost of a pass over a mesh of a million vertices.
 /// Elsewhere, and for small blocks, it is std::allocator.
 template <class T>
 struct Large_array_allocator

@@ -40,7 +40,7 @@ struct Surgery_options
   /// Relative parameter along an edge: a crossing with `t < snap_tolerance` or
   /// `t > 1 - snap_tolerance` is moved to the vertex, so that no sliver triangle appears, unless
   /// snapping would make the curves touch themselves or each other or run along an edge.
-  double snap_tolerance = 0.05;
+  double snap_tolerance = default_snap_tolerance;
   /// Open curves may share end vertices (the link paths through a source point all start at s):
   /// such a vertex is an end of every curve that uses it, no crossing snaps to it, and the curves
   /// must still be disjoint elsewhere. Off: every vertex belongs to one curve.

@@ -42,11 +42,7 @@ namespace internal {
 /// most 2); `factorize` fails on a pivot that is not clearly nonzero and the caller can fall back
 /// to a pivoting LU.
 /// Cost: CHOLMOD's analysis, then about twice the flops of a Cholesky factorization of the same
-/// pattern. Measured against UMFPACK on the benchmark plate's Laplacian with rows scaled at random
-/// (2026-12-13, serial OpenBLAS; analysis + factorization + one solve of two columns, ms):
-/// 12.5-13.3 against 20.7-26 at 10k rows, 209 against 320-520 at 100k; at 1M, 6.5 s with AMD
-/// (`configure_cholmod`) against 15.6 s. UMFPACK's analysis is dearer and its fronts search for
-/// pivots.
+/// pattern: less than UMFPACK, whose analysis is dearer and whose fronts search for pivots.
 /// Calls the BLAS, so it must not run beside another BLAS user (CHOLMOD's supernodal
 /// factorization, UMFPACK) when the BLAS is Debian's serial OpenBLAS (see
 /// `Shared_pattern_cholesky::may_factorize_concurrently` in Heat_method.h).

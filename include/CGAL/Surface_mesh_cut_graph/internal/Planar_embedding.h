@@ -652,8 +652,8 @@ solve_embedding(const Indexed_triangle_mesh<TriangleMesh>& mesh, std::size_t out
 } // namespace planar_embedding_detail
 
 /// Embeds `mesh` (connected, genus 0, at least one boundary) into the plane: border loop `outer`
-/// on the unit circle by arc length, every other loop closed by a virtual fan (section 2.2 of the
-/// paper, with the fix of the method notes). With positive weights the embedding is bijective
+/// on the unit circle by arc length, every other loop closed by a virtual vertex joined to each of
+/// its vertices (section 2.2 of the paper). With positive weights the embedding is bijective
 /// (Tutte-Floater) up to round-off; with cotangent weights it may fold: the flipped triangles are
 /// counted and, if `options.fall_back_on_fold`, the embedding is redone with mean-value weights.
 /// Cost: one sparse factorization of an (n - |outer loop| + k - 1)-square matrix (CHOLMOD for

@@ -38,7 +38,7 @@ struct Segment_linker_options
   bool embed_before_every_link = true;            // the paper's schedule
   bool straighten_links = true;
   bool geodesic_links = true; // flips over interior vertices (see `Straightening_options::flip_rounds`)
-  double snap_tolerance = 0.05;
+  double snap_tolerance = default_snap_tolerance;
   /// See `Surgery_options::move_tolerance`.
   double move_tolerance = 0.;
 };

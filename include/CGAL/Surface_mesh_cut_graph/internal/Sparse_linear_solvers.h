@@ -191,13 +191,10 @@ inline bool is_diagonally_dominant(const Sparse_matrix& A, bool by_rows)
 /// columns, as the package's mean-value, Floater and uniform systems are (there the diagonal pivots
 /// are stable); UMFPACK, which pivots, for other matrices (authalic weights, a cotangent matrix
 /// that is not positive definite) and where a diagonal pivot is not clearly nonzero.
-/// On the benchmark plate's row-scaled Laplacian (2026-12-13), analysis + factorization + solve:
-/// 12.5-13.3 against 20.7-26 ms at 10k rows, 209 against 320-520 ms at 100k (figures in
-/// `Multifrontal_lu`). Without SuiteSparse: Eigen's SparseLU. Each solve is checked by the normwise backward error of each column,
+/// `Multifrontal_lu` is the faster of the two where it applies. Without SuiteSparse: Eigen's SparseLU. Each solve is checked by the normwise backward error of each column,
 /// w = |b - A x|_inf / (|A|_inf |x|_inf + |b|_inf), and refined by one more solve where w > 1e-14
 /// (a backward-stable LU gives about 1e-16). UMFPACK's own refinement is off: it runs on every
-/// solve, up to two steps with error estimates, and took 6.4 ms per column of a 10k-row Laplacian
-/// against 1.0 ms for the solve alone (2026-12-13). The matrix given to `compute()` must outlive
+/// solve, up to two steps with error estimates, and costs several solves. The matrix given to `compute()` must outlive
 /// the solves (UMFPACK needs that anyway: Eigen's wrapper keeps a reference to it).
 class General_sparse_solver : public Sparse_direct_solver<General_eigen_solver>
 {
