@@ -29,6 +29,7 @@
 /// boundary). The paper's torus γ₁β₁γ₁⁻¹β₁⁻¹ reads `g1+ G1+ g1- G1-` once its longitude is a link path.
 
 #include <CGAL/Surface_mesh_cut_graph/Boundary_label.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Union_find.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -127,28 +128,7 @@ struct Curve_position
   { return numerator * other.denominator == other.numerator * denominator; }
 };
 
-class Schema_union_find
-{
-public:
-  explicit Schema_union_find(std::size_t n = 0) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t add() { parent_.push_back(parent_.size()); return parent_.size() - 1; }
-  std::size_t find(std::size_t i)
-  {
-    while(parent_[i] != i) { parent_[i] = parent_[parent_[i]]; i = parent_[i]; }
-    return i;
-  }
-  void unite(std::size_t a, std::size_t b) { a = find(a); b = find(b); if(a != b) parent_[b] = a; }
-  std::size_t size() const { return parent_.size(); }
-  std::size_t number_of_classes()
-  {
-    std::size_t count = 0;
-    for(std::size_t i = 0; i < parent_.size(); ++i)
-      if(find(i) == i) ++count;
-    return count;
-  }
-private:
-  std::vector<std::size_t> parent_;
-};
+typedef Union_find Schema_union_find;
 
 inline std::string side_to_string(const Polygonal_schema_side& side, bool print_piece)
 {

@@ -6,6 +6,7 @@
 
 #include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Iso_contours.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Union_find.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
@@ -284,38 +285,14 @@ private:
   typedef std::uint32_t Index;
   static constexpr Index no_index = internal::no_index;
 
-  // Union-find whose roots are the smallest index of their set (link the larger root below the
-  // smaller): then one increasing pass relabels the sets in place.
+  // Union-find whose roots are the smallest index of their set (internal/Union_find.h): then one
+  // increasing pass relabels the sets in place.
   template <class Parents>
-  static Index find(Parents& parent, Index x)
-  {
-    while(parent[x] != x)
-    {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
+  static Index find(Parents& parent, Index x) { return internal::find_root(parent, x); }
   template <class Parents>
-  static void unite(Parents& parent, Index a, Index b)
-  {
-    a = find(parent, a);
-    b = find(parent, b);
-    if(a < b) parent[b] = a;
-    else if(b < a) parent[a] = b;
-  }
-  // Replaces every entry by the number of its set, numbered in order of first index; returns the count.
+  static void unite(Parents& parent, Index a, Index b) { internal::unite_sets(parent, a, b); }
   template <class Parents>
-  static Index relabel(Parents& parent)
-  {
-    Index count = 0;
-    for(Index x = 0; x < parent.size(); ++x)
-    {
-      const Index p = parent[x];
-      parent[x] = (p == x) ? count++ : parent[p];
-    }
-    return count;
-  }
+  static Index relabel(Parents& parent) { return static_cast<Index>(internal::relabel_classes(parent)); }
 
   void build(const Reeb_graph_options& options)
   {

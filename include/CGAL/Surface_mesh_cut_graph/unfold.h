@@ -34,6 +34,7 @@
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Sparse_linear_solvers.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Union_find.h>
 
 #include <Eigen/SparseLU>
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_CHOLMOD
@@ -1083,25 +1084,18 @@ std::size_t mark_seam(const TriangleMesh& tm, SeamEdgeMap seam, SeamMeshEdgeMap 
 }
 
 // The number of connected components of the faces glued along the edges that are not seams.
-// O(n log n) (union-find with path halving).
+// O(n log n) (`Union_find`).
 template <class TriangleMesh, class SeamMeshEdgeMap>
 std::size_t number_of_glued_components(const TriangleMesh& tm, SeamMeshEdgeMap seam_edges)
 {
   auto face_index = CGAL::get_initialized_face_index_map(tm);
-  std::vector<std::size_t> parent(num_faces(tm));
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto find = [&](std::size_t i) {
-    while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
-    return i;
-  };
+  Union_find glued(num_faces(tm));
   std::size_t components = num_faces(tm);
   for(auto e : edges(tm))
   {
     if(is_border(e, tm) || get(seam_edges, e)) continue;
     const auto h = halfedge(e, tm);
-    const std::size_t a = find(get(face_index, face(h, tm)));
-    const std::size_t b = find(get(face_index, face(opposite(h, tm), tm)));
-    if(a != b) { parent[b] = a; --components; }
+    if(glued.unite(get(face_index, face(h, tm)), get(face_index, face(opposite(h, tm), tm)))) --components;
   }
   return components;
 }
