@@ -15,6 +15,8 @@
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
+#include <CGAL/Surface_mesh_cut_graph/unfold.h> // after the mesh types
+
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair.h>
@@ -510,6 +512,14 @@ Surface_mesh mesh_of(const std::vector<std::array<double, 3> >& points, const st
   return mesh;
 }
 
+// The refined surface of a schema, vertex k being point k.
+Surface_mesh refined_surface_of(const SMCG::Canonical_schema& schema)
+{
+  std::vector<std::size_t> identity(schema.points.size());
+  for(std::size_t k = 0; k < identity.size(); ++k) identity[k] = k;
+  return mesh_of(schema.points, identity, schema.triangles);
+}
+
 // The word a_1 b_1 a_1^-1 b_1^-1 ... c_1 h_1 c_1^-1 ... as (name, forward) pairs.
 std::vector<std::pair<std::string, bool> > canonical_word(std::size_t g, std::size_t b)
 {
@@ -530,9 +540,7 @@ void check_canonical_schema(const Surface_mesh& tm, const SMCG::Canonical_schema
   SCOPED_TRACE(what);
   const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
   const std::size_t g = std::size_t(input.genus), b = input.boundaries;
-  std::vector<std::size_t> identity(schema.points.size());
-  for(std::size_t k = 0; k < identity.size(); ++k) identity[k] = k;
-  const Surface_mesh refined = mesh_of(schema.points, identity, schema.triangles);
+  const Surface_mesh refined = refined_surface_of(schema);
   ASSERT_TRUE(CGAL::is_valid_polygon_mesh(refined));
   const SMCG::Mesh_topology t = SMCG::compute_mesh_topology(refined);
   EXPECT_EQ(t.genus, input.genus);
@@ -646,6 +654,36 @@ TEST(compute_canonical_schema, DataSetMeshes)
     Surface_mesh tm;
     if(!read_mesh(cgal_data_path(name), tm)) continue;
     check_canonical_schema(tm, SMCG::compute_canonical_schema(tm), name);
+  }
+}
+
+// The canonical disk unfolds like every cut: the refined surface opened along a_i, b_i, c_j with a
+// Seam_mesh is one disk, mapped one-to-one by the package's unfolding.
+TEST(compute_canonical_schema, Unfolding)
+{
+  std::vector<std::pair<std::string, Surface_mesh> > inputs;
+  inputs.push_back({"generated g 2 b 1", generate_surface(2, 1, 4)});
+  Surface_mesh eight;
+  if(read_mesh(cgal_data_path("eight.off"), eight)) inputs.push_back({"eight.off", eight});
+  for(const auto& input : inputs)
+  {
+    SCOPED_TRACE(input.first);
+    const SMCG::Canonical_schema schema = SMCG::compute_canonical_schema(input.second);
+    Surface_mesh refined = refined_surface_of(schema);
+    auto seam = get(CGAL::dynamic_edge_property_t<bool>(), refined);
+    for(auto e : edges(refined)) put(seam, e, false);
+    std::size_t seam_edges = 0;
+    for(const SMCG::Schema_curve& curve : schema.curves)
+      for(std::size_t i = 0; curve.kind != SMCG::Schema_curve::h && i + (curve.is_closed() ? 0 : 1) < curve.vertices.size(); ++i, ++seam_edges)
+        put(seam, refined.edge(halfedge_between(refined, curve.vertices[i], curve.vertices[(i + 1) % curve.vertices.size()])), true);
+    auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), refined);
+    const SMCG::Unfolding_result r = SMCG::unfold(refined, seam, uv);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.topology.euler_characteristic, 1);
+    EXPECT_EQ(r.topology.boundaries, 1u);
+    EXPECT_EQ(r.distortion.flipped_triangles, 0u);
+    std::cout << "    " << input.first << ": " << seam_edges << " seam edges, L2 stretch " << r.distortion.l2_stretch
+              << (r.has_fallen_back() ? " (mean-value fallback)" : "") << "\n";
   }
 }
 
