@@ -646,14 +646,35 @@ TEST(compute_canonical_schema, Polyhedron)
   check_canonical_schema(tm, SMCG::compute_canonical_schema(convert<Polyhedron>(tm)), "Polyhedron_3, g 2 b 1");
 }
 
-// Data-set meshes of genus 1 and 2.
+// Data-set meshes of genus 1 and 2, and generated closed ones: a row each against the greedy
+// shortest system through the same base point, | mesh | genus | vertices | refined points | length
+// of a_i, b_i | of the greedy system | ratio | turning per diagonal of both |.
 TEST(compute_canonical_schema, DataSetMeshes)
 {
+  std::vector<std::pair<std::string, Surface_mesh> > inputs;
   for(const char* name : {"eight.off", "knot1.off", "rotor.off"})
   {
     Surface_mesh tm;
-    if(!read_mesh(cgal_data_path(name), tm)) continue;
-    check_canonical_schema(tm, SMCG::compute_canonical_schema(tm), name);
+    if(read_mesh(cgal_data_path(name), tm)) inputs.push_back({name, tm});
+  }
+  for(int genus : {1, 2})
+    inputs.push_back({"generated g " + std::to_string(genus), generate_surface(genus, 0, 4)});
+  for(const auto& input : inputs)
+  {
+    const SMCG::Canonical_schema schema = SMCG::compute_canonical_schema(input.second);
+    check_canonical_schema(input.second, schema, input.first);
+    const System_measures greedy = greedy_system(input.second, schema.input_base_point, schema.diagonal);
+    EXPECT_EQ(greedy.loops, 2 * schema.genus);
+    System_measures ours;
+    for(const SMCG::Schema_curve& curve : schema.curves)
+    {
+      ours.length += curve.length;
+      ours.turning += curve.total_turning;
+    }
+    EXPECT_NEAR(ours.length, schema.total_length(SMCG::Schema_curve::a) + schema.total_length(SMCG::Schema_curve::b), 1e-9 * ours.length);
+    std::cout << "  | " << input.first << " | " << schema.genus << " | " << input.second.number_of_vertices() << " | "
+              << schema.points.size() << " | " << ours.length << " | " << greedy.length << " | " << ours.length / greedy.length
+              << " | " << ours.turning_per_diagonal(schema.diagonal) << " | " << greedy.turning_per_diagonal(schema.diagonal) << " |\n";
   }
 }
 

@@ -94,6 +94,8 @@ struct Canonical_schema
   std::vector<std::array<std::size_t, 3> > triangles;
   /// The point of the refined surface where the loops meet.
   std::size_t base_point = 0;
+  /// The input vertex it is (index in the order of `vertices(tm)`).
+  std::size_t input_base_point = 0;
   /// The rounds of 1-to-4 subdivision before the star of the base point became a fan (0: the input).
   std::size_t refinement_rounds = 0;
   /// The genus g and the number of boundaries b of the input.
@@ -117,6 +119,14 @@ struct Canonical_schema
     for(const Schema_side& side : word)
       text += (text.empty() ? "" : " ") + curves[side.curve].name() + (side.is_forward ? "" : "^-1");
     return text;
+  }
+  /// The total length of the curves of kind `kind`.
+  double total_length(Schema_curve::Kind kind) const
+  {
+    double sum = 0.;
+    for(const Schema_curve& curve : curves)
+      if(curve.kind == kind) sum += curve.length;
+    return sum;
   }
   /// The sides of the word beyond the canonical 4g + 3b (0 by construction).
   std::size_t redundant_sides() const { return word.size() - (4 * genus + 3 * boundaries); }
@@ -401,6 +411,7 @@ Canonical_schema compute_canonical_schema(const TriangleMesh& tm, const Canonica
     schema.locations = std::move(s.locations);
     schema.triangles = std::move(s.triangles);
     schema.base_point = refined_base;
+    schema.input_base_point = base;
     schema.refinement_rounds = rounds;
     schema.genus = genus;
     schema.boundaries = boundaries;
