@@ -1,7 +1,9 @@
-// cut_graph loops MESH [--function KIND[:ARGS]] [--levels N] --out LOOPS.obj [--report REPORT.json]
+// cut_graph loops MESH [--function KIND[:ARGS]] [--levels N] [--canonical] --out LOOPS.obj [--report REPORT.json]
 // A homology basis of MESH (compute_homology_basis): the meridians a_i of the handle cuts, their
 // dual loops b_i and the boundaries h_j, as polylines in named groups; the report has the
-// intersection matrix, the lengths and the smoothness of the loops.
+// intersection matrix, the lengths and the smoothness of the loops. With --canonical, the
+// canonical polygonal schema (compute_canonical_schema): loops a_i, b_i through one base point and
+// paths c_j to the boundaries h_j; the report has the boundary word of the disk they cut.
 
 #include "Arguments.h"
 #include "Command_registry.h"
@@ -11,6 +13,7 @@
 #include "Scalar_field_option.h"
 
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
+#include <CGAL/Surface_mesh_cut_graph/compute_canonical_schema.h>
 #include <CGAL/Surface_mesh_cut_graph/compute_homology_basis.h>
 
 #include <iostream>
@@ -25,8 +28,8 @@ namespace SMCG = CGAL::Surface_mesh_cut_graph;
 
 std::string loops_help()
 {
-  return "Usage: cut_graph loops MESH [--function KIND[:ARGS]] [--levels N] --out LOOPS.obj\n"
-         "                            [--report REPORT.json]\n"
+  return "Usage: cut_graph loops MESH [--function KIND[:ARGS]] [--levels N] [--canonical]\n"
+         "                            --out LOOPS.obj [--report REPORT.json]\n"
          "Computes a homology basis of the triangle mesh MESH: for each of its g handles the meridian\n"
          "a_i the handle cut follows (an iso-contour of the scalar field) and a dual loop b_i, the\n"
          "shortest path from one side of a_i to the other on the surface cut along all meridians,\n"
@@ -35,6 +38,11 @@ std::string loops_help()
          "  --function KIND[:ARGS]  the scalar field (default: height), one of:\n" +
          scalar_field_option_help("      ") +
          "  --levels N              levels of the Reeb graph before refinement (default 16)\n"
+         "  --canonical             the canonical polygonal schema instead (no scalar field): loops\n"
+         "                          a_i, b_i through one base point that meet only there and paths c_j\n"
+         "                          from it to the boundaries h_j, cutting MESH into a disk whose word is\n"
+         "                          a_1 b_1 a_1^-1 b_1^-1 ... c_1 h_1 c_1^-1 ... (4g + 3b sides); the\n"
+         "                          groups are a_1, b_1, ..., c_1, h_1, ..., c_j an open polyline\n"
          "  --out LOOPS.obj         the loops as closed polylines (l), one group per loop: a_1, b_1,\n"
          "                          ..., a_g, b_g, h_1, ..., h_b\n"
          "  --report REPORT.json    each loop's length, turning (degrees) and turning per diagonal of\n"
@@ -66,26 +74,108 @@ void write_loops_obj(std::ostream& out, const SMCG::Homology_basis& basis, const
   }
 }
 
-Json loops_report(const std::string& path, const std::string& function, const SMCG::Mesh_topology& topology,
-                  const SMCG::Homology_basis& basis)
+// Runs `compute` (which writes the outputs and returns the exit code), turning its failures into
+// messages and exit codes: an output not written, or bad input.
+template <class Compute>
+int run_guarded(const std::string& path, const Compute& compute)
+{
+  try
+  {
+    return compute();
+  }
+  catch(const Output_error& e)
+  {
+    std::cerr << "cut_graph loops: " << e.what() << "\n";
+    return could_not_write;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "cut_graph loops: " << path << ": " << e.what() << "\n";
+    return bad_input;
+  }
+}
+
+// The fields every report of the command starts with.
+Json report_header(const std::string& path, long genus, std::size_t boundaries, double diagonal)
 {
   Json report = Json::object();
   report["schema_version"] = report_schema_version;
   report["file"] = path;
+  report["genus"] = genus;
+  report["boundaries"] = boundaries;
+  report["diagonal"] = diagonal;
+  return report;
+}
+
+// A curve's entry in the report: its name, points, length, turning (degrees) and turning per diagonal.
+Json curve_entry(const std::string& name, std::size_t points, double length, double turning, double turning_per_diagonal)
+{
+  return Json{{"name", name}, {"points", points}, {"length", length}, {"total_turning_degrees", turning},
+              {"turning_per_diagonal", turning_per_diagonal}};
+}
+
+// The curves of a canonical schema as polylines, closed ones closed by repeating their first point.
+void write_schema_obj(std::ostream& out, const SMCG::Canonical_schema& schema, const std::string& path)
+{
+  out << "# cut_graph loops --canonical " << path << ": " << schema.word_string() << "\n";
+  for(const SMCG::Schema_curve& curve : schema.curves)
+    for(std::size_t v : curve.vertices)
+      out << "v " << schema.points[v][0] << " " << schema.points[v][1] << " " << schema.points[v][2] << "\n";
+  std::size_t first = 1;
+  for(const SMCG::Schema_curve& curve : schema.curves)
+  {
+    out << "g " << curve.name() << "\nl";
+    for(std::size_t k = 0; k < curve.vertices.size(); ++k) out << " " << first + k;
+    if(curve.is_closed()) out << " " << first;
+    out << "\n";
+    first += curve.vertices.size();
+  }
+}
+
+Json schema_report(const std::string& path, const SMCG::Canonical_schema& schema)
+{
+  Json report = report_header(path, long(schema.genus), schema.boundaries, schema.diagonal);
+  report["word"] = schema.word_string();
+  report["sides"] = schema.word.size();
+  report["redundant_sides"] = schema.redundant_sides();
+  report["refinement_rounds"] = schema.refinement_rounds;
+  report["refined_points"] = schema.points.size();
+  Json& curves = report["loops"] = Json::array();
+  for(const SMCG::Schema_curve& curve : schema.curves)
+  {
+    curves.push_back(curve_entry(curve.name(), curve.vertices.size(), curve.length, curve.total_turning, curve.turning_per_diagonal));
+  }
+  report["total_length"] = schema.total_length(SMCG::Schema_curve::a) + schema.total_length(SMCG::Schema_curve::b);
+  return report;
+}
+
+// --canonical: the schema, written as one set of outputs.
+int run_canonical(const Arguments& arguments, const Surface_mesh& mesh, const std::string& path, const std::string& output)
+{
+  return run_guarded(path, [&]() {
+    const SMCG::Canonical_schema schema = SMCG::compute_canonical_schema(mesh);
+    Output_files files;
+    files.write(output, [&](std::ostream& out) { write_schema_obj(out, schema, path); });
+    if(arguments.has("--report"))
+      files.write(arguments.value("--report"), [&](std::ostream& out) { out << dump_json(schema_report(path, schema)) << "\n"; });
+    files.commit();
+    std::cout << path << ": genus " << schema.genus << ", " << schema.boundaries << " boundaries; canonical word "
+              << schema.word_string() << " (" << schema.word.size() << " sides), " << schema.curves.size()
+              << " curves written to " << output << "\n";
+    return success;
+  });
+}
+
+Json loops_report(const std::string& path, const std::string& function, const SMCG::Mesh_topology& topology,
+                  const SMCG::Homology_basis& basis)
+{
+  Json report = report_header(path, topology.genus, topology.boundaries, basis.diagonal);
   report["function"] = function;
-  report["genus"] = topology.genus;
-  report["boundaries"] = topology.boundaries;
-  report["diagonal"] = basis.diagonal;
   Json& loops = report["loops"] = Json::array();
   for(const SMCG::Homology_loop& loop : basis.loops)
   {
-    Json l = Json::object();
-    l["name"] = loop.name();
-    l["points"] = loop.points.size();
+    Json l = curve_entry(loop.name(), loop.points.size(), loop.length, loop.total_turning, loop.turning_per_diagonal);
     l["straightened"] = loop.is_straightened;
-    l["length"] = loop.length;
-    l["total_turning_degrees"] = loop.total_turning;
-    l["turning_per_diagonal"] = loop.turning_per_diagonal;
     loops.push_back(l);
   }
   const std::vector<std::vector<int> > matrix = SMCG::intersection_matrix(basis);
@@ -101,7 +191,7 @@ Json loops_report(const std::string& path, const std::string& function, const SM
 
 int run_loops(const std::vector<std::string>& raw)
 {
-  Arguments arguments(raw, {"--function", "--levels", "--out", "--report"}, {}, {{"-o", "--out"}});
+  Arguments arguments(raw, {"--function", "--levels", "--out", "--report"}, {"--canonical"}, {{"-o", "--out"}});
   if(arguments.positional().size() != 1)
     throw Usage_error("expected one mesh file");
   if(!arguments.has("--out"))
@@ -128,6 +218,12 @@ int run_loops(const std::vector<std::string>& raw)
     std::cerr << "cut_graph loops: " << path << ": " << problems.front().message << "\n";
     return bad_input;
   }
+  if(arguments.has("--canonical"))
+  {
+    if(arguments.has("--function") || arguments.has("--levels"))
+      throw Usage_error("--canonical takes no scalar field (--function, --levels)");
+    return run_canonical(arguments, mesh, path, output);
+  }
   typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, double> Scalar_map;
   Scalar_map f;
   if(!compute_scalar_field_option(mesh, function, "v:loops_function", f, error))
@@ -137,8 +233,7 @@ int run_loops(const std::vector<std::string>& raw)
   }
   SMCG::Homology_basis_options options;
   options.reeb_graph_options.number_of_levels = std::size_t(levels);
-  try
-  {
+  return run_guarded(path, [&]() {
     const SMCG::Homology_basis basis = SMCG::compute_homology_basis(mesh, f, options);
     const SMCG::Mesh_topology topology = SMCG::compute_mesh_topology(mesh);
     Output_files files;
@@ -153,17 +248,7 @@ int run_loops(const std::vector<std::string>& raw)
       std::cout << "  " << loop.name() << ": length " << loop.length << ", turning per diagonal "
                 << loop.turning_per_diagonal << "\n";
     return success;
-  }
-  catch(const Output_error& e)
-  {
-    std::cerr << "cut_graph loops: " << e.what() << "\n";
-    return could_not_write;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "cut_graph loops: " << path << ": " << e.what() << "\n";
-    return bad_input;
-  }
+  });
 }
 
 Command_registration registration("loops", {"homology basis a_i, b_i and boundary loops h_j as polylines (OBJ)",

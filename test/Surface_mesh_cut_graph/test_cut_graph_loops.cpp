@@ -1,7 +1,8 @@
 // `cut_graph loops`: the OBJ holds one closed polyline per loop in groups a_1, b_1, ..., h_1, ...,
 // whose points lie on the input surface (measured here with an AABB tree of the input); the report
 // has the symplectic intersection matrix and each loop's measures; bad input and usage errors give
-// their exit codes.
+// their exit codes. With --canonical, the curves of the canonical schema through one base point and
+// the word of its disk.
 
 #include <Surface_mesh_cut_graph_test/cut_graph_program.h>
 #include <Surface_mesh_cut_graph_test/meshes.h>
@@ -68,14 +69,26 @@ Program_run run_loops(const std::string& arguments)
   return run_program(SMCG_CUT_GRAPH_EXECUTABLE, "loops " + arguments, SMCG_TEST_OUTPUT_DIR);
 }
 
+// The program's OBJ and report files for `name`, in the test output folder.
+struct Output_paths
+{
+  std::string obj, json;
+  explicit Output_paths(const std::string& name)
+    : obj(std::string(SMCG_TEST_OUTPUT_DIR) + "/" + name + ".obj"), json(std::string(SMCG_TEST_OUTPUT_DIR) + "/" + name + ".json")
+  {
+  }
+  // `--out OBJ --report JSON`, quoted.
+  std::string arguments() const { return "--out \"" + obj + "\" --report \"" + json + "\""; }
+};
+
 } // namespace
 
 TEST(cut_graph_loops, LoopsOnTheSurfaceAndTheirReport)
 {
   const std::string mesh = cgal_data_path("eight.off");
-  const std::string obj = std::string(SMCG_TEST_OUTPUT_DIR) + "/loops_eight.obj";
-  const std::string json = std::string(SMCG_TEST_OUTPUT_DIR) + "/loops_eight.json";
-  const Program_run run = run_loops("\"" + mesh + "\" --out \"" + obj + "\" --report \"" + json + "\"");
+  const Output_paths out("loops_eight");
+  const std::string &obj = out.obj, &json = out.json;
+  const Program_run run = run_loops("\"" + mesh + "\" " + out.arguments());
   ASSERT_EQ(run.exit_code, 0) << run.err;
 
   Surface_mesh input;
@@ -126,4 +139,30 @@ TEST(cut_graph_loops, BadInputAndUsage)
   EXPECT_EQ(run_loops("\"" + cgal_data_path("eight.off") + "\"").exit_code, 2);          // no --out
   EXPECT_EQ(run_loops("\"" + cgal_data_path("eight.off") + "\" --out x.off").exit_code, 2); // not .obj
   EXPECT_EQ(run_loops("--out \"" + obj + "\"").exit_code, 2);                               // no mesh
+}
+
+// --canonical: the curves a_1, b_1, a_2, b_2 of the canonical schema on the surface, all through
+// one point, and the report's word with 4g sides and none redundant.
+TEST(cut_graph_loops, CanonicalSchema)
+{
+  const std::string mesh = cgal_data_path("eight.off");
+  const Output_paths out("loops_canonical_eight");
+  const Program_run run = run_loops("\"" + mesh + "\" --canonical " + out.arguments());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Obj_loops loops = read_obj_loops(out.obj);
+  ASSERT_EQ(loops.groups, (std::vector<std::string>{"a_1", "b_1", "a_2", "b_2"}));
+  ASSERT_EQ(loops.polylines.size(), 4u);
+  for(const std::vector<std::size_t>& l : loops.polylines)
+  {
+    ASSERT_GE(l.size(), 4u);
+    EXPECT_EQ(l.front(), l.back());
+    const Point_3& start = loops.points[l.front() - 1];
+    const Point_3& base = loops.points[loops.polylines.front().front() - 1];
+    EXPECT_EQ(start, base) << "a loop does not start at the base point";
+  }
+  const nlohmann::json report = nlohmann::json::parse(file_contents(out.json));
+  EXPECT_EQ(report["word"], "a_1 b_1 a_1^-1 b_1^-1 a_2 b_2 a_2^-1 b_2^-1");
+  EXPECT_EQ(report["sides"], 8);
+  EXPECT_EQ(report["redundant_sides"], 0);
+  EXPECT_EQ(run_loops("\"" + mesh + "\" --canonical --levels 8 " + out.arguments()).exit_code, 2);
 }

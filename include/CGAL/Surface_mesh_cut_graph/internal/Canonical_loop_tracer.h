@@ -52,6 +52,9 @@ struct Traced_curve
   bool is_closed() const { return kind != path_c; }
 };
 
+/// Traces the curves of a canonical schema on a triangle mesh by indices, around one interior base
+/// point: the state is the set of vertices and edges the curves so far use, and the corner of the
+/// base point (its counter-clockwise neighbours) where the next curves may leave and return.
 class Canonical_loop_tracer
 {
   struct Pair_hash
