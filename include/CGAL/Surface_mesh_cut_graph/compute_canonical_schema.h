@@ -98,8 +98,10 @@ struct Canonical_schema
   std::size_t input_base_point = 0;
   /// The rounds of 1-to-4 subdivision before the star of the base point became a fan (0: the input).
   std::size_t refinement_rounds = 0;
-  /// The genus g and the number of boundaries b of the input.
-  std::size_t genus = 0, boundaries = 0;
+  /// The genus g of the input.
+  std::size_t genus = 0;
+  /// The number of boundaries b of the input.
+  std::size_t boundaries = 0;
   /// The diagonal of the input's bounding box.
   double diagonal = 0.;
   /// a_1, b_1, ..., a_g, b_g, then c_1, h_1, ..., c_b, h_b.
