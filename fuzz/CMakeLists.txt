@@ -1,6 +1,6 @@
 # libFuzzer targets, built with -DSMCG_BUILD_FUZZERS=ON and clang (Debian's clang with
 # libclang-rt-14-dev; scripts/setup.sh installs both). Each target is instrumented for libFuzzer,
-# AddressSanitizer and UndefinedBehaviorSanitizer; scripts/test.sh runs it for a fixed time.
+# AddressSanitizer and UndefinedBehaviorSanitizer; scripts/test_sanitized.sh runs it on a fixed number of inputs.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SMCG_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -18,4 +18,12 @@ if(SMCG_BUILD_TESTS)
   file(GLOB SMCG_DATA_SET_FILES ${SMCG_CGAL_DATA_DIR}/*)
   add_test(NAME fuzz_mesh_input_data_set COMMAND fuzz_mesh_input ${SMCG_DATA_SET_FILES})
   set_tests_properties(fuzz_mesh_input_regressions fuzz_mesh_input_data_set PROPERTIES LABELS fuzz TIMEOUT 900)
+endif()
+
+# What scripts/test_sanitized.sh builds, as one target so that its translation units compile in
+# parallel (`cmake --build --target a b` builds a, then b).
+add_custom_target(sanitizer_stage)
+add_dependencies(sanitizer_stage fuzz_mesh_input)
+if(TARGET test_degenerate_geometry)
+  add_dependencies(sanitizer_stage test_degenerate_geometry)
 endif()

@@ -24,7 +24,7 @@ if [ "${SMCG_MINIMAL:-1}" != 0 ]; then
   cmake -S . -B "$minimal" -DCMAKE_BUILD_TYPE=Release -DSMCG_BUILD_TESTS=ON -DSMCG_BUILD_EXAMPLES=OFF \
     -DSMCG_BUILD_TOOLS=OFF -DSMCG_BUILD_BENCHMARKS=OFF \
     -DSMCG_WITH_SUITESPARSE=OFF -DSMCG_WITH_SPECTRA=OFF -DSMCG_WITH_TBB=OFF -DSMCG_TEST_GROUPS=OFF
-  cmake --build "$minimal" -j"$(nproc)" --target test_scalar_functions test_unfold test_compute_cut_graph
+  cmake --build "$minimal" -j"$(nproc)" --target minimal_tests
   # test_compute_cut_graph's sweep of the data set (over two minutes there) runs in the default build only
   GTEST_FILTER='-Compute_cut_graph.every_accepted_mesh_of_the_data_set' \
     ctest --test-dir "$minimal" --output-on-failure -j"$(nproc)" -L minimal

@@ -17,7 +17,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ 
   -DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON -DSMCG_BUILD_TESTS=ON -DSMCG_BUILD_EXAMPLES=OFF \
   -DSMCG_BUILD_TOOLS=OFF -DSMCG_BUILD_BENCHMARKS=OFF -DSMCG_BUILD_FUZZERS=ON \
   -DSMCG_TEST_GROUPS=OFF
-cmake --build "$build" -j"${SMCG_JOBS:-$(nproc)}" --target test_degenerate_geometry fuzz_mesh_input
+cmake --build "$build" -j"${SMCG_JOBS:-$(nproc)}" --target sanitizer_stage
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir "$build" --output-on-failure -j"${SMCG_JOBS:-$(nproc)}" \
   -R '^(test_degenerate_geometry|fuzz_mesh_input_regressions|fuzz_mesh_input_data_set)$'

@@ -110,8 +110,15 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 # dependencies (SuiteSparse, Spectra, TBB all OFF), where the fallbacks are compiled: Eigen's
 # sparse solvers, the block Krylov eigen solver, serial loops.
 set(SMCG_MINIMAL_TESTS test_scalar_functions test_unfold test_compute_cut_graph)
+# minimal_tests builds their executables, in parallel (`cmake --build --target a b` builds a, then b).
+add_custom_target(minimal_tests)
 foreach(name ${SMCG_MINIMAL_TESTS})
   set_tests_properties(${name} PROPERTIES LABELS minimal)
+  if(SMCG_EXECUTABLE_OF_${name})
+    add_dependencies(minimal_tests ${SMCG_EXECUTABLE_OF_${name}})
+  else()
+    add_dependencies(minimal_tests ${name})
+  endif()
 endforeach()
 
 # A consumer project (test/consumer) finds the package in this build tree and links it: only its own
