@@ -3,12 +3,13 @@
 // (the shortest sliced contour, link paths along straight segments), its two Dijkstra linkers (edge
 // paths weighted by length and stretch, λ = 1/2, and by length with no embedding), and the tree-cotree
 // cut along edges (Tree_cotree_cut.h), all unfolded with unfold()'s defaults (mean-value on a circle).
-// One row per mesh and method: cut length, turning per diagonal, near-straight share, smallest angle,
-// stretch, flipped triangles, time.
+// One row per mesh and method: cut length, turning per diagonal, near-straight share, smallest angle
+// (of all faces and of the faces at the cut), stretch, flipped triangles, time.
 //
 //   cut_quality [--remesh] [--write DIR] [--methods M,...] [mesh ...]
-//   --methods    a subset of paper,strip,package,dijkstra,dijkstra-no-param,edges-only,edges-only-no-param,
-//                tree-cotree (default: paper,package,dijkstra,dijkstra-no-param,tree-cotree)
+//   --methods    a subset of paper,strip,package,flat-moves,dijkstra,dijkstra-no-param,edges-only,
+//                edges-only-no-param,tree-cotree (flat-moves: the package with vertices moved onto the
+//                curves in flat parts only, Cut_graph_options::vertex_move_deviation = 0) (default: paper,package,dijkstra,dijkstra-no-param,tree-cotree)
 //   --remesh     also cut two other meshings of each surface (isotropic remeshing at about the same
 //                vertex count, one Loop subdivision step) and print the distances between the cuts
 //   --write DIR  write every unfolding as DIR/NAME-METHOD[-MESHING].obj (v, vt, f v/vt), and with
@@ -77,6 +78,7 @@ Cut_run run_package(const Surface_mesh& input, const std::string& method)
     options.straighten_links = false;
   }
   if(method == "strip") options.geodesic_links = false;
+  if(method == "flat-moves") options.vertex_move_deviation = 0.;
   if(method == "dijkstra") options.linker = SMCG::Linker::dijkstra;
   if(method == "dijkstra-no-param") options.linker = SMCG::Linker::dijkstra_without_parameterization;
   if(method == "edges-only" || method == "edges-only-no-param")
@@ -154,8 +156,8 @@ Cut_run run_tree_cotree(const Surface_mesh& input)
 
 void print_header()
 {
-  std::printf("%-22s %-12s %8s %10s %10s %8s %9s %9s %10s %6s %9s %9s\n", "mesh", "method", "V", "cut length",
-              "turn/diag", "straight", "min angle", "L2", "Linf", "flips", "cut ms", "total ms");
+  std::printf("%-22s %-12s %8s %10s %10s %8s %9s %9s %9s %10s %6s %9s %9s\n", "mesh", "method", "V", "cut length",
+              "turn/diag", "straight", "min angle", "at cut", "L2", "Linf", "flips", "cut ms", "total ms");
 }
 
 void print_row(const std::string& name, const Cut_run& run)
@@ -167,9 +169,9 @@ void print_row(const std::string& name, const Cut_run& run)
   }
   const SMCG::Cut_measures m = SMCG::measure_cut(run.mesh, run.seam);
   const SMCG::Distortion& d = run.unfolding.distortion;
-  std::printf("%-22s %-12s %8zu %10.4g %10.1f %7.1f%% %9.3f %9.4g %10.4g %6zu %9.1f %9.1f\n", name.c_str(),
+  std::printf("%-22s %-12s %8zu %10.4g %10.1f %7.1f%% %9.3f %9.3f %9.4g %10.4g %6zu %9.1f %9.1f\n", name.c_str(),
               run.method.c_str(), std::size_t(num_vertices(run.mesh)), m.length, m.turning_per_diagonal,
-              100. * m.near_straight_share, m.smallest_angle, d.l2_stretch, d.linf_stretch, d.flipped_triangles,
+              100. * m.near_straight_share, m.smallest_angle, m.smallest_angle_at_cut, d.l2_stretch, d.linf_stretch, d.flipped_triangles,
               run.cut_milliseconds, run.total_milliseconds);
   std::fflush(stdout);
 }

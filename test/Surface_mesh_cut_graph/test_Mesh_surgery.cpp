@@ -6,7 +6,11 @@
 
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <gtest/gtest.h>
@@ -405,6 +409,90 @@ TYPED_TEST(Mesh_surgery_test, MovingVerticesOntoTheCurveKeepsItsShape)
   EXPECT_GT(total_moves, 0u);
   EXPECT_LE(off_level[1], off_level[0]);
   EXPECT_LE(deviation[1], deviation[0]);
+  EXPECT_LE(under_5[1], under_5[0]);
+}
+
+// Moves on curved parts (Surgery_options::move_deviation): contours of a coordinate function on
+// curved real meshes, inserted with flat moves only and with moves that may bend the surface by 5%
+// of the shortest edge at the vertex. Each moved vertex's old position lies within that bound of the new
+// surface (an AABB tree of the result, independent of the surgery's own estimate), the mesh keeps
+// its topology and nearly its area, no more faces along the curves have an angle under 5 degrees,
+// and some vertex moves where the flat rule moves none.
+TYPED_TEST(Mesh_surgery_test, CurvedMovesStayWithinTheirDeviation)
+{
+  typedef boost::graph_traits<TypeParam> GT;
+  typedef CGAL::Simple_cartesian<double> K;
+  typedef std::vector<K::Triangle_3> Triangles;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, typename Triangles::iterator> > > Tree;
+  const double deviation = 0.05;
+  std::size_t moves[2] = {0, 0}, under_5[2] = {0, 0};
+  for(const std::string name : {"elephant.off", "knot1.off"})
+  {
+    TypeParam tm;
+    ASSERT_TRUE(read_mesh(cgal_data_path(name), tm)) << name;
+    const SMCG::Mesh_topology before = SMCG::compute_mesh_topology(tm);
+    const double area_before = PMP::area(tm);
+    for(int axis = 0; axis < 3; ++axis)
+      for(int curved = 0; curved < 2; ++curved)
+      {
+        SCOPED_TRACE(name + " axis " + std::to_string(axis) + (curved ? " curved moves" : " flat moves"));
+        TypeParam copy;
+        CGAL::copy_face_graph(tm, copy);
+        // Shortest edge at each vertex, before any move.
+        auto vpm = get(CGAL::vertex_point, copy);
+        std::map<typename GT::vertex_descriptor, double> star_size;
+        for(auto h : halfedges(copy))
+        {
+          const double length = std::sqrt(CGAL::squared_distance(get(vpm, source(h, copy)), get(vpm, target(h, copy))));
+          auto inserted = star_size.insert(std::make_pair(target(h, copy), length));
+          if(!inserted.second) inserted.first->second = std::min(inserted.first->second, length);
+        }
+        std::map<typename GT::vertex_descriptor, typename Moving_visitor<TypeParam>::Point> old_position;
+        for(auto v : vertices(copy)) old_position[v] = get(vpm, v);
+        const double level = pick_level(copy, axis, 0.45);
+        auto curves = extract_contours(copy, axis, level);
+        ASSERT_FALSE(curves.empty());
+        SMCGI::Surgery_options options;
+        options.move_tolerance = 0.15;
+        options.move_deviation = curved ? deviation : 0.;
+        Moving_visitor<TypeParam> visitor;
+        visitor.mesh = &copy;
+        auto chains = SMCGI::insert_curves(copy, curves, vpm, options, visitor);
+        EXPECT_TRUE(CGAL::is_valid_polygon_mesh(copy));
+        EXPECT_TRUE(CGAL::is_triangle_mesh(copy));
+        const SMCG::Mesh_topology after = SMCG::compute_mesh_topology(copy);
+        EXPECT_EQ(after.euler_characteristic, before.euler_characteristic);
+        EXPECT_EQ(after.boundaries, before.boundaries);
+        EXPECT_NEAR(PMP::area(copy), area_before, 1e-3 * area_before);
+        Triangles triangles;
+        for(auto f : faces(copy))
+        {
+          auto h = halfedge(f, copy);
+          auto p = [&](typename GT::halfedge_descriptor g) {
+            const auto q = get(vpm, target(g, copy));
+            return K::Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+          };
+          triangles.emplace_back(p(h), p(next(h, copy)), p(next(next(h, copy), copy)));
+        }
+        Tree tree(triangles.begin(), triangles.end());
+        for(const auto& entry : visitor.moved)
+        {
+          const auto q = old_position[entry.first];
+          const K::Point_3 old_point(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+          EXPECT_LE(std::sqrt(tree.squared_distance(old_point)), (curved ? deviation : 1e-9) * star_size[entry.first] * 1.0001);
+        }
+        moves[curved] += visitor.moved.size();
+        std::set<typename GT::face_descriptor> near;
+        for(const auto& chain : chains)
+          for(auto h : chain)
+          {
+            if(!CGAL::is_border(h, copy)) near.insert(face(h, copy));
+            if(!CGAL::is_border(opposite(h, copy), copy)) near.insert(face(opposite(h, copy), copy));
+          }
+        for(auto f : near) under_5[curved] += minimum_face_angle(copy, f) < 5. * CGAL_PI / 180. ? 1 : 0;
+      }
+  }
+  EXPECT_GT(moves[1], moves[0]);
   EXPECT_LE(under_5[1], under_5[0]);
 }
 

@@ -94,6 +94,24 @@ TYPED_TEST(Measure_cut_test, RegularPolygonTurnsOnceAround)
   // The fan's corners at the centre are 360 / n degrees; the annulus has smaller ones.
   EXPECT_GT(m.smallest_angle, 0.);
   EXPECT_LE(m.smallest_angle, 360. / n + 1e-9);
+  // At the cut: the faces with a corner on the circle, counted here from the points.
+  auto vpm = get(CGAL::vertex_point, mesh);
+  double at_cut = 180.;
+  for(auto f : faces(mesh))
+  {
+    bool touches = false;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) touches |= on_unit_circle(get(vpm, v));
+    if(!touches) continue;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
+    {
+      const auto u = get(vpm, source(h, mesh)) - get(vpm, target(h, mesh));
+      const auto w = get(vpm, target(next(h, mesh), mesh)) - get(vpm, target(h, mesh));
+      at_cut = std::min(at_cut, std::acos(u * w / std::sqrt(u.squared_length() * w.squared_length())) * 180. / CGAL_PI);
+    }
+  }
+  EXPECT_NEAR(m.smallest_angle_at_cut, at_cut, 1e-9);
+  EXPECT_GE(m.smallest_angle_at_cut, m.smallest_angle);
+  EXPECT_EQ(SMCG::measure_cut(mesh, std::vector<typename boost::graph_traits<TypeParam>::edge_descriptor>()).smallest_angle_at_cut, 180.);
 }
 
 TYPED_TEST(Measure_cut_test, StraightCutDoesNotTurnAndBranchesAreCounted)

@@ -162,9 +162,12 @@ struct Cut_graph_builder_options
   /// Where a link path crosses an edge closer than this (relative parameter) to an interior vertex,
   /// the vertex moves onto the path along that edge instead of the path bending to the vertex, so
   /// that neither a sliver nor a zigzag is left (see `internal::Surgery_options::move_tolerance`).
-  /// Only a vertex whose faces lie in one plane moves (a flat part of the mesh), so the surface does
-  /// not change. 0: no move.
-  double vertex_move_tolerance = 0.15;
+  /// The surface moves by at most `vertex_move_deviation`. 0: no move.
+  double vertex_move_tolerance = default_move_tolerance;
+  /// How far a vertex move may move the surface, relative to the shortest edge at the vertex (see
+  /// `internal::Surgery_options::move_deviation`); 0: only vertices whose move leaves the surface as
+  /// it was (a flat part of the mesh) move.
+  double vertex_move_deviation = default_move_deviation;
   /// Shorten each link path, before it is inserted, to the shortest path through the faces it
   /// crosses with the same ends (a geodesic of that strip of faces, `internal::straighten_curve`).
   /// Off: the link path is the pre-image of the straight segment, as in the paper.
@@ -789,6 +792,7 @@ private:
     internal::Surgery_options surgery;
     surgery.snap_tolerance = options.snap_tolerance;
     surgery.move_tolerance = options.vertex_move_tolerance;
+    surgery.move_deviation = options.vertex_move_deviation;
     surgery.open_curves_may_share_ends = true;
     disk.insert_and_cut(curves, surgery);
     stats.surgery_ms += internal::milliseconds_since(t1);
@@ -891,6 +895,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     linker_options.geodesic_links = options.geodesic_links;
     linker_options.snap_tolerance = options.snap_tolerance;
     linker_options.move_tolerance = options.vertex_move_tolerance;
+    linker_options.move_deviation = options.vertex_move_deviation;
     auto embed = [&](std::size_t loop_index, bool first, bool& solved) {
       return embed_disk(disk, disk_vertex, loop_index, first, options.weights, solved);
     };

@@ -80,6 +80,10 @@ struct Cut_graph_options
   std::size_t source_vertex = (std::numeric_limits<std::size_t>::max)();
   /// Relative parameter along an edge under which inserted crossings snap to the vertex.
   double snap_tolerance = default_snap_tolerance;
+  /// How far the vertices moved onto the meridians and link paths (crossings closer than
+  /// `default_move_tolerance` to them) may move the surface, relative to the longest edge at the
+  /// vertex; 0: only moves that leave the surface as it was (flat parts of the mesh).
+  double vertex_move_deviation = default_move_deviation;
   /// The whole cut along input edges, the refined surface being the input itself: each handle is cut
   /// along the edges beside its meridian (`Handle_cutter_options::along_edges`) and the link paths
   /// are Dijkstra paths (`Linker::planar` is then taken as `Linker::dijkstra`). A handle whose
@@ -368,6 +372,7 @@ Cut_graph_stage_options<TriangleMesh> derive_stage_options(const Cut_graph_optio
   while(!cutter.handle_meridians.empty() && cutter.handle_meridians.back() == Handle_cutter_options::rule_meridian)
     cutter.handle_meridians.pop_back();
   cutter.snap_tolerance = options.snap_tolerance;
+  cutter.vertex_move_deviation = options.vertex_move_deviation;
   cutter.along_edges = options.edges_only;
   cutter.reeb_graph_options = reeb_options;
   Cut_graph_builder_options<TriangleMesh>& builder = stages.builder;
@@ -377,6 +382,7 @@ Cut_graph_stage_options<TriangleMesh> derive_stage_options(const Cut_graph_optio
   builder.schedule = options.schedule;
   builder.weights = options.weights;
   builder.snap_tolerance = options.snap_tolerance;
+  builder.vertex_move_deviation = options.vertex_move_deviation;
   builder.straighten_links = options.straighten_links;
   builder.geodesic_links = options.geodesic_links;
   return stages;
@@ -861,7 +867,8 @@ private:
     static auto fields(const Handle_cutter_options& o)
     {
       const Reeb_graph_options& r = o.reeb_graph_options;
-      return std::tie(o.meridian, o.meridian_index, o.handle_meridians, o.snap_tolerance, o.along_edges,
+      return std::tie(o.meridian, o.meridian_index, o.handle_meridians, o.snap_tolerance, o.vertex_move_tolerance,
+                      o.vertex_move_deviation, o.along_edges,
                       o.maximum_rounds, r.number_of_levels, r.levels, r.refine, r.maximum_refinements,
                       r.levels_per_refinement);
     }

@@ -76,6 +76,16 @@ struct Handle_cutter_options
   static constexpr std::size_t rule_meridian = std::size_t(-1);
   /// Relative parameter along an edge under which a contour crossing snaps to the vertex.
   double snap_tolerance = default_snap_tolerance;
+  /// Where a contour crosses an edge closer than this (relative parameter) to an interior vertex,
+  /// the vertex may move onto the contour along that edge (f and its input location follow) instead
+  /// of the contour bending to it, so that no sliver is left (see `vertex_move_deviation`); a crossing
+  /// that close to a vertex the contour passes through or ends at anyway snaps to it. 0 (the
+  /// default): crossings snap within `snap_tolerance` only, and a meridian between two boundaries
+  /// keeps the crossings next to its ends.
+  double vertex_move_tolerance = 0.;
+  /// How far such a move may move the surface, relative to the shortest edge at the vertex; 0: only
+  /// moves that leave the surface as it was.
+  double vertex_move_deviation = default_move_deviation;
   /// Cut along mesh edges: each chosen contour is replaced by the walk along the edges beside it
   /// (every crossing moved to the end of its edge below the level, or above it when that walk is not
   /// simple), so that the cut surface has the input's faces. A contour without a simple walk off the
@@ -408,6 +418,13 @@ private:
         if(get(self->labels_, h).is_set()) { label = get(self->labels_, h); partner = get(self->partners_, h); }
       for(halfedge_descriptor h : border)
         if(!get(self->labels_, h).is_set()) { put(self->labels_, h, label); put(self->partners_, h, partner); }
+    }
+    void before_vertex_move(vertex_descriptor v, halfedge_descriptor e, double t)
+    {
+      const TriangleMesh& tm = *self->work_;
+      const vertex_descriptor a = source(e, tm), b = target(e, tm);
+      put(self->values_, v, (1. - t) * get(self->values_, a) + t * get(self->values_, b));
+      put(self->locations_, v, self->interpolate(get(self->locations_, a), get(self->locations_, b), t));
     }
     void after_vertex_duplicated(vertex_descriptor original, vertex_descriptor copy)
     {
@@ -792,6 +809,8 @@ private:
     visitor.self = this;
     internal::Surgery_options surgery_options;
     surgery_options.snap_tolerance = options_.snap_tolerance;
+    surgery_options.move_tolerance = options_.along_edges ? 0. : options_.vertex_move_tolerance;
+    surgery_options.move_deviation = options_.vertex_move_deviation;
     // Room for what the surgery adds per crossing (a vertex and an edge where an edge is split, an
     // edge and a face per split face, a vertex and an edge for the cut's second side), so that the
     // mesh's arrays grow once to that size instead of doubling (Surface_mesh keeps the capacity).

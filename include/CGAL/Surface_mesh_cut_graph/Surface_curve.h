@@ -16,6 +16,12 @@ namespace Surface_mesh_cut_graph {
 /// the link paths): a crossing within this fraction of an edge's length from a vertex moves to the
 /// vertex. The default of every `snap_tolerance` option.
 constexpr double default_snap_tolerance = 0.05;
+/// Relative parameter along an edge under which an inserted crossing may move the vertex onto the
+/// curve instead (the default of every `vertex_move_tolerance` option).
+constexpr double default_move_tolerance = 0.15;
+/// How far such a move may move the surface, relative to the shortest edge at the vertex (the
+/// default of every `vertex_move_deviation` option): 0, only moves that leave the surface as it was.
+constexpr double default_move_deviation = 0.;
 
 /// \addtogroup PkgSurfaceMeshCutGraphCut
 /// @{

@@ -56,6 +56,9 @@ struct Cut_measures
   std::size_t branch_vertices = 0;   ///< vertices of cut-degree >= 3
   std::size_t end_vertices = 0;      ///< vertices of cut-degree 1
   double smallest_angle = 0.;        ///< smallest corner angle of the mesh's faces (slivers show here)
+  /// Smallest corner angle of the faces with a corner on the cut (180 for an empty cut): the faces
+  /// that a refinement along the cut made, apart from the input's own thin faces.
+  double smallest_angle_at_cut = 180.;
 };
 
 /// The distance between two cuts, measured on points sampled along each cut's edges against the
@@ -106,12 +109,15 @@ inline double angle_degrees(const Measure_kernel::Vector_3& a, const Measure_ker
   return std::acos(c) * 180. / CGAL_PI;
 }
 
-// The smallest corner angle over the faces of `tm`, in degrees (180 for a mesh without faces).
-template <class TriangleMesh, class VertexPointMap>
-double smallest_corner_angle(const TriangleMesh& tm, const VertexPointMap& vpm)
+// The smallest corner angle over the faces `f` of `tm` with `counts(f)`, in degrees (180 when
+// there is none).
+template <class TriangleMesh, class VertexPointMap, class FacePredicate>
+double smallest_corner_angle(const TriangleMesh& tm, const VertexPointMap& vpm, const FacePredicate& counts)
 {
   double smallest = 180.;
   for(auto f : faces(tm))
+  {
+    if(!counts(f)) continue;
     for(auto h : halfedges_around_face(halfedge(f, tm), tm))
     {
       const Measure_kernel::Point_3 corner = to_measure_point(get(vpm, target(h, tm)));
@@ -119,7 +125,15 @@ double smallest_corner_angle(const TriangleMesh& tm, const VertexPointMap& vpm)
       const Measure_kernel::Point_3 after = to_measure_point(get(vpm, target(next(h, tm), tm)));
       smallest = (std::min)(smallest, angle_degrees(before - corner, after - corner));
     }
+  }
   return smallest;
+}
+
+// The smallest corner angle over all faces of `tm`.
+template <class TriangleMesh, class VertexPointMap>
+double smallest_corner_angle(const TriangleMesh& tm, const VertexPointMap& vpm)
+{
+  return smallest_corner_angle(tm, vpm, [](typename boost::graph_traits<TriangleMesh>::face_descriptor) { return true; });
 }
 
 // The segments of the cut edges `cut`, in double precision.
@@ -242,6 +256,11 @@ Cut_measures measure_cut(const TriangleMesh& tm, const EdgeRange& cut_edges,
     result.near_straight_share = double(near_straight) / double(result.degree_two_vertices);
   if(result.length > 0.)
     result.turning_per_diagonal = result.total_turning / (result.length / result.diagonal);
+  result.smallest_angle_at_cut = internal::smallest_corner_angle(tm, vpm, [&](typename GT::face_descriptor f) {
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, tm), tm))
+      if(get(degree, v) > 0) return true;
+    return false;
+  });
   return result;
 }
 

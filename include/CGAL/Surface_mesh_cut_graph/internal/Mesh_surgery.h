@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
 
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -48,11 +49,17 @@ struct Surgery_options
   /// Relative parameter along an edge under which a crossing moves the vertex onto the curve
   /// instead of the curve onto the vertex (0: never): the curve keeps its shape, the vertex slides
   /// along the crossed edge, and no sliver is left between them. A vertex moves only when it is
-  /// interior and free (as for a snap), no other curve point lies on its edges, its faces lie in one
-  /// plane and keep their orientation (so the surface does not change), and the visitor allows it
+  /// interior and free (as for a snap), no other curve point lies on its edges and no neighbour
+  /// moves, its faces keep their orientation and do not get thinner than 10 degrees (or than they
+  /// were), the surface moves by at most `move_deviation`, and the visitor allows it
   /// (`allow_vertex_move`); a crossing beyond `snap_tolerance` that cannot move its vertex stays on
-  /// its edge.
+  /// its edge. A crossing within `move_tolerance` of a vertex that its curve passes through or ends
+  /// at anyway snaps to that vertex.
   double move_tolerance = 0.;
+  /// How far a vertex move may move the surface, relative to the shortest edge at the vertex
+  /// (the distance between its star before and after). 0: only moves that leave the surface as it
+  /// was (a flat star, or a vertex sliding along a straight crease).
+  double move_deviation = 0.;
 };
 
 /// No-op visitor of the surgery; derive from it and hide the members you need.
@@ -237,38 +244,63 @@ point_on_edge(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor e,
   return Point((1. - t) * pa.x() + t * pb.x(), (1. - t) * pa.y() + t * pb.y(), (1. - t) * pa.z() + t * pb.z());
 }
 
-// Whether interior vertex v may move to `p` without changing the surface: its faces lie in one plane
-// (every neighbour within 1e-9 of the star's size off the plane of its largest face), none of them
-// flips, and none is left with a smallest angle under the smaller of 10 degrees and the one it had.
-// The star then covers the same polygon, so the surface as a point set does not change.
-// O(degree of v).
+// The squared distance from `p` to the triangle (a, b, c).
+inline double squared_distance_to_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  typedef CGAL::Simple_cartesian<double> K;
+  return CGAL::squared_distance(K::Point_3(p[0], p[1], p[2]),
+                                K::Triangle_3(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]),
+                                              K::Point_3(c[0], c[1], c[2])));
+}
+
+// Whether interior vertex v may move to `p`, a point of one of its edges: none of its faces flips or
+// is left with a smallest angle under the smaller of 10 degrees and the one it had, and the surface
+// moves by at most `max_deviation` times the star's size (its shortest edge), or 1e-9 of it when
+// `max_deviation` is 0, so that only moves that leave the surface as it was pass (a flat star, or a
+// vertex sliding along a straight crease). The distance between the old and the new star is
+// measured from the old vertex to the new star and from the midpoints of the new faces and of
+// their edges at v to the old star. O(degree of v squared).
 template <class TriangleMesh, class VertexPointMap, class Point>
-bool is_flat_move(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, const Point& p,
-                  const TriangleMesh& tm, VertexPointMap vpm)
+bool is_acceptable_move(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, const Point& p,
+                        double max_deviation, const TriangleMesh& tm, VertexPointMap vpm)
 {
   const Vec3 old_v = to_array(get(vpm, v)), new_v = to_array(p);
-  Vec3 normal{{0., 0., 0.}};
-  double size = 0.;
+  std::vector<std::array<Vec3, 2> > link; // the far edge (a, b) of each face (v, a, b)
+  double size = (std::numeric_limits<double>::infinity)();
   for(auto h : halfedges_around_target(v, tm))
   {
     if(is_border(h, tm)) return false;
-    const Vec3 a = to_array(get(vpm, source(h, tm))), b = to_array(get(vpm, target(next(h, tm), tm)));
-    const Vec3 n = cross(minus(a, old_v), minus(b, old_v));
-    if(dot(n, n) > dot(normal, normal)) normal = n;
-    size = (std::max)(size, std::sqrt(dot(minus(a, old_v), minus(a, old_v))));
+    link.push_back({{to_array(get(vpm, source(h, tm))), to_array(get(vpm, target(next(h, tm), tm)))}});
+    size = (std::min)(size, std::sqrt(dot(minus(link.back()[0], old_v), minus(link.back()[0], old_v))));
   }
-  const double normal_length = std::sqrt(dot(normal, normal));
-  if(normal_length == 0.) return false;
-  for(auto h : halfedges_around_target(v, tm))
+  for(const auto& ab : link)
   {
-    const Vec3 a = to_array(get(vpm, source(h, tm))), b = to_array(get(vpm, target(next(h, tm), tm)));
-    if(std::abs(dot(minus(a, old_v), normal)) > 1e-9 * size * normal_length) return false;
-    // The face (v, a, b) before and after.
-    const Vec3 n_old = cross(minus(a, old_v), minus(b, old_v)), n_new = cross(minus(a, new_v), minus(b, new_v));
-    if(!(dot(n_old, n_new) > 0.) || !(dot(n_new, normal) > 0.)) return false;
-    if(minimum_angle(new_v, a, b) < (std::min)(minimum_angle(old_v, a, b), 10. * CGAL_PI / 180.)) return false;
+    const Vec3 n_old = cross(minus(ab[0], old_v), minus(ab[1], old_v));
+    const Vec3 n_new = cross(minus(ab[0], new_v), minus(ab[1], new_v));
+    if(!(dot(n_old, n_new) > 0.)) return false;
+    if(minimum_angle(new_v, ab[0], ab[1]) < (std::min)(minimum_angle(old_v, ab[0], ab[1]), 10. * CGAL_PI / 180.))
+      return false;
   }
-  return std::abs(dot(minus(new_v, old_v), normal)) <= 1e-9 * size * normal_length;
+  const double bound = (max_deviation > 0. ? max_deviation : 1e-9) * size;
+  auto distance_to_star = [&](const Vec3& q, const Vec3& centre) {
+    double d = (std::numeric_limits<double>::infinity)();
+    for(const auto& ab : link) d = (std::min)(d, squared_distance_to_triangle(q, centre, ab[0], ab[1]));
+    return std::sqrt(d);
+  };
+  if(distance_to_star(old_v, new_v) > bound) return false;
+  for(const auto& ab : link)
+  {
+    Vec3 samples[3];
+    for(int i = 0; i < 3; ++i)
+    {
+      samples[0][i] = (new_v[i] + ab[0][i] + ab[1][i]) / 3.;
+      samples[1][i] = (new_v[i] + ab[0][i]) / 2.;
+      samples[2][i] = (new_v[i] + ab[1][i]) / 2.;
+    }
+    for(const Vec3& q : samples)
+      if(distance_to_star(q, old_v) > bound) return false;
+  }
+  return true;
 }
 
 // The steps of `insert_curves()`, sharing the curve points and their snapping state. Each step reads
@@ -433,6 +465,7 @@ private:
       demoted = false;
       m_runs.clear();
       m_moves.clear();
+      m_moving.clear();
       m_taken = std::set<vertex_descriptor>(m_shared_ends.begin(), m_shared_ends.end());
       for(std::vector<Item>& its : m_items)
         for(Item& item : its) item.snapped = false;
@@ -518,7 +551,11 @@ private:
     bool moving = false;
     if(!choose_move(run, forced_here || holds_end, nearest, moving))
       return demote(run);
-    if(moving) m_moves.push_back(Move{run.curve, nearest, run.v});
+    if(moving)
+    {
+      m_moves.push_back(Move{run.curve, nearest, run.v});
+      m_moving.insert(run.v);
+    }
     run.accepted = true;
     m_taken.insert(run.v);
     for(std::size_t k = 0; k < run.size; ++k) m_items[run.curve][(run.first + k) % n].snapped = true;
@@ -527,7 +564,8 @@ private:
 
   // A run within the move tolerance only, or any run when moves are on, moves its vertex to its
   // crossing nearest to the vertex (`nearest`), if it may (`moving`). Returns false when the run
-  // needs a move (an item beyond the snapping tolerance) that it cannot make.
+  // needs a move (an item beyond the snapping tolerance) that it cannot make. A pinned run (at a
+  // vertex the curve passes through or ends at anyway) needs none: its items snap to the vertex.
   bool choose_move(const Run& run, bool is_pinned, std::size_t& nearest, bool& moving)
   {
     const std::vector<Item>& its = m_items[run.curve];
@@ -539,17 +577,27 @@ private:
       const std::size_t idx = (run.first + k) % n;
       if(its[idx].forced != m_null_vertex) continue;
       const double d = distance_to(its[idx], run.v);
-      needs_move |= d >= m_options.snap_tolerance;
+      needs_move |= d >= m_options.snap_tolerance && !is_pinned; // a pinned vertex is on the curve anyway
       if(d < nearest_distance) { nearest_distance = d; nearest = idx; }
     }
     if(m_options.move_tolerance > 0. && !is_pinned && nearest < n && !is_border(run.v, m_tm) &&
        has_only_run_points_at_vertex(run))
     {
       const Item& item = its[nearest];
-      moving = is_flat_move(run.v, point_on_edge(item.e, item.t, m_tm, m_vpm), m_tm, m_vpm) &&
+      moving = !has_moving_neighbour(run.v) &&
+               is_acceptable_move(run.v, point_on_edge(item.e, item.t, m_tm, m_vpm), m_options.move_deviation, m_tm,
+                                  m_vpm) &&
                m_visitor.allow_vertex_move(run.v, item.e, item.t);
     }
     return !needs_move || moving;
+  }
+
+  // Whether a neighbour of v moves: each move is checked against the positions before the moves.
+  bool has_moving_neighbour(vertex_descriptor v) const
+  {
+    for(halfedge_descriptor h : halfedges_around_target(v, m_tm))
+      if(m_moving.count(source(h, m_tm))) return true;
+    return false;
   }
 
   // No curve point but the run's own may lie on an edge at the vertex: moving it would move them.
@@ -750,6 +798,7 @@ private:
   std::map<vertex_descriptor, std::size_t> m_vertex_owner; // forced vertex -> curve
   std::vector<Run> m_runs;
   std::vector<Move> m_moves;
+  std::set<vertex_descriptor> m_moving; // the vertices of m_moves
   std::set<vertex_descriptor> m_taken;
   std::vector<Edge_point_record> m_edge_points;
   std::vector<std::vector<Location> > m_locations;

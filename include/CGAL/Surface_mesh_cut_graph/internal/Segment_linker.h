@@ -41,6 +41,8 @@ struct Segment_linker_options
   double snap_tolerance = default_snap_tolerance;
   /// See `Surgery_options::move_tolerance`.
   double move_tolerance = 0.;
+  /// See `Surgery_options::move_deviation`.
+  double move_deviation = 0.;
 };
 
 /// Links the loops of the working disk one by one: embed the disk in the plane when the schedule
@@ -152,6 +154,7 @@ private:
     Surgery_options surgery;
     surgery.snap_tolerance = m_options.snap_tolerance;
     surgery.move_tolerance = m_options.move_tolerance;
+    surgery.move_deviation = m_options.move_deviation;
     m_disk.insert_and_cut(std::vector<Surface_curve<TriangleMesh> >(1, link.curve), surgery);
     m_uv_fresh = false;
     if(m_options.embed_before_every_link) m_uv_valid = false;
