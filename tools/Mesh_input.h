@@ -12,7 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
-#include "Arguments.h"
+#include "Command_registry.h"
 #include "Polygon_soup_checks.h"
 #include "Polygon_soup_reader.h"
 
@@ -322,26 +322,24 @@ inline bool read_pipeline_mesh(const std::string& path, Surface_mesh& mesh, std:
   return false;
 }
 
-/// Takes --weld or --weld=TOLERANCE out of `arguments` into `options` (Arguments has no option
-/// with an optional value). \throws Usage_error for a tolerance outside [0, 1).
-inline void take_weld_option(std::vector<std::string>& arguments, Input_options& options)
+/// Declares --weld[=TOLERANCE] on `app`: a flag with an optional value (CLI11 flags never take the
+/// next argument, so `--weld MESH` keeps MESH); given, it sets `options.weld` and, with a value,
+/// `options.weld_tolerance`. A tolerance outside [0, 1) is a usage error, found while parsing.
+inline CLI::Option* declare_weld_option(CLI::App& app, Input_options& options, const std::string& description)
 {
-  for(auto it = arguments.begin(); it != arguments.end();)
-  {
-    if(*it != "--weld" && it->rfind("--weld=", 0) != 0) { ++it; continue; }
-    options.weld = true;
-    if(it->size() > 7)
-    {
-      const std::string text = it->substr(7);
+  const std::string no_value = "true"; // CLI11's value of a flag given without one
+  return app.add_flag("--weld", description)
+    ->disable_flag_override(false)
+    ->check(checked_by([&options, no_value](const std::string& text) {
+      options.weld = true;
+      if(text == no_value) return;
       std::size_t used = 0;
       double t = -1.;
-      try { t = std::stod(text, &used); } catch(const std::exception&) {}
-      if(used != text.size() || !(t >= 0. && t < 1.))
+      try { t = std::stod(text, &used); } catch(const std::exception&) { used = 0; }
+      if(used == 0 || used != text.size() || !(t >= 0. && t < 1.))
         throw Usage_error("--weld=TOLERANCE needs a number in [0, 1), not '" + text + "'");
       options.weld_tolerance = t;
-    }
-    it = arguments.erase(it);
-  }
+    }, ""));
 }
 
 } // namespace cut_graph_tool

@@ -4,6 +4,8 @@
 #ifndef SMCG_TOOLS_SCALAR_FIELD_OPTION_H
 #define SMCG_TOOLS_SCALAR_FIELD_OPTION_H
 
+#include "Command_registry.h"
+
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 
 #include <CGAL/Surface_mesh.h>
@@ -23,6 +25,20 @@ inline std::string scalar_field_option_help(const std::string& indent = "    ")
     if(c == '\n') { result += indent + line; line.clear(); }
   }
   return result + (line.empty() ? "" : indent + line + "\n");
+}
+
+/// Declares --function KIND[:ARGS] on `app`, into `function` (left as it is when the option is not
+/// given). The kind is checked while parsing, before any mesh is read; its arguments are checked on the
+/// mesh (a vertex index, a file).
+inline CLI::Option* declare_function_option(CLI::App& app, std::string& function, const std::string& what = "the scalar field")
+{
+  std::string kinds = scalar_field_option_help("");
+  while(!kinds.empty() && kinds.back() == '\n') kinds.pop_back();
+  return app.add_option("--function", function, what + " (default: height), one of:\n" + kinds)
+    ->type_name("KIND[:ARGS]")
+    ->check(checked_by([](const std::string& text) {
+      CGAL::Surface_mesh_cut_graph::parse_scalar_function_kind(text.substr(0, text.find(':')));
+    }, ""));
 }
 
 /// Computes the field named by `specification` (default field of the pipeline: "height") into a

@@ -4,7 +4,6 @@
 // stopped. The lines are independent: --shard I/N takes every N-th mesh from the I-th, so one list can
 // be split over the tasks of a cluster's job array.
 
-#include "Arguments.h"
 #include "Command_registry.h"
 #include "Report_json.h"
 
@@ -17,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -27,23 +27,6 @@ extern char** environ;
 namespace cut_graph_tool {
 namespace {
 
-const char* batch_help =
-  "Usage: cut_graph batch LIST [--jobs N] [--output-dir DIR] [--results FILE] [--shard I/N]\n"
-  "                       [-- MAIN-JOB-OPTIONS...]\n"
-  "Runs the main job on every mesh named in LIST (one path a line; empty lines and lines starting\n"
-  "with # are skipped), each in its own process, and appends one JSON line per mesh to the results:\n"
-  "{\"mesh\", \"exit_code\", \"output\", \"report\" (the whole report) or \"error\" (its message)}.\n"
-  "  --jobs N          meshes run at once (default 1)\n"
-  "  --output-dir DIR  where each mesh's NAME.obj and NAME.json go (default: batch_output)\n"
-  "  --results FILE    the JSON lines (default: DIR/results.jsonl); meshes already there with exit\n"
-  "                    code 0 are skipped, so running the same command again resumes the batch\n"
-  "  --shard I/N       only the meshes of rank I, I + N, I + 2N, ... in LIST (0 <= I < N): the lines\n"
-  "                    are independent, so the tasks of a job array can share one LIST\n"
-  "                    (e.g. --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)\n"
-  "  after --, options given to every main job (e.g. -- --function eigen:2 --select l2)\n"
-  "Exit codes: 0 every mesh succeeded, 1 some mesh failed (its line says why), 2 usage error,\n"
-  "3 the results cannot be written.\n";
-
 struct Batch_job
 {
   std::vector<std::string> meshes;
@@ -52,34 +35,37 @@ struct Batch_job
   long jobs = 1;
 };
 
-Batch_job parse_batch(const std::vector<std::string>& raw)
+// The values of the options, filled by CLI11.
+struct Batch_arguments
+{
+  std::string list, output_directory = "batch_output", results, shard;
+  long jobs = 1;
+};
+
+// I/N into `shard` and `shards`. \throws Usage_error unless 0 <= I < N.
+void parse_shard(const std::string& text, long& shard, long& shards)
+{
+  char slash = 0;
+  std::istringstream in(text);
+  if(!(in >> shard >> slash >> shards) || slash != '/' || !in.eof() || shards < 1 || shard < 0 || shard >= shards)
+    throw Usage_error("needs I/N with 0 <= I < N, not '" + text + "'");
+}
+
+// The batch from the parsed arguments and the main job's options (after --): the meshes of the list
+// that fall in the shard.
+Batch_job make_batch(const Batch_arguments& arguments, const std::vector<std::string>& main_job_options)
 {
   Batch_job job;
-  std::vector<std::string> own = raw;
-  for(std::size_t i = 0; i < raw.size(); ++i)
-    if(raw[i] == "--")
-    {
-      own.assign(raw.begin(), raw.begin() + long(i));
-      job.options.assign(raw.begin() + long(i) + 1, raw.end());
-      break;
-    }
-  Arguments arguments(own, {"--jobs", "--output-dir", "--results", "--shard"}, {});
-  if(arguments.positional().size() != 1) throw Usage_error("expected one list of meshes");
-  job.jobs = arguments.integer("--jobs", 1);
-  if(job.jobs < 1) throw Usage_error("--jobs needs a positive number");
-  job.output_directory = arguments.value("--output-dir", job.output_directory);
-  job.results = arguments.value("--results", (std::filesystem::path(job.output_directory) / "results.jsonl").string());
+  job.options = main_job_options;
+  job.jobs = arguments.jobs;
+  job.output_directory = arguments.output_directory;
+  job.results = arguments.results.empty()
+                  ? (std::filesystem::path(job.output_directory) / "results.jsonl").string()
+                  : arguments.results;
   long shard = 0, shards = 1;
-  if(arguments.has("--shard"))
-  {
-    const std::string text = arguments.value("--shard");
-    char slash = 0;
-    std::istringstream in(text);
-    if(!(in >> shard >> slash >> shards) || slash != '/' || !in.eof() || shards < 1 || shard < 0 || shard >= shards)
-      throw Usage_error("--shard needs I/N with 0 <= I < N, not '" + text + "'");
-  }
-  std::ifstream list(arguments.positional()[0]);
-  if(!list) throw Usage_error("cannot read the list " + arguments.positional()[0]);
+  if(!arguments.shard.empty()) parse_shard(arguments.shard, shard, shards);
+  std::ifstream list(arguments.list);
+  if(!list) throw Usage_error("cannot read the list " + arguments.list);
   long rank = 0;
   for(std::string line; std::getline(list, line);)
   {
@@ -87,6 +73,37 @@ Batch_job parse_batch(const std::vector<std::string>& raw)
     if(rank++ % shards == shard) job.meshes.push_back(line);
   }
   return job;
+}
+
+int run_batch(const Batch_job& job);
+
+Command_run declare_batch(CLI::App& app)
+{
+  auto arguments = std::make_shared<Batch_arguments>();
+  app.description("Runs the main job on every mesh named in LIST (one path a line; empty lines and lines starting\n"
+                  "with # are skipped), each in its own process, and appends one JSON line per mesh to the results:\n"
+                  "{\"mesh\", \"exit_code\", \"output\", \"report\" (the whole report) or \"error\" (its message)}.\n"
+                  "After --, options given to every main job (e.g. -- --function eigen:2 --select l2).");
+  app.footer("Exit codes: 0 every mesh succeeded, 1 some mesh failed (its line says why), 2 usage error,\n"
+             "3 the results cannot be written.");
+  app.add_option("LIST", arguments->list, "the file of mesh paths, one a line")->required();
+  app.add_option("--jobs", arguments->jobs, "meshes run at once (default 1)")->type_name("N")->check(whole_number(1));
+  app.add_option("--output-dir", arguments->output_directory,
+                 "where each mesh's NAME.obj and NAME.json go (default: batch_output)")
+    ->type_name("DIR");
+  app.add_option("--results", arguments->results,
+                 "the JSON lines (default: DIR/results.jsonl); meshes already there with exit\n"
+                 "code 0 are skipped, so running the same command again resumes the batch")
+    ->type_name("FILE");
+  app.add_option("--shard", arguments->shard,
+                 "only the meshes of rank I, I + N, I + 2N, ... in LIST (0 <= I < N): the lines\n"
+                 "are independent, so the tasks of a job array can share one LIST\n"
+                 "(e.g. --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)")
+    ->type_name("I/N")
+    ->check(checked_by([](const std::string& text) { long i = 0, n = 1; parse_shard(text, i, n); }, ""));
+  return [arguments](const std::vector<std::string>& main_job_options) {
+    return run_batch(make_batch(*arguments, main_job_options));
+  };
 }
 
 // The meshes of the results file whose line says exit code 0.
@@ -154,9 +171,8 @@ Json result_line(const Batch_job& job, std::size_t rank, int exit_code)
   return line;
 }
 
-int run_batch(const std::vector<std::string>& raw)
+int run_batch(const Batch_job& job)
 {
-  const Batch_job job = parse_batch(raw);
   std::error_code error;
   std::filesystem::create_directories(job.output_directory, error);
   const std::set<std::string> done = finished_meshes(job.results);
@@ -187,7 +203,7 @@ int run_batch(const std::vector<std::string>& raw)
 }
 
 Command_registration batch_registration("batch", {"the main job on every mesh of a list, one JSON line each "
-                                            "(resumable, --jobs N, --shard I/N)", batch_help, run_batch});
+                                            "(resumable, --jobs N, --shard I/N)", declare_batch, true});
 
 } // namespace
 } // namespace cut_graph_tool

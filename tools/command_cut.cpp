@@ -1,7 +1,6 @@
 // cut_graph MESH [options]: the main job. Computes a cut-graph of MESH from a scalar field and
 // unfolds the disk it opens; writes the unfolded mesh, the cut, a picture and a JSON report.
 
-#include "Arguments.h"
 #include "Command_registry.h"
 #include "Cut_outputs.h"
 #include "Mesh_input.h"
@@ -9,6 +8,7 @@
 #include "Peak_memory.h"
 #include "Progress.h"
 #include "Report_json.h"
+#include "Scalar_field_option.h"
 
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph.h>
 #include <CGAL/Surface_mesh_cut_graph/compute_cut_graph_atlas.h>
@@ -24,98 +24,13 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace cut_graph_tool {
 namespace {
 
 namespace SMCG = CGAL::Surface_mesh_cut_graph;
-
-const char* cut_help =
-  "Usage: cut_graph MESH [options] -o OUT.obj|OUT.ply|OUT.gltf|OUT.glb\n"
-  "Cuts MESH open into a topological disk along a cut-graph built from the iso-contours of a scalar\n"
-  "field (Patane, Spagnuolo, Falcidieno 2007) and unfolds the disk onto the plane.\n"
-  "  --function KIND[:ARGS]   scalar field f (default height): height[:X,Y,Z], geodesic[:V,...],\n"
-  "                           integral-geodesic[:N], curvature-geodesic, harmonic[:MAX,MIN],\n"
-  "                           eigen[:K], file:PATH (one value per vertex)\n"
-  "  --levels N               number of levels of the Reeb graph (default 16; refined where needed)\n"
-  "  --meridian shortest|sliced|middle   which iso-contour of a handle becomes its meridian: the shortest,\n"
-  "                           its level searched between the sliced levels (default), the shortest of the\n"
-  "                           sliced levels (the paper's rule), or the middle one of its handle\n"
-  "  --snap T                 crossings closer than T (relative, along an edge) to a vertex snap to it\n"
-  "                           (default 0.05)\n"
-  "  --link-paths geodesic|shortened|segment   link paths shortened to geodesics of the surface\n"
-  "                           (default), shortened within the faces they cross, or the pre-images of\n"
-  "                           straight segments of the embedding (the paper's)\n"
-  "  --linker planar|dijkstra[:LAMBDA]|dijkstra-no-param   how link paths are found: straight segments\n"
-  "                           of a planar embedding through faces (default); shortest edge paths weighted\n"
-  "                           by LAMBDA x length + (1 - LAMBDA) x inverse stretch (default 0.5), along the\n"
-  "                           edges of the mesh; or shortest edge paths with no embedding at all\n"
-  "  --edges-only             the whole cut along input edges, the mesh not refined: each handle cut\n"
-  "                           beside its meridian, link paths by --linker dijkstra (the default then)\n"
-  "  --join bifurcations|no-bifurcations|source:VERTEX   how the boundaries are linked (default\n"
-  "                           bifurcations); source:V makes every link path start at vertex V\n"
-  "  --weights mean-value|floater|uniform|cotangent|symmetric-mean-value\n"
-  "                                weights of the planar embedding (default mean-value; symmetric-mean-value\n"
-  "                                is solved by Cholesky, about 2x faster on large meshes)\n"
-  "  --schedule paper|single  re-embed after each link (paper) or embed once (single, default)\n"
-  "  --unfold METHOD          parameterization of the disk: mean-value (default), symmetric-mean-value\n"
-  "                           (Cholesky, about 2-4x faster on large meshes), tutte-barycentric,\n"
-  "                           discrete-conformal, discrete-authalic, lscm, arap (from the mean-value\n"
-  "                           map, its last iterate without folds); a method whose map folds is\n"
-  "                           replaced by mean-value, which standard error, the summary and the report say\n"
-  "  -o, --output OUT         the refined surface and its unfolding (required), UVs in [0, 1]^2 with the\n"
-  "                           aspect kept, the format by the extension: .obj (v, vt, f v/vt, mtllib OUT.mtl),\n"
-  "                           .ply (vertices split along the seam with s t, and per-corner texcoord),\n"
-  "                           .gltf / .glb (glTF 2.0); each with the texture OUT_checker.png beside\n"
-  "  --cut CUT.obj            the cut-graph as OBJ polylines, one group per meridian and link path\n"
-  "                           (g meridian_1, g link_3), coloured by CUT.mtl as in the picture\n"
-  "  --report REPORT.json     JSON report of every stage (with version and schema_version)\n"
-  "  --svg PICTURE.svg        picture of the unfolding: each side of the polygonal schema named (gamma_1,\n"
-  "                           gamma_1^-1, Gamma_1, alpha_1) in the colour of its glued partner, input\n"
-  "                           boundaries dashed, flipped triangles red, a legend; past 60000 faces, the\n"
-  "                           faces are merged into cells\n"
-  "  --png PICTURE.png        the same picture rasterised (librsvg, cairo)\n"
-  "  --svg-stretch            colour the faces of the picture by their L2 stretch (1 light, 4+ dark)\n"
-  "  --svg-reeb REEB.svg      the Reeb graph of f: nodes at their level of f, by type (a connected mesh)\n"
-  "  --view-svg VIEW.svg      the surface in 3D from three sides with the cut drawn on it, by side colour\n"
-  "  --view-png VIEW.png      the same view rasterised\n"
-  "  --seam-ply VIEW.ply      3D view: the surface with f as vertex colour and the cut's edges in the\n"
-  "                           colours of their sides (PLY edge element)\n"
-  "  --select length|l2|linf|mix:LAMBDA   compute a family of members and keep the one with the shortest\n"
-  "                           cut, the least L2 / Linf stretch, or the least LAMBDA x length + (1 - LAMBDA) x L2,\n"
-  "                           both min-max normalised over the valid members (LAMBDA in [0, 1]); alone: the\n"
-  "                           standard members (both meridian rules x bifurcations with the single and paper\n"
-  "                           schedules, no bifurcations, the Dijkstra linker; and the source point if given)\n"
-  "  --family N               the family is N members around the given options (first: the given options):\n"
-  "                           the cross product of the --vary choices when it has at most N members, else N\n"
-  "                           drawn from it with a fixed seed (default --select length)\n"
-  "  --vary LIST              what --family varies, comma-separated (default meridian): meridian (each\n"
-  "                           handle's meridian on its own, every contour of its path), join, weights,\n"
-  "                           linker (planar, dijkstra, dijkstra-no-param, edges-only), unfold (every method)\n"
-  "  --search                 improve the selected member (or the given options) handle by handle: change\n"
-  "                           one handle's meridian at a time, keep the best change that lowers the criterion\n"
-  "                           (mix: normalised by the starting member), stop when no single change helps\n"
-  "  --gallery DIR            one small SVG of the unfolding per member of --family / --select (DIR/member_K.svg)\n"
-  "                           and DIR/index.html showing them side by side with their measures\n"
-  "  --threads N              compute the members of --family / --select on N threads (default 1; the same\n"
-  "                           members and selection on any number; with --gallery, one thread)\n"
-  "  --weld[=TOLERANCE]       merge the points at the same position (closer than TOLERANCE times the\n"
-  "                           bounding-box diagonal when given) before the topology is read: CAD\n"
-  "                           exports with every patch apart; faces whose vertices merge are dropped\n"
-  "  --repair                 split the non-manifold edges (each face beyond two gets its own copy of the\n"
-  "                           edge), remove the degenerate and needle faces (PMP::remove_degenerate_faces,\n"
-  "                           remove_almost_degenerate_faces); the report says what was changed\n"
-  "  --margin M               several components: each is cut and unfolded on its own, and the charts\n"
-  "                           are packed into the unit square scaled to their 3D areas, M apart and\n"
-  "                           from the sides (default 0.01); the report lists each under \"components\"\n"
-  "  --timings                put the stage times and the peak memory in the report (without it, the\n"
-  "                           same input and options give the same bytes in every output)\n"
-  "  --quiet                  no summary on standard output, no progress on standard error (progress\n"
-  "                           lines are written only when standard error is a terminal)\n"
-  "Exit codes: 0 success, 1 bad input or a stage that cannot be done (the message says why),\n"
-  "2 usage error, 3 an output could not be written. The outputs are one set, written only when\n"
-  "every stage succeeded: all of them, or none.\n";
 
 SMCG::Link_variant parse_join(const std::string& text, std::size_t& source)
 {
@@ -223,7 +138,7 @@ struct Cut_job
   double read_ms = 0.;                   // the time the input took to read (set by run_cut)
 };
 
-double number_option(const Arguments& arguments, const std::string& name, double fallback, double low, double high)
+double number_option(const Parsed_options& arguments, const std::string& name, double fallback, double low, double high)
 {
   if(!arguments.has(name)) return fallback;
   const std::string text = arguments.value(name);
@@ -252,8 +167,26 @@ SMCG::Member_selection parse_selection(const std::string& name)
   throw Usage_error("--select must be length, l2, linf or mix:LAMBDA, not '" + name + "'");
 }
 
+// meridian,join,weights,linker,unfold: what --family varies.
+SMCG::Family_variation parse_vary(const std::string& text)
+{
+  SMCG::Family_variation vary;
+  vary.meridian = false;
+  std::stringstream list(text);
+  for(std::string name; std::getline(list, name, ',');)
+  {
+    if(name == "meridian") vary.meridian = true;
+    else if(name == "join") vary.join = true;
+    else if(name == "weights") vary.weights = true;
+    else if(name == "linker") vary.linker = true;
+    else if(name == "unfold") vary.unfolding = true;
+    else throw Usage_error("--vary takes meridian, join, weights, linker and unfold, not '" + name + "'");
+  }
+  return vary;
+}
+
 // --select, --family, --vary, --search, --gallery.
-void parse_family_options(const Arguments& arguments, Cut_job& job)
+void parse_family_options(const Parsed_options& arguments, Cut_job& job)
 {
   if(arguments.has("--select")) job.selection = parse_selection(arguments.value("--select"));
   if(arguments.has("--family"))
@@ -265,17 +198,7 @@ void parse_family_options(const Arguments& arguments, Cut_job& job)
   if(arguments.has("--vary"))
   {
     if(!arguments.has("--family")) throw Usage_error("--vary needs --family N");
-    job.vary.meridian = false;
-    std::stringstream list(arguments.value("--vary"));
-    for(std::string name; std::getline(list, name, ',');)
-    {
-      if(name == "meridian") job.vary.meridian = true;
-      else if(name == "join") job.vary.join = true;
-      else if(name == "weights") job.vary.weights = true;
-      else if(name == "linker") job.vary.linker = true;
-      else if(name == "unfold") job.vary.unfolding = true;
-      else throw Usage_error("--vary takes meridian, join, weights, linker and unfold, not '" + name + "'");
-    }
+    job.vary = parse_vary(arguments.value("--vary"));
   }
   job.search = arguments.has("--search");
   const long threads = arguments.integer("--threads", 1);
@@ -289,7 +212,7 @@ void parse_family_options(const Arguments& arguments, Cut_job& job)
 }
 
 // The options of the cut-graph family's member (--meridian ... --select).
-void parse_member_options(const Arguments& arguments, Cut_job& job)
+void parse_member_options(const Parsed_options& arguments, Cut_job& job)
 {
   SMCG::Cut_graph_options& options = job.options;
   const std::string meridian = arguments.value("--meridian", "shortest");
@@ -322,28 +245,12 @@ void parse_member_options(const Arguments& arguments, Cut_job& job)
   parse_family_options(arguments, job);
 }
 
-Cut_job parse_cut_job(std::vector<std::string> raw)
+// The job of the options CLI11 parsed (the mesh and --weld are in `job` already). Each value was
+// checked by its option's validator; what is left are the checks of options together.
+void parse_cut_job(const Parsed_options& arguments, Cut_job& job)
 {
-  Cut_job job;
-  take_weld_option(raw, job.input);
-  Arguments arguments(raw,
-                      {"--function", "--levels", "--meridian", "--link-paths", "--linker", "--snap", "--join", "--weights",
-                       "--schedule", "--unfold", "--output", "--cut", "--report", "--svg", "--select", "--margin",
-                       "--png", "--seam-ply", "--svg-reeb", "--view-svg", "--view-png", "--family", "--vary",
-                       "--gallery", "--threads"},
-                      {"--quiet", "--timings", "--repair", "--svg-stretch", "--search", "--edges-only"}, {{"-o", "--output"}});
-  if(arguments.positional().size() != 1)
-    throw Usage_error("expected one mesh file");
-  if(!arguments.has("--output"))
-    throw Usage_error("the output file -o OUT.obj is required");
-  job.path = arguments.positional()[0];
   job.function = arguments.value("--function", "height");
-  // The kind is checked before the mesh is read; its arguments are checked on the mesh.
-  try { SMCG::parse_scalar_function_kind(job.function.substr(0, job.function.find(':'))); }
-  catch(const std::invalid_argument& e) { throw Usage_error(std::string("--function: ") + e.what()); }
   job.levels = arguments.integer("--levels", 16);
-  if(job.levels < 1)
-    throw Usage_error("--levels needs a positive number");
   parse_member_options(arguments, job);
   job.margin = number_option(arguments, "--margin", job.margin, 0., 0.25);
   job.input.repair = arguments.has("--repair");
@@ -359,11 +266,9 @@ Cut_job parse_cut_job(std::vector<std::string> raw)
   job.view_svg = arguments.value("--view-svg");
   job.view_png = arguments.value("--view-png");
   job.svg_stretch = arguments.has("--svg-stretch");
-  mesh_format_of(job.output); // a usage error before any work
   for(const char* name : {"--function", "--levels", "--meridian", "--snap", "--link-paths", "--linker", "--join",
                           "--weights", "--schedule", "--unfold"})
     if(!arguments.has(name)) job.defaults_used.push_back(name + 2);
-  return job;
 }
 
 Json options_json(const Cut_job& job, const SMCG::Cut_graph_options& options)
@@ -1088,9 +993,8 @@ int run_atlas(const Cut_job& job, const Surface_mesh& mesh, const SMCG::Mesh_top
   return success;
 }
 
-int run_cut(const std::vector<std::string>& raw)
+int run_cut(Cut_job& job)
 {
-  Cut_job job = parse_cut_job(raw);
   const auto start = std::chrono::steady_clock::now();
   const Progress progress(job.quiet, 4);
   progress.stage(1, "read " + job.path);
@@ -1110,8 +1014,146 @@ int run_cut(const std::vector<std::string>& raw)
   return run_single(job, mesh, notes, start, progress);
 }
 
+// A validator that runs `parse` on the value (a parse_* function above, which throws Usage_error).
+template <class Parse>
+CLI::Validator parsed_by(Parse parse, const std::string& form)
+{
+  return checked_by([parse](const std::string& text) { parse(text); }, form);
+}
+
+// The options of the stages: field, Reeb graph, handle cuts, link paths, embedding, unfolding.
+void declare_stage_options(CLI::App& app, Cut_job& job)
+{
+  declare_function_option(app, job.function, "scalar field f");
+  app.add_option("--levels", "number of levels of the Reeb graph (default 16; refined where needed)")
+    ->type_name("N")->check(whole_number(1));
+  app.add_option("--meridian", "which iso-contour of a handle becomes its meridian: the shortest,\n"
+                 "its level searched between the sliced levels (default), the shortest of the\n"
+                 "sliced levels (the paper's rule), or the middle one of its handle")
+    ->type_name("shortest|sliced|middle")->check(CLI::IsMember({"shortest", "sliced", "middle"}));
+  app.add_option("--snap", "crossings closer than T (relative, along an edge) to a vertex snap to it\n"
+                 "(default 0.05)")->type_name("T")->check(half_open_interval(0., 0.5));
+  app.add_option("--link-paths", "link paths shortened to geodesics of the surface (default), shortened\n"
+                 "within the faces they cross, or the pre-images of straight segments of the\n"
+                 "embedding (the paper's)")
+    ->type_name("geodesic|shortened|segment")->check(CLI::IsMember({"geodesic", "shortened", "segment"}));
+  app.add_option("--linker", "how link paths are found: straight segments of a planar embedding through\n"
+                 "faces (default); shortest edge paths weighted by LAMBDA x length + (1 - LAMBDA) x\n"
+                 "inverse stretch (default 0.5), along the edges of the mesh; or shortest edge paths\n"
+                 "with no embedding at all")
+    ->type_name("planar|dijkstra[:LAMBDA]|dijkstra-no-param")
+    ->check(parsed_by([](const std::string& text) { SMCG::Cut_graph_options o; parse_linker(text, o); }, ""));
+  app.add_flag("--edges-only", "the whole cut along input edges, the mesh not refined: each handle cut\n"
+               "beside its meridian, link paths by --linker dijkstra (the default then)");
+  app.add_option("--join", "how the boundaries are linked (default bifurcations); source:V makes every\n"
+                 "link path start at vertex V")
+    ->type_name("bifurcations|no-bifurcations|source:VERTEX")
+    ->check(parsed_by([](const std::string& text) { std::size_t v = 0; parse_join(text, v); }, ""));
+  app.add_option("--weights", "weights of the planar embedding (default mean-value; symmetric-mean-value\n"
+                 "is solved by Cholesky, about 2x faster on large meshes)")
+    ->type_name("mean-value|floater|uniform|cotangent|symmetric-mean-value")
+    ->check(parsed_by(parse_weights, ""));
+  app.add_option("--schedule", "re-embed after each link (paper) or embed once (single, default)")
+    ->type_name("paper|single")->check(CLI::IsMember({"paper", "single"}));
+  app.add_option("--unfold", "parameterization of the disk: mean-value (default), symmetric-mean-value\n"
+                 "(Cholesky, about 2-4x faster on large meshes), tutte-barycentric,\n"
+                 "discrete-conformal, discrete-authalic, lscm, arap (from the mean-value map, its\n"
+                 "last iterate without folds); a method whose map folds is replaced by mean-value,\n"
+                 "which standard error, the summary and the report say")
+    ->type_name("METHOD")->check(parsed_by(SMCG::parameterization_method_from_name, ""));
+}
+
+// The files the main job writes.
+void declare_output_options(CLI::App& app)
+{
+  app.add_option("-o,--output", "the refined surface and its unfolding (required), UVs in [0, 1]^2 with the\n"
+                 "aspect kept, the format by the extension: .obj (v, vt, f v/vt, mtllib OUT.mtl;\n"
+                 "one v per vt: the seam vertices' copies after the surface's vertices), .ply\n"
+                 "(vertices split along the seam with s t, and per-corner texcoord), .gltf / .glb\n"
+                 "(glTF 2.0); each with the texture OUT_checker.png beside")
+    ->type_name("OUT")->required()->check(parsed_by(mesh_format_of, ""));
+  app.add_option("--cut", "the cut-graph as OBJ polylines, one group per meridian and link path\n"
+                 "(g meridian_1, g link_3), coloured by CUT.mtl as in the picture")->type_name("CUT.obj");
+  app.add_option("--report", "JSON report of every stage (with version and schema_version)")->type_name("REPORT.json");
+  app.add_option("--svg", "picture of the unfolding: each side of the polygonal schema named (gamma_1,\n"
+                 "gamma_1^-1, Gamma_1, alpha_1) in the colour of its glued partner, input\n"
+                 "boundaries dashed, flipped triangles red, a legend; past 60000 faces, the\n"
+                 "faces are merged into cells")->type_name("PICTURE.svg");
+  app.add_option("--png", "the same picture rasterised (librsvg, cairo)")->type_name("PICTURE.png");
+  app.add_flag("--svg-stretch", "colour the faces of the picture by their L2 stretch (1 light, 4+ dark)");
+  app.add_option("--svg-reeb", "the Reeb graph of f: nodes at their level of f, by type (a connected mesh)")
+    ->type_name("REEB.svg");
+  app.add_option("--view-svg", "the surface in 3D from three sides with the cut drawn on it, by side colour")
+    ->type_name("VIEW.svg");
+  app.add_option("--view-png", "the same view rasterised")->type_name("VIEW.png");
+  app.add_option("--seam-ply", "3D view: the surface with f as vertex colour and the cut's edges in the\n"
+                 "colours of their sides (PLY edge element)")->type_name("VIEW.ply");
+  app.add_flag("--timings", "put the stage times and the peak memory in the report (without it, the\n"
+               "same input and options give the same bytes in every output)");
+  app.add_flag("--quiet", "no summary on standard output, no progress on standard error (progress\n"
+               "lines are written only when standard error is a terminal)");
+}
+
+// The family of cut-graphs, the input repairs and the atlas of several components.
+void declare_family_and_input_options(CLI::App& app, Cut_job& job)
+{
+  app.add_option("--select", "compute a family of members and keep the one with the shortest cut, the\n"
+                 "least L2 / Linf stretch, or the least LAMBDA x length + (1 - LAMBDA) x L2, both\n"
+                 "min-max normalised over the valid members (LAMBDA in [0, 1]); alone: the standard\n"
+                 "members (both meridian rules x bifurcations with the single and paper schedules,\n"
+                 "no bifurcations, the Dijkstra linker; and the source point if given)")
+    ->type_name("length|l2|linf|mix:LAMBDA")->check(parsed_by(parse_selection, ""));
+  app.add_option("--family", "the family is N members around the given options (first: the given\n"
+                 "options): the cross product of the --vary choices when it has at most N members,\n"
+                 "else N drawn from it with a fixed seed (default --select length)")
+    ->type_name("N")->check(whole_number(1));
+  app.add_option("--vary", "what --family varies, comma-separated (default meridian): meridian (each\n"
+                 "handle's meridian on its own, every contour of its path), join, weights, linker\n"
+                 "(planar, dijkstra, dijkstra-no-param, edges-only), unfold (every method)")
+    ->type_name("LIST")->check(parsed_by(parse_vary, ""));
+  app.add_flag("--search", "improve the selected member (or the given options) handle by handle: change\n"
+               "one handle's meridian at a time, keep the best change that lowers the criterion\n"
+               "(mix: normalised by the starting member), stop when no single change helps");
+  app.add_option("--gallery", "one small SVG of the unfolding per member of --family / --select\n"
+                 "(DIR/member_K.svg) and DIR/index.html showing them side by side with their measures")
+    ->type_name("DIR");
+  app.add_option("--threads", "compute the members of --family / --select on N threads (default 1; the\n"
+                 "same members and selection on any number; with --gallery, one thread)")
+    ->type_name("N")->check(whole_number(1));
+  declare_weld_option(app, job.input, "merge the points at the same position (closer than TOLERANCE times the\n"
+                      "bounding-box diagonal when given: --weld=TOLERANCE) before the topology is read:\n"
+                      "CAD exports with every patch apart; faces whose vertices merge are dropped");
+  app.add_flag("--repair", "split the non-manifold edges (each face beyond two gets its own copy of the\n"
+               "edge), remove the degenerate and needle faces (PMP::remove_degenerate_faces,\n"
+               "remove_almost_degenerate_faces); the report says what was changed");
+  app.add_option("--margin", "several components: each is cut and unfolded on its own, and the charts\n"
+                 "are packed into the unit square scaled to their 3D areas, M apart and from the\n"
+                 "sides (default 0.01); the report lists each under \"components\"")
+    ->type_name("M")->check(half_open_interval(0., 0.25));
+}
+
+Command_run declare_cut(CLI::App& app)
+{
+  auto job = std::make_shared<Cut_job>();
+  app.description("Cuts MESH open into a topological disk along a cut-graph built from the iso-contours of a scalar\n"
+                  "field (Patane, Spagnuolo, Falcidieno 2007) and unfolds the disk onto the plane.\n"
+                  "'cut_graph MESH [options]' is 'cut_graph cut MESH [options]'.");
+  app.footer("Exit codes: 0 success, 1 bad input or a stage that cannot be done (the message says why),\n"
+             "2 usage error, 3 an output could not be written. The outputs are one set, written only when\n"
+             "every stage succeeded: all of them, or none.");
+  app.add_option("MESH", job->path, "the mesh: any file CGAL reads (.off, .obj, .ply, .stl)")->required();
+  declare_stage_options(app, *job);
+  declare_output_options(app);
+  declare_family_and_input_options(app, *job);
+  const CLI::App* parsed = &app;
+  return [job, parsed](const std::vector<std::string>&) {
+    parse_cut_job(Parsed_options(*parsed), *job);
+    return run_cut(*job);
+  };
+}
+
 Command_registration cut_registration("cut", {"cut MESH open along a cut-graph and unfold it (the main job; "
-                                          "'cut_graph MESH ...' runs it)", cut_help, run_cut});
+                                          "'cut_graph MESH ...' runs it)", declare_cut});
 
 } // namespace
 } // namespace cut_graph_tool

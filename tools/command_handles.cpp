@@ -3,7 +3,6 @@
 // Cuts the handles of MESH along meridian iso-contours (Handle_cutter, section 2.1), writes the
 // genus-0 surface M* and reports the cuts.
 
-#include "Arguments.h"
 #include "Command_registry.h"
 #include "Report_json.h"
 #include "Mesh_input.h"
@@ -17,6 +16,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <unistd.h>
 
@@ -25,32 +25,76 @@ namespace {
 
 namespace SMCG = CGAL::Surface_mesh_cut_graph;
 
-std::string handles_help()
+// The values of the options, filled by CLI11.
+struct Handles_job
 {
-  return "Usage: cut_graph handles MESH [--function KIND[:ARGS]] [--levels N]\n"
-         "                              [--meridian shortest|sliced|middle|index:K] [--snap T]\n"
-         "                              [--edges-only] --out MSTAR.off [--json]\n"
-         "Cuts the g handles of the triangle mesh MESH along meridian iso-contours of a scalar field\n"
-         "(section 2.1 of the paper): the Reeb graph of the field is walked from its branching nodes,\n"
-         "and on each handle path one contour whose cut keeps the surface connected and lowers the\n"
-         "genus is inserted into the mesh and cut open. On bordered meshes, when no such contour is\n"
-         "left, an open contour between two different boundaries is cut (it merges them) and the Reeb\n"
-         "graph is rebuilt on the cut surface. Writes the genus-0 surface M* (2g + b boundaries when\n"
-         "every meridian is closed) and prints the cuts: kind, closed or open, level, length.\n"
-         "  --function KIND[:ARGS]  the scalar field (default: height), one of:\n" +
-         scalar_field_option_help("      ") +
-         "  --levels N              levels of the Reeb graph before refinement (default 16)\n"
-         "  --meridian CHOICE       contour of each handle path: shortest (default), middle, or\n"
-         "                          index:K (the K-th contour along the path, from 0, clamped)\n"
-         "  --snap T                crossings closer than T (relative, along an edge) to a vertex\n"
-         "                          snap to it (default 0.05)\n"
-         "  --edges-only            cut each handle along the mesh edges beside its contour (the\n"
-         "                          faces are not refined where every contour has such a walk)\n"
-         "  --out MSTAR.off         the cut surface (.off, .obj or .ply), written atomically\n"
-         "  --json                  print a JSON report instead of text\n"
-         "Exit codes: 0 success, 1 bad input (unreadable mesh, or no contour of the field can cut\n"
-         "the handles: the message suggests another field), 2 usage error, 3 the output could not be\n"
-         "written (nothing is left).\n";
+  std::string path, function = "height", meridian = "shortest", output;
+  long levels = 16;
+  bool json = false;
+  SMCG::Handle_cutter_options options;
+};
+
+// shortest | sliced | middle | index:K into `options`. \throws Usage_error for another value.
+void parse_handle_meridian(const std::string& meridian, SMCG::Handle_cutter_options& options)
+{
+  if(meridian == "shortest") options.meridian = SMCG::Meridian_choice::shortest;
+  else if(meridian == "sliced") options.meridian = SMCG::Meridian_choice::sliced_shortest;
+  else if(meridian == "middle") options.meridian = SMCG::Meridian_choice::middle;
+  else if(meridian.compare(0, 6, "index:") == 0)
+  {
+    options.meridian = SMCG::Meridian_choice::index;
+    std::size_t used = 0;
+    long k = -1;
+    try { k = std::stol(meridian.substr(6), &used); } catch(...) { used = 0; }
+    if(used == 0 || used != meridian.size() - 6 || k < 0)
+      throw Usage_error("index:K needs a non-negative integer K, not '" + meridian.substr(6) + "'");
+    options.meridian_index = std::size_t(k);
+  }
+  else
+    throw Usage_error("must be shortest, sliced, middle or index:K, not '" + meridian + "'");
+}
+
+int run_handles(Handles_job& job);
+
+Command_run declare_handles(CLI::App& app)
+{
+  auto job = std::make_shared<Handles_job>();
+  app.description("Cuts the g handles of the triangle mesh MESH along meridian iso-contours of a scalar field\n"
+                  "(section 2.1 of the paper): the Reeb graph of the field is walked from its branching nodes,\n"
+                  "and on each handle path one contour whose cut keeps the surface connected and lowers the\n"
+                  "genus is inserted into the mesh and cut open. On bordered meshes, when no such contour is\n"
+                  "left, an open contour between two different boundaries is cut (it merges them) and the Reeb\n"
+                  "graph is rebuilt on the cut surface. Writes the genus-0 surface M* (2g + b boundaries when\n"
+                  "every meridian is closed) and prints the cuts: kind, closed or open, level, length.");
+  app.footer("Exit codes: 0 success, 1 bad input (unreadable mesh, or no contour of the field can cut\n"
+             "the handles: the message suggests another field), 2 usage error, 3 the output could not be\n"
+             "written (nothing is left).");
+  app.add_option("MESH", job->path, "the triangle mesh")->required();
+  declare_function_option(app, job->function);
+  app.add_option("--levels", job->levels, "levels of the Reeb graph before refinement (default 16)")
+    ->type_name("N")->check(whole_number(1));
+  app.add_option("--meridian", job->meridian,
+                 "contour of each handle path: shortest (default), middle, sliced, or\n"
+                 "index:K (the K-th contour along the path, from 0, clamped)")
+    ->type_name("CHOICE")
+    ->check(checked_by([](const std::string& text) { SMCG::Handle_cutter_options o; parse_handle_meridian(text, o); },
+                       "shortest|sliced|middle|index:K"));
+  app.add_option("--snap", job->options.snap_tolerance,
+                 "crossings closer than T (relative, along an edge) to a vertex\n"
+                 "snap to it (default 0.05)")
+    ->type_name("T")->check(half_open_interval(0., 0.5));
+  app.add_flag("--edges-only", job->options.along_edges,
+               "cut each handle along the mesh edges beside its contour (the\n"
+               "faces are not refined where every contour has such a walk)");
+  app.add_option("-o,--out", job->output, "the cut surface (.off, .obj or .ply), written atomically")
+    ->type_name("MSTAR.off")->required()
+    ->check(checked_by([](const std::string& output) {
+      const std::string extension = file_extension(output);
+      if(extension != "off" && extension != "obj" && extension != "ply")
+        throw Usage_error("must end in .off, .obj or .ply, not '" + output + "'");
+    }, ""));
+  app.add_flag("--json", job->json, "print a JSON report instead of text");
+  return [job](const std::vector<std::string>&) { return run_handles(*job); };
 }
 
 // Writes the mesh to a temporary file next to `path`, then renames it: a failure never leaves a
@@ -88,55 +132,14 @@ bool write_mesh_atomically(const std::string& path, const Surface_mesh& mesh, st
   return true;
 }
 
-int run_handles(const std::vector<std::string>& raw)
+int run_handles(Handles_job& job)
 {
-  Arguments arguments(raw, {"--function", "--levels", "--meridian", "--snap", "--out"}, {"--json", "--edges-only"}, {{"-o", "--out"}});
-  if(arguments.positional().size() != 1)
-    throw Usage_error("expected one mesh file");
-  if(!arguments.has("--out"))
-    throw Usage_error("--out MSTAR.off is required");
-  const std::string path = arguments.positional()[0];
-  const std::string output = arguments.value("--out");
-  const std::string output_extension = file_extension(output);
-  if(output_extension != "off" && output_extension != "obj" && output_extension != "ply")
-    throw Usage_error("--out must end in .off, .obj or .ply, not '" + output + "'");
-  const std::string function = arguments.value("--function", "height");
-  const long levels = arguments.integer("--levels", 16);
-  if(levels < 1)
-    throw Usage_error("--levels needs a positive number of levels");
-
-  SMCG::Handle_cutter_options options;
-  const std::string meridian = arguments.value("--meridian", "shortest");
-  if(meridian == "shortest")
-    options.meridian = SMCG::Meridian_choice::shortest;
-  else if(meridian == "sliced")
-    options.meridian = SMCG::Meridian_choice::sliced_shortest;
-  else if(meridian == "middle")
-    options.meridian = SMCG::Meridian_choice::middle;
-  else if(meridian.compare(0, 6, "index:") == 0)
-  {
-    options.meridian = SMCG::Meridian_choice::index;
-    std::size_t used = 0;
-    long k = -1;
-    try { k = std::stol(meridian.substr(6), &used); } catch(...) { used = 0; }
-    if(used == 0 || used != meridian.size() - 6 || k < 0)
-      throw Usage_error("--meridian index:K needs a non-negative integer K, not '" + meridian.substr(6) + "'");
-    options.meridian_index = std::size_t(k);
-  }
-  else
-    throw Usage_error("--meridian must be shortest, sliced, middle or index:K, not '" + meridian + "'");
-  if(arguments.has("--snap"))
-  {
-    const std::string s = arguments.value("--snap");
-    std::size_t used = 0;
-    double t = -1.;
-    try { t = std::stod(s, &used); } catch(...) { used = 0; }
-    if(used == 0 || used != s.size() || !(t >= 0. && t < 0.5))
-      throw Usage_error("--snap needs a number in [0, 0.5), not '" + s + "'");
-    options.snap_tolerance = t;
-  }
-  options.reeb_graph_options.number_of_levels = std::size_t(levels);
-  options.along_edges = arguments.has("--edges-only");
+  const std::string& path = job.path;
+  const std::string& output = job.output;
+  const std::string& function = job.function;
+  SMCG::Handle_cutter_options& options = job.options;
+  parse_handle_meridian(job.meridian, options);
+  options.reeb_graph_options.number_of_levels = std::size_t(job.levels);
 
   Surface_mesh mesh;
   std::string error;
@@ -193,12 +196,12 @@ int run_handles(const std::vector<std::string>& raw)
       }
     }
 
-    if(arguments.has("--json"))
+    if(job.json)
     {
       Json report = Json::object();
       report["file"] = path;
       report["function"] = function;
-      report["meridian"] = meridian;
+      report["meridian"] = job.meridian;
       Json& input = report["input"] = Json::object();
       input["vertices"] = in.vertices;
       input["faces"] = in.faces;
@@ -275,7 +278,7 @@ int run_handles(const std::vector<std::string>& raw)
 }
 
 Command_registration handles_registration("handles", {"cut the handles along meridian iso-contours (genus-0 surface M*)",
-                                              handles_help(), run_handles});
+                                              declare_handles});
 
 } // namespace
 } // namespace cut_graph_tool

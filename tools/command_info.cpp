@@ -1,40 +1,49 @@
 // cut_graph info MESH [--json]: the topology of a mesh and whether the pipeline can take it.
 
-#include "Arguments.h"
 #include "Command_registry.h"
 #include "Report_json.h"
 #include "Mesh_input.h"
 
 #include <iostream>
+#include <memory>
 
 namespace cut_graph_tool {
 namespace {
 
-const char* info_help =
-  "Usage: cut_graph info MESH [--json] [--weld[=TOLERANCE]] [--repair]\n"
-  "Prints the topology of MESH: vertices V, edges E, faces F, Euler characteristic V - E + F,\n"
-  "boundary components b, connected components, genus (per component and in all), and the\n"
-  "problems that keep the main job (cut_graph MESH) from taking it: non-manifold vertices, degenerate\n"
-  "faces, boundary vertices of two components at the same point (propose --weld). Faces of more\n"
-  "than three sides are counted; the main job triangulates them.\n"
-  "  --json               print a JSON object instead of text\n"
-  "  --weld[=TOLERANCE]   merge coincident points first, as the main job's --weld does\n"
-  "  --repair             split non-manifold edges, remove degenerate and needle faces, as the main\n"
-  "                       job's --repair does (the topology is then the repaired mesh's)\n"
-  "Exit codes: 0 success, 1 the file cannot be read as an oriented 2-manifold (the message says why),\n"
-  "2 usage error.\n";
-
-int run_info(const std::vector<std::string>& raw)
+// The values of the options, filled by CLI11.
+struct Info_job
 {
-  std::vector<std::string> rest = raw;
+  std::string path;
+  bool json = false;
   Input_options options;
-  take_weld_option(rest, options);
-  Arguments arguments(rest, {}, {"--json", "--repair"});
-  options.repair = arguments.has("--repair");
-  if(arguments.positional().size() != 1)
-    throw Usage_error("expected one mesh file");
-  const std::string path = arguments.positional()[0];
+};
 
+int run_info(const Info_job& job);
+
+Command_run declare_info(CLI::App& app)
+{
+  auto job = std::make_shared<Info_job>();
+  app.description("Prints the topology of MESH: vertices V, edges E, faces F, Euler characteristic V - E + F,\n"
+                  "boundary components b, connected components, genus (per component and in all), and the\n"
+                  "problems that keep the main job (cut_graph MESH) from taking it: non-manifold vertices, degenerate\n"
+                  "faces, boundary vertices of two components at the same point (propose --weld). Faces of more\n"
+                  "than three sides are counted; the main job triangulates them.");
+  app.footer("Exit codes: 0 success, 1 the file cannot be read as an oriented 2-manifold (the message says why),\n"
+             "2 usage error.");
+  app.add_option("MESH", job->path, "the mesh file")->required();
+  app.add_flag("--json", job->json, "print a JSON object instead of text");
+  declare_weld_option(app, job->options, "merge coincident points first (--weld=TOLERANCE: closer than TOLERANCE times\n"
+                      "the bounding-box diagonal), as the main job's --weld does");
+  app.add_flag("--repair", job->options.repair,
+               "split non-manifold edges, remove degenerate and needle faces, as the main\n"
+               "job's --repair does (the topology is then the repaired mesh's)");
+  return [job](const std::vector<std::string>&) { return run_info(*job); };
+}
+
+int run_info(const Info_job& job)
+{
+  const std::string& path = job.path;
+  const Input_options& options = job.options;
   Surface_mesh mesh;
   std::string error;
   Input_notes notes;
@@ -48,7 +57,7 @@ int run_info(const std::vector<std::string>& raw)
   const std::vector<std::string> problems = pipeline_problems(triangulated, notes, 10, options);
   const auto topology = CGAL::Surface_mesh_cut_graph::compute_mesh_topology(options.repair ? triangulated : mesh);
 
-  if(arguments.has("--json"))
+  if(job.json)
   {
     Json report = Json::object();
     report["file"] = path;
@@ -123,7 +132,7 @@ int run_info(const std::vector<std::string>& raw)
   return success;
 }
 
-Command_registration info_registration("info", {"topology summary of a mesh", info_help, run_info});
+Command_registration info_registration("info", {"topology summary of a mesh", declare_info});
 
 } // namespace
 } // namespace cut_graph_tool

@@ -5,7 +5,6 @@
 // canonical polygonal schema (compute_canonical_schema): loops a_i, b_i through one base point and
 // paths c_j to the boundaries h_j; the report has the boundary word of the disk they cut.
 
-#include "Arguments.h"
 #include "Command_registry.h"
 #include "Mesh_input.h"
 #include "Output_files.h"
@@ -17,6 +16,7 @@
 #include <CGAL/Surface_mesh_cut_graph/compute_homology_basis.h>
 
 #include <iostream>
+#include <memory>
 #include <array>
 #include <string>
 #include <vector>
@@ -26,31 +26,54 @@ namespace {
 
 namespace SMCG = CGAL::Surface_mesh_cut_graph;
 
-std::string loops_help()
+// The values of the options, filled by CLI11.
+struct Loops_job
 {
-  return "Usage: cut_graph loops MESH [--function KIND[:ARGS]] [--levels N] [--canonical]\n"
-         "                            --out LOOPS.obj [--report REPORT.json]\n"
-         "Computes a homology basis of the triangle mesh MESH: for each of its g handles the meridian\n"
-         "a_i the handle cut follows (an iso-contour of the scalar field) and a dual loop b_i, the\n"
-         "shortest path from one side of a_i to the other on the surface cut along all meridians,\n"
-         "closed across a_i (the b_i pairwise disjoint), plus the b boundaries h_j. The intersection\n"
-         "numbers are a_i . b_j = 1 when i = j, 0 otherwise, and 0 between two a or two b.\n"
-         "  --function KIND[:ARGS]  the scalar field (default: height), one of:\n" +
-         scalar_field_option_help("      ") +
-         "  --levels N              levels of the Reeb graph before refinement (default 16)\n"
-         "  --canonical             the canonical polygonal schema instead (no scalar field): loops\n"
-         "                          a_i, b_i through one base point that meet only there and paths c_j\n"
-         "                          from it to the boundaries h_j, cutting MESH into a disk whose word is\n"
-         "                          a_1 b_1 a_1^-1 b_1^-1 ... c_1 h_1 c_1^-1 ... (4g + 3b sides); the\n"
-         "                          groups are a_1, b_1, ..., c_1, h_1, ..., c_j an open polyline\n"
-         "  --out LOOPS.obj         the loops as closed polylines (l), one group per loop: a_1, b_1,\n"
-         "                          ..., a_g, b_g, h_1, ..., h_b\n"
-         "  --report REPORT.json    each loop's length, turning (degrees) and turning per diagonal of\n"
-         "                          length, and the intersection matrix of a_1, b_1, ..., a_g, b_g\n"
-         "The outputs are written as one set: on a failure none of them is left.\n"
-         "Exit codes: 0 success, 1 bad input (unreadable or non-manifold mesh, or no contour of the field\n"
-         "can cut the handles: the message suggests another field), 2 usage error, 3 an output could\n"
-         "not be written.\n";
+  std::string path, function = "height", output, report;
+  long levels = 16;
+  bool canonical = false;
+  bool field_given = false; // --function or --levels given (refused with --canonical)
+};
+
+int run_loops(const Loops_job& job);
+
+Command_run declare_loops(CLI::App& app)
+{
+  auto job = std::make_shared<Loops_job>();
+  app.description("Computes a homology basis of the triangle mesh MESH: for each of its g handles the meridian\n"
+                  "a_i the handle cut follows (an iso-contour of the scalar field) and a dual loop b_i, the\n"
+                  "shortest path from one side of a_i to the other on the surface cut along all meridians,\n"
+                  "closed across a_i (the b_i pairwise disjoint), plus the b boundaries h_j. The intersection\n"
+                  "numbers are a_i . b_j = 1 when i = j, 0 otherwise, and 0 between two a or two b.");
+  app.footer("The outputs are written as one set: on a failure none of them is left.\n"
+             "Exit codes: 0 success, 1 bad input (unreadable or non-manifold mesh, or no contour of the field\n"
+             "can cut the handles: the message suggests another field), 2 usage error, 3 an output could\n"
+             "not be written.");
+  app.add_option("MESH", job->path, "the triangle mesh")->required();
+  CLI::Option* function = declare_function_option(app, job->function);
+  CLI::Option* levels = app.add_option("--levels", job->levels, "levels of the Reeb graph before refinement (default 16)")
+                          ->type_name("N")->check(whole_number(1));
+  app.add_flag("--canonical", job->canonical,
+               "the canonical polygonal schema instead (no scalar field): loops\n"
+               "a_i, b_i through one base point that meet only there and paths c_j\n"
+               "from it to the boundaries h_j, cutting MESH into a disk whose word is\n"
+               "a_1 b_1 a_1^-1 b_1^-1 ... c_1 h_1 c_1^-1 ... (4g + 3b sides); the\n"
+               "groups are a_1, b_1, ..., c_1, h_1, ..., c_j an open polyline");
+  app.add_option("-o,--out", job->output,
+                 "the loops as closed polylines (l), one group per loop: a_1, b_1,\n"
+                 "..., a_g, b_g, h_1, ..., h_b")
+    ->type_name("LOOPS.obj")->required()
+    ->check(checked_by([](const std::string& output) {
+      if(file_extension(output) != "obj") throw Usage_error("must end in .obj, not '" + output + "'");
+    }, ""));
+  app.add_option("--report", job->report,
+                 "each loop's length, turning (degrees) and turning per diagonal of\n"
+                 "length, and the intersection matrix of a_1, b_1, ..., a_g, b_g")
+    ->type_name("REPORT.json");
+  return [job, function, levels](const std::vector<std::string>&) {
+    job->field_given = function->count() > 0 || levels->count() > 0;
+    return run_loops(*job);
+  };
 }
 
 // The loops as closed polylines (the curves drawn, `Homology_loop::points`), each closed by
@@ -150,14 +173,16 @@ Json schema_report(const std::string& path, const SMCG::Canonical_schema& schema
 }
 
 // --canonical: the schema, written as one set of outputs.
-int run_canonical(const Arguments& arguments, const Surface_mesh& mesh, const std::string& path, const std::string& output)
+int run_canonical(const Loops_job& job, const Surface_mesh& mesh)
 {
+  const std::string& path = job.path;
+  const std::string& output = job.output;
   return run_guarded(path, [&]() {
     const SMCG::Canonical_schema schema = SMCG::compute_canonical_schema(mesh);
     Output_files files;
     files.write(output, [&](std::ostream& out) { write_schema_obj(out, schema, path); });
-    if(arguments.has("--report"))
-      files.write(arguments.value("--report"), [&](std::ostream& out) { out << dump_json(schema_report(path, schema)) << "\n"; });
+    if(!job.report.empty())
+      files.write(job.report, [&](std::ostream& out) { out << dump_json(schema_report(path, schema)) << "\n"; });
     files.commit();
     std::cout << path << ": genus " << schema.genus << ", " << schema.boundaries << " boundaries; canonical word "
               << schema.word_string() << " (" << schema.word.size() << " sides), " << schema.curves.size()
@@ -189,21 +214,14 @@ Json loops_report(const std::string& path, const std::string& function, const SM
   return report;
 }
 
-int run_loops(const std::vector<std::string>& raw)
+int run_loops(const Loops_job& job)
 {
-  Arguments arguments(raw, {"--function", "--levels", "--out", "--report"}, {"--canonical"}, {{"-o", "--out"}});
-  if(arguments.positional().size() != 1)
-    throw Usage_error("expected one mesh file");
-  if(!arguments.has("--out"))
-    throw Usage_error("--out LOOPS.obj is required");
-  const std::string path = arguments.positional()[0];
-  const std::string output = arguments.value("--out");
-  if(file_extension(output) != "obj")
-    throw Usage_error("--out must end in .obj, not '" + output + "'");
-  const std::string function = arguments.value("--function", "height");
-  const long levels = arguments.integer("--levels", 16);
-  if(levels < 1)
-    throw Usage_error("--levels needs a positive number of levels");
+  if(job.canonical && job.field_given)
+    throw Usage_error("--canonical takes no scalar field (--function, --levels)");
+  const std::string& path = job.path;
+  const std::string& output = job.output;
+  const std::string& function = job.function;
+  const long levels = job.levels;
 
   Surface_mesh mesh;
   std::string error;
@@ -218,12 +236,8 @@ int run_loops(const std::vector<std::string>& raw)
     std::cerr << "cut_graph loops: " << path << ": " << problems.front().message << "\n";
     return bad_input;
   }
-  if(arguments.has("--canonical"))
-  {
-    if(arguments.has("--function") || arguments.has("--levels"))
-      throw Usage_error("--canonical takes no scalar field (--function, --levels)");
-    return run_canonical(arguments, mesh, path, output);
-  }
+  if(job.canonical)
+    return run_canonical(job, mesh);
   typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, double> Scalar_map;
   Scalar_map f;
   if(!compute_scalar_field_option(mesh, function, "v:loops_function", f, error))
@@ -238,8 +252,8 @@ int run_loops(const std::vector<std::string>& raw)
     const SMCG::Mesh_topology topology = SMCG::compute_mesh_topology(mesh);
     Output_files files;
     files.write(output, [&](std::ostream& out) { write_loops_obj(out, basis, path); });
-    if(arguments.has("--report"))
-      files.write(arguments.value("--report"),
+    if(!job.report.empty())
+      files.write(job.report,
                   [&](std::ostream& out) { out << dump_json(loops_report(path, function, topology, basis)) << "\n"; });
     files.commit();
     std::cout << path << ": genus " << topology.genus << ", " << topology.boundaries << " boundaries; "
@@ -252,7 +266,7 @@ int run_loops(const std::vector<std::string>& raw)
 }
 
 Command_registration loops_registration("loops", {"homology basis a_i, b_i and boundary loops h_j as polylines (OBJ)",
-                                            loops_help(), run_loops});
+                                            declare_loops});
 
 } // namespace
 } // namespace cut_graph_tool

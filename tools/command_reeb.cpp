@@ -1,7 +1,6 @@
 // cut_graph reeb MESH [--function KIND[:ARGS]] [--levels N] [--no-refine] [--json] [--obj OUT.obj]:
 // the Reeb graph of a scalar field (section 2.1 of the paper), for people to read and to view.
 
-#include "Arguments.h"
 #include "Command_registry.h"
 #include "Report_json.h"
 
@@ -17,6 +16,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,23 +28,39 @@ namespace SMCG = CGAL::Surface_mesh_cut_graph;
 typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, double> Scalar_map;
 typedef SMCG::Reeb_graph_2_manifold<Surface_mesh, Scalar_map> Reeb_graph;
 
-const std::string reeb_help =
-  "Usage: cut_graph reeb MESH [--function KIND[:ARGS]] [--levels N] [--no-refine] [--json] [--obj OUT.obj]\n"
-  "                      [--svg OUT.svg]\n"
-  "Computes the Reeb graph of a scalar field on the triangle mesh MESH by slicing it at N levels\n"
-  "(default 16, uniform in the open range of the field), adding levels inside strips of positive\n"
-  "genus until none is left (so a closed mesh of genus g gives g loops), and prints its levels,\n"
-  "nodes (contour components and critical regions), arcs, loops and candidate handle arcs.\n"
-  "  --function KIND[:ARGS]  the scalar field (default: height), one of:\n" +
-  scalar_field_option_help("      ") +
-  "  --levels N    number of uniform levels before refinement (default 16)\n"
-  "  --svg OUT.svg the graph as a picture: nodes at their level of f, by type, loops in blue\n"
-  "  --no-refine   keep the given levels even if a strip hides a handle\n"
-  "  --json        print a JSON object instead of text\n"
-  "  --obj OUT.obj write the graph (nodes at their centroids, arcs as lines, group 'reeb_graph') and\n"
-  "                the contours (one polyline group per contour node) as an OBJ file\n"
-  "Exit codes: 0 success, 1 bad input (unreadable mesh, non-triangle faces, bad field), 2 usage error,\n"
-  "3 the OBJ file could not be written (nothing is left).\n";
+// The values of the options, filled by CLI11.
+struct Reeb_job
+{
+  std::string path, function = "height", obj, svg;
+  long levels = 16;
+  bool json = false, no_refine = false;
+};
+
+int run_reeb(const Reeb_job& job);
+
+Command_run declare_reeb(CLI::App& app)
+{
+  auto job = std::make_shared<Reeb_job>();
+  app.description("Computes the Reeb graph of a scalar field on the triangle mesh MESH by slicing it at N levels\n"
+                  "(default 16, uniform in the open range of the field), adding levels inside strips of positive\n"
+                  "genus until none is left (so a closed mesh of genus g gives g loops), and prints its levels,\n"
+                  "nodes (contour components and critical regions), arcs, loops and candidate handle arcs.");
+  app.footer("Exit codes: 0 success, 1 bad input (unreadable mesh, non-triangle faces, bad field), 2 usage error,\n"
+             "3 the OBJ file could not be written (nothing is left).");
+  app.add_option("MESH", job->path, "the triangle mesh")->required();
+  declare_function_option(app, job->function);
+  app.add_option("--levels", job->levels, "number of uniform levels before refinement (default 16)")
+    ->type_name("N")->check(whole_number(0));
+  app.add_option("--svg", job->svg, "the graph as a picture: nodes at their level of f, by type, loops in blue")
+    ->type_name("OUT.svg");
+  app.add_flag("--no-refine", job->no_refine, "keep the given levels even if a strip hides a handle");
+  app.add_flag("--json", job->json, "print a JSON object instead of text");
+  app.add_option("--obj", job->obj,
+                 "write the graph (nodes at their centroids, arcs as lines, group 'reeb_graph') and\n"
+                 "the contours (one polyline group per contour node) as an OBJ file")
+    ->type_name("OUT.obj");
+  return [job](const std::vector<std::string>&) { return run_reeb(*job); };
+}
 
 const char* kind_name(Reeb_graph::Node_kind kind)
 {
@@ -98,16 +114,11 @@ void write_obj(std::ostream& out, const Surface_mesh& mesh, const Reeb_graph& rg
   }
 }
 
-int run_reeb(const std::vector<std::string>& raw)
+int run_reeb(const Reeb_job& job)
 {
-  Arguments arguments(raw, {"--function", "--levels", "--obj", "--svg"}, {"--json", "--no-refine"});
-  if(arguments.positional().size() != 1)
-    throw Usage_error("expected one mesh file");
-  const std::string path = arguments.positional()[0];
-  const std::string function = arguments.value("--function", "height");
-  const long levels = arguments.integer("--levels", 16);
-  if(levels < 0)
-    throw Usage_error("--levels needs a non-negative number of levels");
+  const std::string& path = job.path;
+  const std::string& function = job.function;
+  const long levels = job.levels;
 
   Surface_mesh mesh;
   std::string error;
@@ -127,7 +138,7 @@ int run_reeb(const std::vector<std::string>& raw)
 
   SMCG::Reeb_graph_options options;
   options.number_of_levels = std::size_t(levels);
-  options.refine = !arguments.has("--no-refine");
+  options.refine = !job.no_refine;
   const Reeb_graph rg(mesh, f, options);
 
   std::size_t closed = 0, open = 0, terminal = 0, branching = 0, strip_nodes = 0;
@@ -142,7 +153,7 @@ int run_reeb(const std::vector<std::string>& raw)
   }
   const std::vector<std::size_t>& cycle_arcs = rg.cycle_arcs();
 
-  if(arguments.has("--json"))
+  if(job.json)
   {
     Json report = Json::object();
     report["file"] = path;
@@ -252,10 +263,10 @@ int run_reeb(const std::vector<std::string>& raw)
   }
   // Through temporary files renamed at the end; Output_error (exit code 3) if one cannot be written.
   Output_files files;
-  if(arguments.has("--obj"))
-    files.write(arguments.value("--obj"), [&](std::ostream& out) { write_obj(out, mesh, rg); }, 10);
-  if(arguments.has("--svg"))
-    files.write(arguments.value("--svg"), [&](std::ostream& out) {
+  if(!job.obj.empty())
+    files.write(job.obj, [&](std::ostream& out) { write_obj(out, mesh, rg); }, 10);
+  if(!job.svg.empty())
+    files.write(job.svg, [&](std::ostream& out) {
       SMCG::IO::write_reeb_graph_svg(out, rg, {path + ": f = " + function + ", " + std::to_string(rg.number_of_nodes()) +
                                                  " nodes, " + std::to_string(rg.number_of_arcs()) + " arcs, " +
                                                  std::to_string(rg.number_of_loops()) + " loops (blue)",
@@ -265,7 +276,7 @@ int run_reeb(const std::vector<std::string>& raw)
   return success;
 }
 
-Command_registration reeb_registration("reeb", {"Reeb graph of a scalar field (nodes, arcs, loops)", reeb_help, run_reeb});
+Command_registration reeb_registration("reeb", {"Reeb graph of a scalar field (nodes, arcs, loops)", declare_reeb});
 
 } // namespace
 } // namespace cut_graph_tool

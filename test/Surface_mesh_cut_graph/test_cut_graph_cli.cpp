@@ -1,8 +1,10 @@
 // The main job of the cut_graph program on real and generated meshes, for each join variant: the
 // OBJ it writes is read back; its faces over `vt` form one disk with no flipped triangle, its faces
-// over `v` form a surface with the input's genus, boundaries and area; the report holds every stage.
+// over `v` (the seam copies of vertices named back to them) form a surface with the input's genus, boundaries and
+// area; the report holds every stage.
 // Bad input and usage errors give their exit codes and never leave an output file.
 
+#include <Surface_mesh_cut_graph_test/cut_graph_program.h>
 #include <Surface_mesh_cut_graph_test/meshes.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -50,11 +52,14 @@ int run_cut_graph(const std::string& arguments, std::string* err = nullptr)
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
+// The unfolded OBJ: `v` the surface's vertices (without the seam copies the file has after them),
+// faces over v numbered by them.
 struct Unfolded_obj
 {
   std::vector<Point_3> v;
   std::vector<std::array<double, 2>> vt;
   std::vector<std::array<std::size_t, 3>> faces_v, faces_vt;
+  std::size_t seam_copies = 0;
 };
 
 Unfolded_obj read_unfolded_obj(const std::string& path)
@@ -84,6 +89,14 @@ Unfolded_obj read_unfolded_obj(const std::string& path)
       obj.faces_vt.push_back(ft);
     }
   }
+  // The v after the surface's are copies of seam vertices, named by the "# seam copies of:" line.
+  const std::vector<std::size_t> copy_of = seam_copies_of(path);
+  obj.seam_copies = copy_of.size();
+  const std::size_t surface_vertices = obj.v.size() - copy_of.size();
+  obj.v.resize(surface_vertices);
+  for(auto& f : obj.faces_v)
+    for(std::size_t& i : f)
+      if(i >= surface_vertices) i = copy_of[i - surface_vertices];
   return obj;
 }
 
@@ -122,7 +135,8 @@ void check_main_job(const std::string& mesh_path, const std::string& join, const
     << err;
 
   const Unfolded_obj obj = read_unfolded_obj(out);
-  // Faces over v: the input surface, refined.
+  // Faces over v (the seam copies named back to their vertices): the input surface, refined.
+  EXPECT_EQ(obj.v.size() + obj.seam_copies, obj.vt.size()); // one v per vt in the file (meshio needs it)
   const Surface_mesh surface = mesh_from(obj.v, obj.faces_v);
   const SMCG::Mesh_topology surface_topology = SMCG::compute_mesh_topology(surface);
   EXPECT_EQ(surface_topology.genus, topology.genus);
@@ -429,6 +443,103 @@ TEST(cut_graph_main_job, the_report_says_which_options_took_their_defaults)
   EXPECT_EQ(json_string(json, "requested_method"), "lscm");
   EXPECT_FALSE(json_string(json, "version").empty());
   EXPECT_EQ(json_integer(json, "schema_version"), 2);
+}
+
+namespace {
+
+Program_run run_program_with(const std::string& arguments)
+{
+  return run_program(SMCG_CUT_GRAPH_EXECUTABLE, arguments, output_directory);
+}
+
+// A usage error: exit code 2, one line on standard error that ends "(run with --help)", nothing on
+// standard output.
+void expect_usage_error(const Program_run& run)
+{
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_GE(run.err.size(), 18u);
+  EXPECT_EQ(run.err.rfind("(run with --help)\n"), run.err.size() - 18) << run.err;
+  EXPECT_EQ(run.out, "");
+}
+
+} // namespace
+
+TEST(cut_graph_usage, every_sub_command_checks_its_options_before_it_reads_the_mesh)
+{
+  // The mesh does not exist: the message is the option's, never the file's, and the code is 2, not 1.
+  const std::string mesh = "/nonexistent_mesh.off", out = " -o \"" + output_directory + "/never.off\"";
+  struct Case { std::string arguments, named; };
+  const std::vector<Case> cases = {
+    {"info " + mesh + " --bogus", "--bogus"},
+    {"reeb " + mesh + " --function heigth", "heigth"},
+    {"reeb " + mesh + " --levels -3", "--levels"},
+    {"handles " + mesh + " --meridian longest" + out, "longest"},
+    {"handles " + mesh + " --snap 0.7" + out, "--snap"},
+    {"loops " + mesh + " --function heigth -o \"" + output_directory + "/never.obj\"", "heigth"},
+    {"loops " + mesh + " -o \"" + output_directory + "/never.off\"", ".obj"},
+    {mesh + " --function heigth -o x.obj", "heigth"},
+    {mesh + " --weights heavy -o x.obj", "heavy"},
+    {mesh + " --linker dijkstra:2 -o x.obj", "[0, 1]"},
+    {mesh + " --levels 0 -o x.obj", "--levels"},
+    {mesh + " --threads two -o x.obj", "--threads"},
+    {mesh + " --weld=2 -o x.obj", "--weld"},
+    {mesh + " -o x.stl", ".obj, .ply, .gltf, .glb"},
+    {"cut " + mesh + " --select fastest -o x.obj", "fastest"},
+    {"batch " + mesh + " --jobs 0", "--jobs"},
+    {"batch " + mesh + " --shard 3/2", "3/2"}};
+  for(const Case& c : cases)
+  {
+    SCOPED_TRACE(c.arguments);
+    const Program_run run = run_program_with(c.arguments);
+    expect_usage_error(run);
+    EXPECT_NE(run.err.find(c.named), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("nonexistent_mesh"), std::string::npos) << run.err;
+  }
+  // Options of the sub-commands apart: --json is info's, not the main job's.
+  expect_usage_error(run_program_with(std::string("\"") + SMCG_DEFAULT_MESH + "\" --json -o x.obj"));
+  expect_usage_error(run_program_with("--bogus"));
+  expect_usage_error(run_program_with(std::string("info \"") + SMCG_DEFAULT_MESH + "\" -- --json"));
+}
+
+TEST(cut_graph_usage, each_sub_command_has_a_help_made_from_its_options)
+{
+  struct Case { std::string command; std::vector<std::string> listed; };
+  const std::vector<Case> cases = {
+    {"info", {"--json", "print a JSON object instead of text", "--weld", "--repair", "Exit codes"}},
+    {"reeb", {"--function", "integral-geodesic", "--levels", "--no-refine", "--svg", "--obj"}},
+    {"handles", {"--meridian", "index:K", "--snap", "--edges-only", "-o,--out", "MSTAR.off"}},
+    {"loops", {"--canonical", "--report", "-o,--out"}},
+    {"batch", {"--jobs", "--shard", "--results", "--output-dir", "After --"}},
+    {"cut", {"--function", "--unfold", "lscm", "--select", "--family", "--weld", "--margin", "-o,--output",
+             "--svg-reeb", "--seam-ply", "--quiet"}}};
+  for(const Case& c : cases)
+  {
+    SCOPED_TRACE(c.command);
+    const Program_run run = run_program_with(c.command + " --help");
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.out.rfind("Usage:", 0), std::string::npos) << "the description comes first";
+    EXPECT_NE(run.out.find("Usage: cut_graph " + c.command), std::string::npos) << run.out;
+    for(const std::string& item : c.listed)
+      EXPECT_NE(run.out.find(item), std::string::npos) << item << " in\n" << run.out;
+    EXPECT_EQ(run_program_with("help " + c.command).out, run.out) << "cut_graph help " << c.command;
+  }
+  // The main job's help also after a mesh, and the program's help lists every sub-command.
+  EXPECT_EQ(run_program_with(std::string("\"") + SMCG_DEFAULT_MESH + "\" --help").out, run_program_with("cut --help").out);
+  const Program_run program = run_program_with("--help");
+  EXPECT_EQ(program.exit_code, 0);
+  for(const char* command : {"info", "reeb", "handles", "loops", "batch", "cut", "--version"})
+    EXPECT_NE(program.out.find(command), std::string::npos) << command << " in\n" << program.out;
+}
+
+TEST(cut_graph_usage, version)
+{
+  for(const char* flag : {"--version", "-V"})
+  {
+    const Program_run run = run_program_with(flag);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.out, std::string("cut_graph (Surface_mesh_cut_graph) ") + SMCG_VERSION + "\n");
+  }
 }
 
 #endif // SMCG_CUT_GRAPH_EXECUTABLE
