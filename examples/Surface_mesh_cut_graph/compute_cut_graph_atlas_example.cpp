@@ -1,4 +1,4 @@
-// Cuts every connected component of a mesh (default: the bundled genus-2 surface; try CGAL's
+// Cuts every connected component of a mesh (default: CGAL's genus-2 eight.off; try CGAL's
 // blobby_3cc.off) open into a disk, unfolds it, and packs the charts into the unit square; prints
 // each chart and writes the atlas as OBJ (v, vt, f v/vt) when a second file name is given.
 
@@ -22,7 +22,7 @@ namespace SMCG = CGAL::Surface_mesh_cut_graph;
 
 int main(int argc, char** argv)
 {
-  const std::string filename = argc > 1 ? argv[1] : SMCG_DEFAULT_MESH;
+  const std::string filename = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/eight.off");
   Surface_mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(filename, mesh))
   {

@@ -1,4 +1,4 @@
-// Cuts a mesh (default: the bundled genus-2 surface) open into a disk along a cut-graph built from
+// Cuts a mesh (default: CGAL's genus-2 eight.off) open into a disk along a cut-graph built from
 // the height function, prints the cut, its polygonal schema and the distortion of the unfolding,
 // and writes the unfolding through CGAL's own tools: a Seam_mesh over the cut, with the UV map the
 // pipeline filled, written by Surface_mesh_parameterization's OFF writer.
@@ -33,7 +33,7 @@ namespace SMCG = CGAL::Surface_mesh_cut_graph;
 
 int main(int argc, char** argv)
 {
-  const std::string filename = argc > 1 ? argv[1] : SMCG_DEFAULT_MESH;
+  const std::string filename = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/eight.off");
   const std::string unfolded = argc > 2 ? argv[2] : "unfolded.off";
   Surface_mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(filename, mesh))

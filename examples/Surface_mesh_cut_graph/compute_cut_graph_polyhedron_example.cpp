@@ -20,7 +20,7 @@ namespace SMCG = CGAL::Surface_mesh_cut_graph;
 
 int main(int argc, char** argv)
 {
-  const std::string filename = argc > 1 ? argv[1] : SMCG_DEFAULT_MESH;
+  const std::string filename = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/eight.off");
   Polyhedron mesh;
   if(!CGAL::IO::read_polygon_mesh(filename, mesh))
   {

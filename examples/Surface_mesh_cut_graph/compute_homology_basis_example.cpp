@@ -1,4 +1,4 @@
-// Computes a homology basis of a mesh (default: the bundled genus-2 surface) from the height
+// Computes a homology basis of a mesh (default: CGAL's genus-2 eight.off) from the height
 // function: the loops a_i, b_i of each handle and the boundary loops h_j, with their lengths and the
 // intersection matrix of a_1, b_1, ..., a_g, b_g.
 
@@ -22,7 +22,7 @@ namespace SMCG = CGAL::Surface_mesh_cut_graph;
 
 int main(int argc, char** argv)
 {
-  const std::string filename = argc > 1 ? argv[1] : SMCG_DEFAULT_MESH;
+  const std::string filename = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/eight.off");
   Surface_mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(filename, mesh))
   {
