@@ -132,6 +132,93 @@ bool write_mesh_atomically(const std::string& path, const Surface_mesh& mesh, st
   return true;
 }
 
+typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, double> Scalar_map;
+typedef SMCG::Reeb_graph_2_manifold<Surface_mesh, Scalar_map> Reeb_graph;
+typedef SMCG::Handle_cutter<Surface_mesh, Scalar_map> Cutter;
+
+// The sides along each boundary cycle of M*, as runs of labels.
+std::vector<std::vector<std::string> > boundary_sides(const Cutter& cutter)
+{
+  const Surface_mesh& result = cutter.mesh();
+  std::vector<std::vector<std::string> > cycles;
+  std::set<Surface_mesh::Halfedge_index> seen;
+  for(auto h : halfedges(result))
+  {
+    if(!is_border(h, result) || seen.count(h)) continue;
+    std::vector<std::string> names;
+    for(auto b : CGAL::halfedges_around_face(h, result))
+    {
+      seen.insert(b);
+      const std::string name = cutter.label(b).name();
+      if(names.empty() || names.back() != name) names.push_back(name);
+    }
+    if(names.size() > 1 && names.front() == names.back()) names.pop_back();
+    cycles.push_back(names);
+  }
+  return cycles;
+}
+
+// The report of --json: the input, the Reeb graph, every cut and M* with the sides of its boundaries.
+Json handles_json(const Handles_job& job, const Reeb_graph& reeb, const Cutter& cutter)
+{
+  const std::string& path = job.path;
+  const std::string& function = job.function;
+  const std::string& output = job.output;
+  const SMCG::Mesh_topology& in = cutter.input_topology();
+  const SMCG::Mesh_topology& out = cutter.result_topology();
+  const std::vector<std::vector<std::string> > cycles = boundary_sides(cutter);
+  Json report = Json::object();
+  report["file"] = path;
+  report["function"] = function;
+  report["meridian"] = job.meridian;
+  Json& input = report["input"] = Json::object();
+  input["vertices"] = in.vertices;
+  input["faces"] = in.faces;
+  input["boundaries"] = in.boundaries;
+  input["components"] = in.components;
+  input["genus"] = in.genus;
+  Json& rg = report["reeb_graph"] = Json::object();
+  rg["nodes"] = reeb.number_of_nodes();
+  rg["arcs"] = reeb.number_of_arcs();
+  rg["loops"] = reeb.number_of_loops();
+  rg["levels"] = reeb.levels().size();
+  rg["rebuilds"] = cutter.number_of_rebuilds();
+  Json& cuts = report["handle_cuts"] = Json::array();
+  for(const auto& cut : cutter.cuts())
+  {
+    Json c = Json::object();
+    c["meridian"] = cut.meridian + 1;
+    c["kind"] = cut.kind == SMCG::Handle_cut::merging ? "merging" : "genus-lowering";
+    c["closed"] = cut.is_closed;
+    c["level"] = cut.level;
+    c["length"] = cut.length;
+    c["edges"] = cut.number_of_edges;
+    c["along_edges"] = cut.along_edges;
+    c["round"] = cut.round;
+    c["path_position"] = cut.path_position;
+    c["path_size"] = cut.path_size;
+    c["choice"] = SMCG::to_string(cut.choice);
+    cuts.push_back(c);
+  }
+  Json& genus0 = report["genus0"] = Json::object();
+  genus0["vertices"] = out.vertices;
+  genus0["faces"] = out.faces;
+  genus0["boundaries"] = out.boundaries;
+  genus0["expected_boundaries"] = cutter.expected_number_of_boundaries();
+  genus0["components"] = out.components;
+  genus0["genus"] = out.genus;
+  genus0["euler_characteristic"] = out.euler_characteristic;
+  Json& boundary_list = genus0["boundary_sides"] = Json::array();
+  for(const auto& names : cycles)
+  {
+    Json sides = Json::array();
+    for(const auto& n : names) sides.push_back(n);
+    boundary_list.push_back(sides);
+  }
+  report["output"] = output;
+  return report;
+}
+
 int run_handles(Handles_job& job)
 {
   const std::string& path = job.path;
@@ -156,7 +243,6 @@ int run_handles(Handles_job& job)
     return bad_input;
   }
 
-  typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, double> Scalar_map;
   Scalar_map f;
   if(!compute_scalar_field_option(mesh, function, "v:handles_function", f, error))
   {
@@ -166,8 +252,8 @@ int run_handles(Handles_job& job)
 
   try
   {
-    SMCG::Reeb_graph_2_manifold<Surface_mesh, Scalar_map> reeb(mesh, f, options.reeb_graph_options);
-    SMCG::Handle_cutter<Surface_mesh, Scalar_map> cutter(reeb, options);
+    const Reeb_graph reeb(mesh, f, options.reeb_graph_options);
+    const Cutter cutter(reeb, options);
     Surface_mesh result = cutter.mesh();
     if(!write_mesh_atomically(output, result, error))
     {
@@ -177,78 +263,8 @@ int run_handles(Handles_job& job)
 
     const SMCG::Mesh_topology& in = cutter.input_topology();
     const SMCG::Mesh_topology& out = cutter.result_topology();
-    // The sides along each boundary cycle of M*, as runs of labels.
-    std::vector<std::vector<std::string> > cycles;
-    {
-      std::set<Surface_mesh::Halfedge_index> seen;
-      for(auto h : halfedges(result))
-      {
-        if(!is_border(h, result) || seen.count(h)) continue;
-        std::vector<std::string> names;
-        for(auto b : CGAL::halfedges_around_face(h, result))
-        {
-          seen.insert(b);
-          const std::string name = cutter.label(b).name();
-          if(names.empty() || names.back() != name) names.push_back(name);
-        }
-        if(names.size() > 1 && names.front() == names.back()) names.pop_back();
-        cycles.push_back(names);
-      }
-    }
-
     if(job.json)
-    {
-      Json report = Json::object();
-      report["file"] = path;
-      report["function"] = function;
-      report["meridian"] = job.meridian;
-      Json& input = report["input"] = Json::object();
-      input["vertices"] = in.vertices;
-      input["faces"] = in.faces;
-      input["boundaries"] = in.boundaries;
-      input["components"] = in.components;
-      input["genus"] = in.genus;
-      Json& rg = report["reeb_graph"] = Json::object();
-      rg["nodes"] = reeb.number_of_nodes();
-      rg["arcs"] = reeb.number_of_arcs();
-      rg["loops"] = reeb.number_of_loops();
-      rg["levels"] = reeb.levels().size();
-      rg["rebuilds"] = cutter.number_of_rebuilds();
-      Json& cuts = report["handle_cuts"] = Json::array();
-      for(const auto& cut : cutter.cuts())
-      {
-        Json c = Json::object();
-        c["meridian"] = cut.meridian + 1;
-        c["kind"] = cut.kind == SMCG::Handle_cut::merging ? "merging" : "genus-lowering";
-        c["closed"] = cut.is_closed;
-        c["level"] = cut.level;
-        c["length"] = cut.length;
-        c["edges"] = cut.number_of_edges;
-        c["along_edges"] = cut.along_edges;
-        c["round"] = cut.round;
-        c["path_position"] = cut.path_position;
-        c["path_size"] = cut.path_size;
-        c["choice"] = SMCG::to_string(cut.choice);
-        cuts.push_back(c);
-      }
-      Json& genus0 = report["genus0"] = Json::object();
-      genus0["vertices"] = out.vertices;
-      genus0["faces"] = out.faces;
-      genus0["boundaries"] = out.boundaries;
-      genus0["expected_boundaries"] = cutter.expected_number_of_boundaries();
-      genus0["components"] = out.components;
-      genus0["genus"] = out.genus;
-      genus0["euler_characteristic"] = out.euler_characteristic;
-      Json& boundary_list = genus0["boundary_sides"] = Json::array();
-      for(const auto& names : cycles)
-      {
-        Json sides = Json::array();
-        for(const auto& n : names) sides.push_back(n);
-        boundary_list.push_back(sides);
-      }
-      report["output"] = output;
-      std::cout << dump_json(report) << "\n";
-    }
+      std::cout << dump_json(handles_json(job, reeb, cutter)) << "\n";
     else
     {
       std::cout << path << ": " << in.vertices << " vertices, genus " << in.genus << ", " << in.boundaries

@@ -114,6 +114,133 @@ void write_obj(std::ostream& out, const Surface_mesh& mesh, const Reeb_graph& rg
   }
 }
 
+// The graph as the JSON object of --json: the mesh's topology, the levels, nodes, arcs, strips and
+// the arcs on cycles.
+Json reeb_json(const std::string& path, const std::string& function, const SMCG::Mesh_topology& topology,
+               const Reeb_graph& rg)
+{
+  const std::vector<std::size_t>& cycle_arcs = rg.cycle_arcs();
+  Json report = Json::object();
+  report["file"] = path;
+  report["function"] = function;
+  report["vertices"] = topology.vertices;
+  report["faces"] = topology.faces;
+  report["genus"] = topology.genus;
+  report["boundaries"] = topology.boundaries;
+  report["components"] = topology.components;
+  report["loops"] = rg.number_of_loops();
+  report["refinements"] = rg.number_of_refinements();
+  report["unresolved_strips"] = rg.number_of_unresolved_strips();
+  Json& level_list = report["levels"] = Json::array();
+  for(double a : rg.levels())
+    level_list.push_back(a);
+  Json& node_list = report["nodes"] = Json::array();
+  for(std::size_t n = 0; n < rg.number_of_nodes(); ++n)
+  {
+    const auto& node = rg.node(n);
+    Json item = Json::object();
+    item["index"] = n;
+    item["type"] = node.has_contour ? "contour" : "strip";
+    item["kind"] = kind_name(node.kind);
+    item["degree"] = node.degree;
+    item["level"] = node.level;
+    item["level_index"] = node.level_index;
+    if(node.has_contour)
+    {
+      item["closed"] = node.is_closed;
+      item["length"] = node.length;
+      item["points"] = node.contour.size();
+    }
+    else
+      item["strip"] = node.strip;
+    Json& c = item["centroid"] = Json::array();
+    c.push_back(node.centroid.x());
+    c.push_back(node.centroid.y());
+    c.push_back(node.centroid.z());
+    node_list.push_back(item);
+  }
+  Json& arc_list = report["arcs"] = Json::array();
+  for(std::size_t a = 0; a < rg.number_of_arcs(); ++a)
+  {
+    Json item = Json::object();
+    item["index"] = a;
+    item["source"] = rg.arc(a).source;
+    item["target"] = rg.arc(a).target;
+    item["strip"] = rg.arc(a).strip;
+    item["on_cycle"] = !rg.is_bridge(a);
+    arc_list.push_back(item);
+  }
+  Json& strip_list = report["strips"] = Json::array();
+  for(std::size_t s = 0; s < rg.number_of_strips(); ++s)
+  {
+    const auto& strip = rg.strip(s);
+    Json item = Json::object();
+    item["index"] = s;
+    item["interval"] = strip.level_index;
+    item["faces"] = strip.faces.size();
+    item["contours"] = strip.contours.size();
+    item["genus"] = strip.genus;
+    item["euler_characteristic"] = strip.euler_characteristic;
+    item["boundary_cycles"] = strip.number_of_boundary_cycles;
+    strip_list.push_back(item);
+  }
+  Json& cycle_list = report["cycle_arcs"] = Json::array();
+  for(std::size_t a : cycle_arcs)
+    cycle_list.push_back(a);
+  return report;
+}
+
+// The graph as text: the levels, the counts of each kind of node, every node and arc.
+void print_reeb_graph(const std::string& path, const std::string& function, const SMCG::Mesh_topology& topology,
+                      const Reeb_graph& rg)
+{
+  std::size_t closed = 0, open = 0, terminal = 0, branching = 0, strip_nodes = 0;
+  for(const auto& node : rg.nodes())
+  {
+    if(node.has_contour)
+      (node.is_closed ? closed : open) += 1;
+    else
+      ++strip_nodes;
+    if(node.kind == Reeb_graph::Node_kind::terminal) ++terminal;
+    if(node.kind == Reeb_graph::Node_kind::branching) ++branching;
+  }
+  const std::vector<std::size_t>& cycle_arcs = rg.cycle_arcs();
+  std::cout << path << ": " << topology.vertices << " vertices, " << topology.faces << " faces, genus "
+            << topology.genus << ", " << topology.boundaries << " boundaries, " << topology.components
+            << " component(s)\n";
+  std::cout << "function " << function << "; " << rg.levels().size() << " levels";
+  if(rg.number_of_refinements() > 0)
+    std::cout << " (after " << rg.number_of_refinements() << " refinement passes)";
+  std::cout << ":";
+  for(double a : rg.levels())
+    std::cout << " " << a;
+  std::cout << "\n";
+  std::cout << "nodes " << rg.number_of_nodes() << " (contours: " << closed << " closed, " << open
+            << " open; critical regions: " << strip_nodes << "; terminal " << terminal << ", branching "
+            << branching << ")\n"
+            << "arcs " << rg.number_of_arcs() << ", strips " << rg.number_of_strips() << ", loops "
+            << rg.number_of_loops() << ", candidate handle arcs " << cycle_arcs.size() << "\n";
+  if(rg.number_of_unresolved_strips() > 0)
+    std::cout << "warning: " << rg.number_of_unresolved_strips()
+              << " strip(s) of positive genus left (plateaus of the field, or --no-refine): the loops "
+                 "may miss handles\n";
+  for(std::size_t n = 0; n < rg.number_of_nodes(); ++n)
+  {
+    const auto& node = rg.node(n);
+    std::cout << "  node " << n << ": ";
+    if(node.has_contour)
+      std::cout << (node.is_closed ? "closed" : "open") << " contour at level " << node.level_index << " ("
+                << node.level << "), length " << node.length << ", " << node.contour.size() << " points";
+    else
+      std::cout << "critical region (strip " << node.strip << ", interval " << node.level_index << "), f ~ "
+                << node.level;
+    std::cout << ", " << kind_name(node.kind) << ", centroid (" << node.centroid << ")\n";
+  }
+  for(std::size_t a = 0; a < rg.number_of_arcs(); ++a)
+    std::cout << "  arc " << a << ": " << rg.arc(a).source << " -> " << rg.arc(a).target << " (strip "
+              << rg.arc(a).strip << ")" << (rg.is_bridge(a) ? "" : ", on a cycle") << "\n";
+}
+
 int run_reeb(const Reeb_job& job)
 {
   const std::string& path = job.path;
@@ -141,126 +268,10 @@ int run_reeb(const Reeb_job& job)
   options.refine = !job.no_refine;
   const Reeb_graph rg(mesh, f, options);
 
-  std::size_t closed = 0, open = 0, terminal = 0, branching = 0, strip_nodes = 0;
-  for(const auto& node : rg.nodes())
-  {
-    if(node.has_contour)
-      (node.is_closed ? closed : open) += 1;
-    else
-      ++strip_nodes;
-    if(node.kind == Reeb_graph::Node_kind::terminal) ++terminal;
-    if(node.kind == Reeb_graph::Node_kind::branching) ++branching;
-  }
-  const std::vector<std::size_t>& cycle_arcs = rg.cycle_arcs();
-
   if(job.json)
-  {
-    Json report = Json::object();
-    report["file"] = path;
-    report["function"] = function;
-    report["vertices"] = topology.vertices;
-    report["faces"] = topology.faces;
-    report["genus"] = topology.genus;
-    report["boundaries"] = topology.boundaries;
-    report["components"] = topology.components;
-    report["loops"] = rg.number_of_loops();
-    report["refinements"] = rg.number_of_refinements();
-    report["unresolved_strips"] = rg.number_of_unresolved_strips();
-    Json& level_list = report["levels"] = Json::array();
-    for(double a : rg.levels())
-      level_list.push_back(a);
-    Json& node_list = report["nodes"] = Json::array();
-    for(std::size_t n = 0; n < rg.number_of_nodes(); ++n)
-    {
-      const auto& node = rg.node(n);
-      Json item = Json::object();
-      item["index"] = n;
-      item["type"] = node.has_contour ? "contour" : "strip";
-      item["kind"] = kind_name(node.kind);
-      item["degree"] = node.degree;
-      item["level"] = node.level;
-      item["level_index"] = node.level_index;
-      if(node.has_contour)
-      {
-        item["closed"] = node.is_closed;
-        item["length"] = node.length;
-        item["points"] = node.contour.size();
-      }
-      else
-        item["strip"] = node.strip;
-      Json& c = item["centroid"] = Json::array();
-      c.push_back(node.centroid.x());
-      c.push_back(node.centroid.y());
-      c.push_back(node.centroid.z());
-      node_list.push_back(item);
-    }
-    Json& arc_list = report["arcs"] = Json::array();
-    for(std::size_t a = 0; a < rg.number_of_arcs(); ++a)
-    {
-      Json item = Json::object();
-      item["index"] = a;
-      item["source"] = rg.arc(a).source;
-      item["target"] = rg.arc(a).target;
-      item["strip"] = rg.arc(a).strip;
-      item["on_cycle"] = !rg.is_bridge(a);
-      arc_list.push_back(item);
-    }
-    Json& strip_list = report["strips"] = Json::array();
-    for(std::size_t s = 0; s < rg.number_of_strips(); ++s)
-    {
-      const auto& strip = rg.strip(s);
-      Json item = Json::object();
-      item["index"] = s;
-      item["interval"] = strip.level_index;
-      item["faces"] = strip.faces.size();
-      item["contours"] = strip.contours.size();
-      item["genus"] = strip.genus;
-      item["euler_characteristic"] = strip.euler_characteristic;
-      item["boundary_cycles"] = strip.number_of_boundary_cycles;
-      strip_list.push_back(item);
-    }
-    Json& cycle_list = report["cycle_arcs"] = Json::array();
-    for(std::size_t a : cycle_arcs)
-      cycle_list.push_back(a);
-    std::cout << dump_json(report) << "\n";
-  }
+    std::cout << dump_json(reeb_json(path, function, topology, rg)) << "\n";
   else
-  {
-    std::cout << path << ": " << topology.vertices << " vertices, " << topology.faces << " faces, genus "
-              << topology.genus << ", " << topology.boundaries << " boundaries, " << topology.components
-              << " component(s)\n";
-    std::cout << "function " << function << "; " << rg.levels().size() << " levels";
-    if(rg.number_of_refinements() > 0)
-      std::cout << " (after " << rg.number_of_refinements() << " refinement passes)";
-    std::cout << ":";
-    for(double a : rg.levels())
-      std::cout << " " << a;
-    std::cout << "\n";
-    std::cout << "nodes " << rg.number_of_nodes() << " (contours: " << closed << " closed, " << open
-              << " open; critical regions: " << strip_nodes << "; terminal " << terminal << ", branching "
-              << branching << ")\n"
-              << "arcs " << rg.number_of_arcs() << ", strips " << rg.number_of_strips() << ", loops "
-              << rg.number_of_loops() << ", candidate handle arcs " << cycle_arcs.size() << "\n";
-    if(rg.number_of_unresolved_strips() > 0)
-      std::cout << "warning: " << rg.number_of_unresolved_strips()
-                << " strip(s) of positive genus left (plateaus of the field, or --no-refine): the loops "
-                   "may miss handles\n";
-    for(std::size_t n = 0; n < rg.number_of_nodes(); ++n)
-    {
-      const auto& node = rg.node(n);
-      std::cout << "  node " << n << ": ";
-      if(node.has_contour)
-        std::cout << (node.is_closed ? "closed" : "open") << " contour at level " << node.level_index << " ("
-                  << node.level << "), length " << node.length << ", " << node.contour.size() << " points";
-      else
-        std::cout << "critical region (strip " << node.strip << ", interval " << node.level_index << "), f ~ "
-                  << node.level;
-      std::cout << ", " << kind_name(node.kind) << ", centroid (" << node.centroid << ")\n";
-    }
-    for(std::size_t a = 0; a < rg.number_of_arcs(); ++a)
-      std::cout << "  arc " << a << ": " << rg.arc(a).source << " -> " << rg.arc(a).target << " (strip "
-                << rg.arc(a).strip << ")" << (rg.is_bridge(a) ? "" : ", on a cycle") << "\n";
-  }
+    print_reeb_graph(path, function, topology, rg);
   // Through temporary files renamed at the end; Output_error (exit code 3) if one cannot be written.
   Output_files files;
   if(!job.obj.empty())
