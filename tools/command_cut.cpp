@@ -1030,13 +1030,13 @@ void declare_stage_options(CLI::App& app, Cut_job& job)
   app.add_option("--meridian", "which iso-contour of a handle becomes its meridian: the shortest,\n"
                  "its level searched between the sliced levels (default), the shortest of the\n"
                  "sliced levels (the paper's rule), or the middle one of its handle")
-    ->type_name("shortest|sliced|middle")->check(CLI::IsMember({"shortest", "sliced", "middle"}));
+    ->type_name("CHOICE")->check(CLI::IsMember({"shortest", "sliced", "middle"}));
   app.add_option("--snap", "crossings closer than T (relative, along an edge) to a vertex snap to it\n"
                  "(default 0.05)")->type_name("T")->check(half_open_interval(0., 0.5));
   app.add_option("--link-paths", "link paths shortened to geodesics of the surface (default), shortened\n"
                  "within the faces they cross, or the pre-images of straight segments of the\n"
                  "embedding (the paper's)")
-    ->type_name("geodesic|shortened|segment")->check(CLI::IsMember({"geodesic", "shortened", "segment"}));
+    ->type_name("CHOICE")->check(CLI::IsMember({"geodesic", "shortened", "segment"}));
   app.add_option("--linker", "how link paths are found: straight segments of a planar embedding through\n"
                  "faces (default); shortest edge paths weighted by LAMBDA x length + (1 - LAMBDA) x\n"
                  "inverse stretch (default 0.5), along the edges of the mesh; or shortest edge paths\n"
@@ -1054,7 +1054,7 @@ void declare_stage_options(CLI::App& app, Cut_job& job)
     ->type_name("mean-value|floater|uniform|cotangent|symmetric-mean-value")
     ->check(parsed_by(parse_weights, ""));
   app.add_option("--schedule", "re-embed after each link (paper) or embed once (single, default)")
-    ->type_name("paper|single")->check(CLI::IsMember({"paper", "single"}));
+    ->type_name("CHOICE")->check(CLI::IsMember({"paper", "single"}));
   app.add_option("--unfold", "parameterization of the disk: mean-value (default), symmetric-mean-value\n"
                  "(Cholesky, about 2-4x faster on large meshes), tutte-barycentric,\n"
                  "discrete-conformal, discrete-authalic, lscm, arap (from the mean-value map, its\n"
@@ -1066,7 +1066,7 @@ void declare_stage_options(CLI::App& app, Cut_job& job)
 // The files the main job writes.
 void declare_output_options(CLI::App& app)
 {
-  app.add_option("-o,--output", "the refined surface and its unfolding (required), UVs in [0, 1]^2 with the\n"
+  app.add_option("-o,--output", "the refined surface and its unfolding, UVs in [0, 1]^2 with the\n"
                  "aspect kept, the format by the extension: .obj (v, vt, f v/vt, mtllib OUT.mtl;\n"
                  "one v per vt: the seam vertices' copies after the surface's vertices), .ply\n"
                  "(vertices split along the seam with s t, and per-corner texcoord), .gltf / .glb\n"
