@@ -104,20 +104,35 @@ void write_split_textured_obj(std::ostream& out, const Mesh& refined, UVMap uv, 
   std::string text = "# unfolded surface: one v per vt, f v/vt with v = vt; v 1 to " + std::to_string(points.size()) +
                      " the refined surface, the v after them copies of vertices on the seam\n"
                      "mtllib " + material_library + "\nusemtl unfolding\n";
+  // Written through a buffer of about 64 KiB, not the whole file in memory.
+  auto flush_when_full = [&]() {
+    if(text.size() < (1u << 16)) return;
+    out << text;
+    text.clear();
+  };
   auto add_vertex = [&](const typename Mesh::Point& p) {
+    flush_when_full();
     text += "v " + shortest_text(CGAL::to_double(p.x())) + ' ' + shortest_text(CGAL::to_double(p.y())) + ' ' +
             shortest_text(CGAL::to_double(p.z())) + '\n';
   };
-  auto add_uv = [&](const std::array<double, 2>& t) { text += "vt " + shortest_text(t[0]) + ' ' + shortest_text(t[1]) + '\n'; };
+  auto add_uv = [&](const std::array<double, 2>& t) {
+    flush_when_full();
+    text += "vt " + shortest_text(t[0]) + ' ' + shortest_text(t[1]) + '\n';
+  };
   for(const auto& p : points) add_vertex(p);
   for(std::size_t i : copies) add_vertex(points[split.source_vertex[i]]);
   for(std::size_t first : first_copy) add_uv(first == none ? std::array<double, 2>{{0., 0.}} : split.uv[first]);
   for(std::size_t i : copies) add_uv(split.uv[i]);
   text += "# seam copies of:";
-  for(std::size_t i : copies) text += ' ' + std::to_string(split.source_vertex[i] + 1);
+  for(std::size_t i : copies)
+  {
+    flush_when_full();
+    text += ' ' + std::to_string(split.source_vertex[i] + 1);
+  }
   text += '\n';
   for(const auto& f : split.triangles)
   {
+    flush_when_full();
     text += 'f';
     for(std::size_t corner : f) text += ' ' + std::to_string(number[corner] + 1) + '/' + std::to_string(number[corner] + 1);
     text += '\n';
