@@ -23,8 +23,6 @@ packages=(
   # the cut_graph program: options (CLI11), the JSON report (nlohmann-json), glTF output (tinygltf),
   # the PNG pictures (librsvg rasterises the SVG with cairo); the tests read the outputs back with an independent reader (assimp)
   libcli11-dev nlohmann-json3-dev libtinygltf-dev libcairo2-dev librsvg2-dev libassimp-dev
-  # the unfolded OBJ read back by a second independent reader, Python's meshio (test_cut_graph_meshio)
-  python3-meshio
   # the manual: the doc target and its warning test (doc/Surface_mesh_cut_graph), only when found
   doxygen
 )

@@ -23,7 +23,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -71,75 +70,6 @@ struct Cut_views
   std::string reeb_svg;             ///< the picture of the Reeb graph, when asked for
 };
 
-/// `value` in the shortest form that reads back to the same double.
-inline std::string shortest_text(double value)
-{
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof(buffer), value).ptr;
-  return std::string(buffer, end);
-}
-
-/// The unfolded mesh as OBJ with one `v` per `vt`, faces `f i/i i/i i/i`, after `mtllib
-/// material_library` and `usemtl unfolding`. Readers that keep one UV per vertex need this layout
-/// (meshio takes the `vt` as point data and refuses a file with more `vt` than `v`); assimp and
-/// Blender read it as well. The first `v` are the vertices of `refined` in order; the `v` after them
-/// are the second and further copies of the vertices on the seam, and a comment line
-/// `# seam copies of: i j ...` names the vertex each copies (1-based), so that the surface comes back
-/// whole. Cost: O(F).
-template <class Mesh, class UVMap>
-void write_split_textured_obj(std::ostream& out, const Mesh& refined, UVMap uv, const std::string& material_library)
-{
-  const auto split = CGAL::Surface_mesh_cut_graph::internal::make_uv_split_mesh(refined, uv);
-  std::vector<typename Mesh::Point> points;
-  for(auto v : vertices(refined)) points.push_back(get(CGAL::vertex_point, refined, v));
-  // The OBJ number of each split vertex: its vertex's for the first copy, after the vertices otherwise.
-  const std::size_t none = std::numeric_limits<std::size_t>::max();
-  std::vector<std::size_t> first_copy(points.size(), none), copies, number(split.uv.size());
-  for(std::size_t i = 0; i < split.uv.size(); ++i)
-  {
-    std::size_t& first = first_copy[split.source_vertex[i]];
-    if(first == none) { first = i; number[i] = split.source_vertex[i]; }
-    else { number[i] = points.size() + copies.size(); copies.push_back(i); }
-  }
-  std::string text = "# unfolded surface: one v per vt, f v/vt with v = vt; v 1 to " + std::to_string(points.size()) +
-                     " the refined surface, the v after them copies of vertices on the seam\n"
-                     "mtllib " + material_library + "\nusemtl unfolding\n";
-  // Written through a buffer of about 64 KiB, not the whole file in memory.
-  auto flush_when_full = [&]() {
-    if(text.size() < (1u << 16)) return;
-    out << text;
-    text.clear();
-  };
-  auto add_vertex = [&](const typename Mesh::Point& p) {
-    flush_when_full();
-    text += "v " + shortest_text(CGAL::to_double(p.x())) + ' ' + shortest_text(CGAL::to_double(p.y())) + ' ' +
-            shortest_text(CGAL::to_double(p.z())) + '\n';
-  };
-  auto add_uv = [&](const std::array<double, 2>& t) {
-    flush_when_full();
-    text += "vt " + shortest_text(t[0]) + ' ' + shortest_text(t[1]) + '\n';
-  };
-  for(const auto& p : points) add_vertex(p);
-  for(std::size_t i : copies) add_vertex(points[split.source_vertex[i]]);
-  for(std::size_t first : first_copy) add_uv(first == none ? std::array<double, 2>{{0., 0.}} : split.uv[first]);
-  for(std::size_t i : copies) add_uv(split.uv[i]);
-  text += "# seam copies of:";
-  for(std::size_t i : copies)
-  {
-    flush_when_full();
-    text += ' ' + std::to_string(split.source_vertex[i] + 1);
-  }
-  text += '\n';
-  for(const auto& f : split.triangles)
-  {
-    flush_when_full();
-    text += 'f';
-    for(std::size_t corner : f) text += ' ' + std::to_string(number[corner] + 1) + '/' + std::to_string(number[corner] + 1);
-    text += '\n';
-  }
-  out << text;
-}
-
 /// The unfolded mesh `refined` with corner UVs `uv` (in [0, 1]^2) in the format of `path`, and the
 /// checkerboard texture its material names (`NAME_checker.png`; for OBJ also `NAME.mtl`).
 template <class Mesh, class UVMap>
@@ -151,7 +81,7 @@ void write_unfolded_mesh(Output_files& files, const std::string& path, const Mes
   if(format == Mesh_format::obj)
   {
     const std::string material = sibling_path(path, ".mtl");
-    files.write(path, [&](std::ostream& out) { write_split_textured_obj(out, refined, uv, file_name(material)); });
+    files.write(path, [&](std::ostream& out) { IO::write_textured_obj(out, refined, uv, {file_name(material)}); });
     files.write(material, [&](std::ostream& out) { IO::write_texture_material(out, "unfolding", file_name(texture)); });
   }
   else if(format == Mesh_format::ply)

@@ -1067,9 +1067,8 @@ void declare_stage_options(CLI::App& app, Cut_job& job)
 void declare_output_options(CLI::App& app)
 {
   app.add_option("-o,--output", "the refined surface and its unfolding, UVs in [0, 1]^2 with the\n"
-                 "aspect kept, the format by the extension: .obj (v, vt, f v/vt, mtllib OUT.mtl;\n"
-                 "one v per vt: the seam vertices' copies after the surface's vertices), .ply\n"
-                 "(vertices split along the seam with s t, and per-corner texcoord), .gltf / .glb\n"
+                 "aspect kept, the format by the extension: .obj (v, vt, f v/vt, mtllib OUT.mtl),\n"
+                 ".ply (vertices split along the seam with s t, and per-corner texcoord), .gltf / .glb\n"
                  "(glTF 2.0); each with the texture OUT_checker.png beside")
     ->type_name("OUT")->required()->check(parsed_by(mesh_format_of, ""));
   app.add_option("--cut", "the cut-graph as OBJ polylines, one group per meridian and link path\n"

@@ -107,27 +107,6 @@ foreach(source ${SMCG_TEST_SOURCES})
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
-# The unfolded OBJ read back by meshio (Python; Debian's python3-meshio), whose model is one UV per
-# vertex. Debian installs meshio for its own interpreter, /usr/bin/python3, which is looked for
-# first (a python3 earlier in PATH, such as pyenv's, does not see Debian's modules).
-if(TARGET cut_graph)
-  find_program(SMCG_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-  find_program(SMCG_PYTHON3 NAMES python3)
-  set(SMCG_MESHIO_FOUND OFF)
-  if(SMCG_PYTHON3)
-    execute_process(COMMAND ${SMCG_PYTHON3} -c "import meshio" RESULT_VARIABLE smcg_meshio_result
-      OUTPUT_QUIET ERROR_QUIET)
-    if(smcg_meshio_result EQUAL 0)
-      set(SMCG_MESHIO_FOUND ON)
-    endif()
-  endif()
-  smcg_require(SMCG_MESHIO_FOUND "Python 3 with meshio" python3-meshio)
-  add_test(NAME test_cut_graph_meshio COMMAND ${SMCG_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cut_graph_meshio.py
-    $<TARGET_FILE:cut_graph> ${CMAKE_CURRENT_BINARY_DIR}/output ${SMCG_DEFAULT_MESH}
-    ${SMCG_CGAL_DATA_DIR}/elephant-with-holes.off)
-  set_tests_properties(test_cut_graph_meshio PROPERTIES TIMEOUT 600)
-endif()
-
 # Label `minimal`: the subset that scripts/test.sh also runs in a build without the optional
 # dependencies (SuiteSparse, Spectra, TBB all OFF), where the fallbacks are compiled: Eigen's
 # sparse solvers, the block Krylov eigen solver, serial loops.

@@ -1,7 +1,6 @@
 // The main job of the cut_graph program on real and generated meshes, for each join variant: the
 // OBJ it writes is read back; its faces over `vt` form one disk with no flipped triangle, its faces
-// over `v` (the seam copies of vertices named back to them) form a surface with the input's genus, boundaries and
-// area; the report holds every stage.
+// over `v` form a surface with the input's genus, boundaries and area; the report holds every stage.
 // Bad input and usage errors give their exit codes and never leave an output file.
 
 #include <Surface_mesh_cut_graph_test/cut_graph_program.h>
@@ -52,14 +51,11 @@ int run_cut_graph(const std::string& arguments, std::string* err = nullptr)
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
-// The unfolded OBJ: `v` the surface's vertices (without the seam copies the file has after them),
-// faces over v numbered by them.
 struct Unfolded_obj
 {
   std::vector<Point_3> v;
   std::vector<std::array<double, 2>> vt;
   std::vector<std::array<std::size_t, 3>> faces_v, faces_vt;
-  std::size_t seam_copies = 0;
 };
 
 Unfolded_obj read_unfolded_obj(const std::string& path)
@@ -89,14 +85,6 @@ Unfolded_obj read_unfolded_obj(const std::string& path)
       obj.faces_vt.push_back(ft);
     }
   }
-  // The v after the surface's are copies of seam vertices, named by the "# seam copies of:" line.
-  const std::vector<std::size_t> copy_of = seam_copies_of(path);
-  obj.seam_copies = copy_of.size();
-  const std::size_t surface_vertices = obj.v.size() - copy_of.size();
-  obj.v.resize(surface_vertices);
-  for(auto& f : obj.faces_v)
-    for(std::size_t& i : f)
-      if(i >= surface_vertices) i = copy_of[i - surface_vertices];
   return obj;
 }
 
@@ -135,8 +123,7 @@ void check_main_job(const std::string& mesh_path, const std::string& join, const
     << err;
 
   const Unfolded_obj obj = read_unfolded_obj(out);
-  // Faces over v (the seam copies named back to their vertices): the input surface, refined.
-  EXPECT_EQ(obj.v.size() + obj.seam_copies, obj.vt.size()); // one v per vt in the file (meshio needs it)
+  // Faces over v: the input surface, refined.
   const Surface_mesh surface = mesh_from(obj.v, obj.faces_v);
   const SMCG::Mesh_topology surface_topology = SMCG::compute_mesh_topology(surface);
   EXPECT_EQ(surface_topology.genus, topology.genus);

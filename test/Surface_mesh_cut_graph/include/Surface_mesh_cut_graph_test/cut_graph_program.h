@@ -65,22 +65,6 @@ struct Atlas_check
   }
 };
 
-/// The vertex (0-based) each seam copy of an unfolded OBJ copies, from its "# seam copies of:" line
-/// (1-based numbers): the OBJ has one v per vt, the copies after the surface's vertices.
-inline std::vector<std::size_t> seam_copies_of(const std::string& path)
-{
-  std::ifstream in(path);
-  const std::string tag = "# seam copies of:";
-  std::vector<std::size_t> copy_of;
-  for(std::string line; std::getline(in, line);)
-    if(line.rfind(tag, 0) == 0)
-    {
-      std::istringstream numbers(line.substr(tag.size()));
-      for(std::size_t i = 0; numbers >> i;) copy_of.push_back(i - 1);
-    }
-  return copy_of;
-}
-
 inline Atlas_check check_unfolded_obj(const std::string& path)
 {
   std::vector<Point_3> v, vt;
@@ -111,13 +95,6 @@ inline Atlas_check check_unfolded_obj(const std::string& path)
   Atlas_check check;
   check.faces = faces_v.size();
   Surface_mesh surface, over_uv;
-  // One v per vt in the file: the v after the surface's are copies of seam vertices, named back.
-  const std::vector<std::size_t> copy_of = seam_copies_of(path);
-  const std::size_t surface_vertices = v.size() - copy_of.size();
-  v.resize(surface_vertices);
-  for(auto& f : faces_v)
-    for(std::size_t& i : f)
-      if(i >= surface_vertices) i = copy_of[i - surface_vertices];
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(v, faces_v, surface);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(vt, faces_vt, over_uv);
   check.surface = CGAL::Surface_mesh_cut_graph::compute_mesh_topology(surface);
