@@ -5,7 +5,7 @@
 #ifndef SMCG_TOOLS_CUT_OUTPUTS_H
 #define SMCG_TOOLS_CUT_OUTPUTS_H
 
-#include "Arguments.h"
+#include "Command_registry.h"
 #include "Gltf_output.h"
 #include "Output_files.h"
 #include "Raster_output.h"

@@ -30,6 +30,7 @@ function(smcg_test_executable target)
   target_compile_definitions(${target} PRIVATE
     SMCG_CGAL_DATA_DIR="${SMCG_CGAL_DATA_DIR}"
     SMCG_DEFAULT_MESH="${SMCG_DEFAULT_MESH}"
+    SMCG_VERSION="${PROJECT_VERSION}"
     SMCG_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
     $<$<TARGET_EXISTS:cut_graph>:SMCG_CUT_GRAPH_EXECUTABLE="$<TARGET_FILE:cut_graph>">)
 endfunction()
