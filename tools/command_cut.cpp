@@ -221,6 +221,7 @@ void parse_member_options(const Parsed_options& arguments, Cut_job& job)
   else if(meridian == "middle") options.meridian = SMCG::Meridian_choice::middle;
   else throw Usage_error("--meridian must be shortest, sliced or middle, not '" + meridian + "'");
   options.snap_tolerance = number_option(arguments, "--snap", options.snap_tolerance, 0., 0.5);
+  options.vertex_move_deviation = number_option(arguments, "--move-deviation", options.vertex_move_deviation, 0., 0.5);
   const std::string link_paths = arguments.value("--link-paths", "geodesic");
   if(link_paths == "segment") options.straighten_links = false;
   else if(link_paths == "shortened") options.geodesic_links = false;
@@ -279,6 +280,7 @@ Json options_json(const Cut_job& job, const SMCG::Cut_graph_options& options)
   settings["meridian"] = SMCG::to_string(options.meridian);
   settings["link_paths"] = !options.straighten_links ? "segment" : options.geodesic_links ? "geodesic" : "shortened";
   settings["snap_tolerance"] = options.snap_tolerance;
+  settings["vertex_move_deviation"] = options.vertex_move_deviation;
   settings["linker"] = SMCG::linker_name(options.linker);
   if(options.linker == SMCG::Linker::dijkstra) settings["dijkstra_lambda"] = options.dijkstra_lambda;
   settings["edges_only"] = options.edges_only;
@@ -400,6 +402,7 @@ void add_member_json(Json& report, const ReebGraph& reeb, const Result& result, 
   cut_measures["turning_per_diagonal"] = measures.turning_per_diagonal;
   cut_measures["near_straight_share"] = measures.near_straight_share;
   cut_measures["smallest_angle_deg"] = measures.smallest_angle;
+  cut_measures["smallest_angle_at_cut_deg"] = measures.smallest_angle_at_cut;
   cut_measures["cut_edges"] = measures.cut_edges;
   cut_measures["branch_vertices"] = measures.branch_vertices;
   Json& schema = report["polygonal_schema"] = Json::object();
@@ -833,7 +836,7 @@ int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
               << "  cut measures: turning " << measures.turning_per_diagonal << " deg per diagonal, "
               << 100. * measures.near_straight_share << "% near-straight vertices, " << measures.cut_edges
               << " edges, " << measures.branch_vertices << " branch vertices, smallest angle "
-              << measures.smallest_angle << " deg\n"
+              << measures.smallest_angle << " deg (" << measures.smallest_angle_at_cut << " at the cut)\n"
               << "  unfolding (" << SMCG::parameterization_method_name(result.unfolding.method) << "): L2 stretch "
               << result.unfolding.distortion.l2_stretch << ", Linf stretch " << result.unfolding.distortion.linf_stretch
               << ", " << result.unfolding.distortion.flipped_triangles << " flipped triangles\n"
@@ -1033,6 +1036,9 @@ void declare_stage_options(CLI::App& app, Cut_job& job)
     ->type_name("CHOICE")->check(CLI::IsMember({"shortest", "sliced", "middle"}));
   app.add_option("--snap", "crossings closer than T (relative, along an edge) to a vertex snap to it\n"
                  "(default 0.05)")->type_name("T")->check(half_open_interval(0., 0.5));
+  app.add_option("--move-deviation", "vertices moved onto the cut where the mesh is curved may move the\n"
+                 "surface by D times the shortest edge at the vertex (default 0: only vertices\n"
+                 "of flat parts move, the surface stays as it was)")->type_name("D")->check(half_open_interval(0., 0.5));
   app.add_option("--link-paths", "link paths shortened to geodesics of the surface (default), shortened\n"
                  "within the faces they cross, or the pre-images of straight segments of the\n"
                  "embedding (the paper's)")

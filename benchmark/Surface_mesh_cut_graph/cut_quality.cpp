@@ -7,9 +7,10 @@
 // (of all faces and of the faces at the cut), stretch, flipped triangles, time.
 //
 //   cut_quality [--remesh] [--write DIR] [--methods M,...] [mesh ...]
-//   --methods    a subset of paper,strip,package,flat-moves,dijkstra,dijkstra-no-param,edges-only,
-//                edges-only-no-param,tree-cotree (flat-moves: the package with vertices moved onto the
-//                curves in flat parts only, Cut_graph_options::vertex_move_deviation = 0) (default: paper,package,dijkstra,dijkstra-no-param,tree-cotree)
+//   --methods    a subset of paper,strip,package,curved-moves,dijkstra,dijkstra-no-param,edges-only,
+//                edges-only-no-param,tree-cotree (curved-moves: the package with vertices also moved
+//                onto the link paths where the surface is curved, Cut_graph_options::vertex_move_deviation
+//                = 0.05, `cut_graph --move-deviation 0.05`) (default: paper,package,dijkstra,dijkstra-no-param,tree-cotree)
 //   --remesh     also cut two other meshings of each surface (isotropic remeshing at about the same
 //                vertex count, one Loop subdivision step) and print the distances between the cuts
 //   --write DIR  write every unfolding as DIR/NAME-METHOD[-MESHING].obj (v, vt, f v/vt), and with
@@ -78,7 +79,7 @@ Cut_run run_package(const Surface_mesh& input, const std::string& method)
     options.straighten_links = false;
   }
   if(method == "strip") options.geodesic_links = false;
-  if(method == "flat-moves") options.vertex_move_deviation = 0.;
+  if(method == "curved-moves") options.vertex_move_deviation = 0.05;
   if(method == "dijkstra") options.linker = SMCG::Linker::dijkstra;
   if(method == "dijkstra-no-param") options.linker = SMCG::Linker::dijkstra_without_parameterization;
   if(method == "edges-only" || method == "edges-only-no-param")
