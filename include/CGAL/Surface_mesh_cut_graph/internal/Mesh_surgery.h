@@ -564,22 +564,24 @@ private:
 
   // A run within the move tolerance only, or any run when moves are on, moves its vertex to its
   // crossing nearest to the vertex (`nearest`), if it may (`moving`). Returns false when the run
-  // needs a move (an item beyond the snapping tolerance) that it cannot make. A pinned run (at a
-  // vertex the curve passes through or ends at anyway) needs none: its items snap to the vertex.
+  // needs a move (an item beyond the snapping tolerance) that it cannot make. A run whose curve
+  // passes through the vertex anyway (pinned: it is forced there or ends there; or one of its items
+  // snaps) needs none: all its items snap to the vertex.
   bool choose_move(const Run& run, bool is_pinned, std::size_t& nearest, bool& moving)
   {
     const std::vector<Item>& its = m_items[run.curve];
     const std::size_t n = its.size();
-    bool needs_move = false;
+    bool has_far_item = false;
     double nearest_distance = 2.;
     for(std::size_t k = 0; k < run.size; ++k)
     {
       const std::size_t idx = (run.first + k) % n;
       if(its[idx].forced != m_null_vertex) continue;
       const double d = distance_to(its[idx], run.v);
-      needs_move |= d >= m_options.snap_tolerance && !is_pinned; // a pinned vertex is on the curve anyway
+      has_far_item |= d >= m_options.snap_tolerance;
       if(d < nearest_distance) { nearest_distance = d; nearest = idx; }
     }
+    const bool needs_move = has_far_item && !is_pinned && nearest_distance >= m_options.snap_tolerance;
     if(m_options.move_tolerance > 0. && !is_pinned && nearest < n && !is_border(run.v, m_tm) &&
        has_only_run_points_at_vertex(run))
     {
