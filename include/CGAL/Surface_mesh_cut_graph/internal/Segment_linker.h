@@ -279,8 +279,8 @@ private:
     link.vp = link.vq = GT::null_vertex();
     for(const auto& ap : a_points)
     {
-      const Segment_tree::Nearest nq = t_tree.nearest(ap.first);
-      if(nq.squared_distance >= best) continue;
+      const Segment_tree::Nearest nq = t_tree.nearest(ap.first, best);
+      if(nq.id >= t_segments.size()) continue;
       best = nq.squared_distance;
       const halfedge_descriptor e = t_halfedges[nq.id];
       link.vp = ap.second;
@@ -291,8 +291,8 @@ private:
     }
     for(std::size_t k = 0; k < t_segments.size() && !a_tree.empty(); ++k)
     {
-      const Segment_tree::Nearest np = a_tree.nearest(t_segments[k].b);
-      if(np.squared_distance >= best) continue;
+      const Segment_tree::Nearest np = a_tree.nearest(t_segments[k].b, best);
+      if(np.id >= a_segments.size()) continue;
       best = np.squared_distance;
       const halfedge_descriptor e = a_halfedges[np.id];
       vertex_descriptor first = (np.t < 0.5) ? source(e, m_tm) : target(e, m_tm);

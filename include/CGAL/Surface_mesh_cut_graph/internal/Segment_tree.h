@@ -29,38 +29,42 @@ public:
   {
     m_segments = std::move(segments);
     m_nodes.clear();
-    m_order.resize(m_segments.size());
-    for(std::size_t i = 0; i < m_order.size(); ++i) m_order[i] = i;
+    m_nodes.reserve(m_segments.size() / 2 + 1);
     if(!m_segments.empty()) build_node(0, m_segments.size());
   }
   bool empty() const { return m_segments.empty(); }
-  const Segment& segment(std::size_t i) const { return m_segments[i]; }
 
-  /// Nearest segment to p (index into the segment list, parameter from a to b, squared distance).
-  Nearest nearest(const std::array<double, 2>& p) const
+  /// Nearest segment to p closer than sqrt(bound) (its `id`, parameter from a to b,
+  /// squared distance); `id` is `max()` if no segment is that close. A bound prunes the search, so
+  /// that closest-pair loops pass their best distance so far.
+  Nearest nearest(const std::array<double, 2>& p,
+                  double bound = std::numeric_limits<double>::infinity()) const
   {
     Nearest best;
+    best.squared_distance = bound;
     if(m_nodes.empty()) return best;
-    std::vector<std::size_t> stack(1, 0);
-    while(!stack.empty())
+    // Depth-first with the nearer child first; the depth is at most log2(m) + 1 (median splits).
+    std::array<std::size_t, 2 * 64> stack;
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while(top != 0)
     {
-      const Node& node = m_nodes[stack.back()];
-      stack.pop_back();
+      const Node& node = m_nodes[stack[--top]];
       if(box_distance(node, p) >= best.squared_distance) continue;
       if(node.left == npos)
       {
         for(std::size_t k = node.begin; k < node.end; ++k)
         {
-          const Segment& s = m_segments[m_order[k]];
+          const Segment& s = m_segments[k];
           double t;
           const double d = point_segment(p, s.a, s.b, t);
-          if(d < best.squared_distance) { best.squared_distance = d; best.t = t; best.id = m_order[k]; }
+          if(d < best.squared_distance) { best.squared_distance = d; best.t = t; best.id = s.id; }
         }
         continue;
       }
       const double dl = box_distance(m_nodes[node.left], p), dr = box_distance(m_nodes[node.right], p);
-      if(dl < dr) { stack.push_back(node.right); stack.push_back(node.left); }
-      else { stack.push_back(node.left); stack.push_back(node.right); }
+      if(dl < dr) { stack[top++] = node.right; stack[top++] = node.left; }
+      else { stack[top++] = node.left; stack[top++] = node.right; }
     }
     return best;
   }
@@ -101,7 +105,7 @@ private:
     node.hi[0] = node.hi[1] = -std::numeric_limits<double>::infinity();
     for(std::size_t k = begin; k < end; ++k)
     {
-      const Segment& s = m_segments[m_order[k]];
+      const Segment& s = m_segments[k];
       for(int c = 0; c < 2; ++c)
       {
         node.lo[c] = std::min(node.lo[c], std::min(s.a[c], s.b[c]));
@@ -112,12 +116,11 @@ private:
     {
       const int axis = (node.hi[0] - node.lo[0] >= node.hi[1] - node.lo[1]) ? 0 : 1;
       const std::size_t middle = begin + (end - begin) / 2;
-      std::nth_element(m_order.begin() + static_cast<std::ptrdiff_t>(begin),
-                       m_order.begin() + static_cast<std::ptrdiff_t>(middle),
-                       m_order.begin() + static_cast<std::ptrdiff_t>(end),
-                       [&](std::size_t x, std::size_t y) {
-                         return m_segments[x].a[axis] + m_segments[x].b[axis] <
-                                m_segments[y].a[axis] + m_segments[y].b[axis];
+      std::nth_element(m_segments.begin() + static_cast<std::ptrdiff_t>(begin),
+                       m_segments.begin() + static_cast<std::ptrdiff_t>(middle),
+                       m_segments.begin() + static_cast<std::ptrdiff_t>(end),
+                       [axis](const Segment& x, const Segment& y) {
+                         return x.a[axis] + x.b[axis] < y.a[axis] + y.b[axis];
                        });
       node.left = build_node(begin, middle);
       node.right = build_node(middle, end);
@@ -127,7 +130,6 @@ private:
   }
 
   std::vector<Segment> m_segments;
-  std::vector<std::size_t> m_order;
   std::vector<Node> m_nodes;
 };
 
