@@ -470,6 +470,84 @@ TEST(Handle_cutter_data_set, AlongEdgesOnEveryMeshOfGenusAtLeastOne)
   EXPECT_GE(4 * along, 3 * meshes); // at least three quarters
 }
 
+// The faces of M* with a corner on a meridian: their smallest angle (degrees) and how many have
+// one under 5 degrees; and the fewest edges on one side of an open meridian.
+struct Meridian_faces { double smallest_angle = 180.; std::size_t under_5 = 0, fewest_open_side_edges = 0; };
+
+template <class Cutter>
+Meridian_faces meridian_faces(const Cutter& cutter)
+{
+  const Surface_mesh& m = cutter.mesh();
+  auto vpm = get(CGAL::vertex_point, m);
+  std::set<Surface_mesh::Vertex_index> on_meridian;
+  std::map<std::pair<std::size_t, bool>, std::size_t> side_edges;
+  for(auto h : halfedges(m))
+    if(CGAL::is_border(h, m) && cutter.label(h).kind == SMCG::Boundary_label::meridian)
+    {
+      on_meridian.insert(source(h, m));
+      on_meridian.insert(target(h, m));
+      ++side_edges[{cutter.label(h).index, cutter.label(h).is_reversed}];
+    }
+  Meridian_faces result;
+  result.fewest_open_side_edges = std::numeric_limits<std::size_t>::max();
+  for(const auto& entry : side_edges)
+    if(!cutter.cuts()[entry.first.first].is_closed)
+      result.fewest_open_side_edges = (std::min)(result.fewest_open_side_edges, entry.second);
+  for(auto f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    const auto a = source(h, m), b = target(h, m), c = target(next(h, m), m);
+    if(!on_meridian.count(a) && !on_meridian.count(b) && !on_meridian.count(c)) continue;
+    const Point_3 p[3] = {get(vpm, a), get(vpm, b), get(vpm, c)};
+    double smallest = 180.;
+    for(int k = 0; k < 3; ++k)
+      smallest = (std::min)(smallest, CGAL::approximate_angle(p[(k + 1) % 3], p[k], p[(k + 2) % 3]));
+    result.smallest_angle = (std::min)(result.smallest_angle, smallest);
+    result.under_5 += smallest < 5. ? 1 : 0;
+  }
+  return result;
+}
+
+// A run of crossings near a vertex that the meridian passes through anyway snaps whole (up to
+// `vertex_move_tolerance`), so no kink and no sliver is left beside it: never a thinner face along
+// the meridians than with snaps within `snap_tolerance` only, fewer thin faces overall, and a
+// meridian between two boundaries (b9_mesh) keeps a vertex inside each side.
+TEST(Handle_cutter_data_set, PinnedSnapsLeaveNoSliversBesideTheMeridians)
+{
+  std::size_t under_5[2] = {0, 0};
+  bool some_open = false;
+  for(const std::string name : {"eight.off", "elephant.off", "knot1.off", "b9_mesh.off"})
+  {
+    SCOPED_TRACE(name);
+    Surface_mesh tm;
+    ASSERT_TRUE(read_mesh(cgal_data_path(name), tm));
+    const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
+    auto f = height(tm);
+    SMCG::Reeb_graph_2_manifold<Surface_mesh, Height_map<Surface_mesh> > reeb(tm, f);
+    Meridian_faces measured[2];
+    for(int pinned = 0; pinned < 2; ++pinned)
+    {
+      SMCG::Handle_cutter_options options;
+      options.vertex_move_tolerance = pinned ? SMCG::default_move_tolerance : 0.;
+      SMCG::Handle_cutter<Surface_mesh, Height_map<Surface_mesh> > cutter(reeb, options);
+      check_cutter<Surface_mesh>(cutter, input, PMP::area(tm), name + (pinned ? " pinned" : " snaps only"));
+      measured[pinned] = meridian_faces(cutter);
+      under_5[pinned] += measured[pinned].under_5;
+      if(measured[pinned].fewest_open_side_edges != std::numeric_limits<std::size_t>::max())
+      {
+        some_open = true;
+        EXPECT_GE(measured[pinned].fewest_open_side_edges, 2u);
+      }
+    }
+    std::cout << "  " << name << ": smallest angle at the meridians " << measured[0].smallest_angle << " -> "
+              << measured[1].smallest_angle << " degrees, faces under 5 degrees " << measured[0].under_5 << " -> "
+              << measured[1].under_5 << "\n";
+    EXPECT_GE(measured[1].smallest_angle, measured[0].smallest_angle - 1e-9);
+  }
+  EXPECT_TRUE(some_open);
+  EXPECT_LT(under_5[1], under_5[0]);
+}
+
 // A genus-0 mesh of many components (boeing.off): nothing to cut, M* is the input.
 TEST(Handle_cutter_data_set, GenusZeroManyComponents)
 {

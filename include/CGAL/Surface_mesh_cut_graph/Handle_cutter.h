@@ -79,10 +79,9 @@ struct Handle_cutter_options
   /// Where a contour crosses an edge closer than this (relative parameter) to an interior vertex,
   /// the vertex may move onto the contour along that edge (f and its input location follow) instead
   /// of the contour bending to it, so that no sliver is left (see `vertex_move_deviation`); a crossing
-  /// that close to a vertex the contour passes through or ends at anyway snaps to it. 0 (the
-  /// default): crossings snap within `snap_tolerance` only, and a meridian between two boundaries
-  /// keeps the crossings next to its ends.
-  double vertex_move_tolerance = 0.;
+  /// that close to a vertex the contour passes through anyway snaps to it. 0: crossings snap within
+  /// `snap_tolerance` only.
+  double vertex_move_tolerance = default_move_tolerance;
   /// How far such a move may move the surface, relative to the shortest edge at the vertex; 0: only
   /// moves that leave the surface as it was.
   double vertex_move_deviation = default_move_deviation;

@@ -549,7 +549,7 @@ private:
     if(!ok) return false;
     std::size_t nearest = n;
     bool moving = false;
-    if(!choose_move(run, forced_here || holds_end, nearest, moving))
+    if(!choose_move(run, forced_here, holds_end && !forced_here, nearest, moving))
       return demote(run);
     if(moving)
     {
@@ -565,9 +565,11 @@ private:
   // A run within the move tolerance only, or any run when moves are on, moves its vertex to its
   // crossing nearest to the vertex (`nearest`), if it may (`moving`). Returns false when the run
   // needs a move (an item beyond the snapping tolerance) that it cannot make. A run whose curve
-  // passes through the vertex anyway (pinned: it is forced there or ends there; or one of its items
-  // snaps) needs none: all its items snap to the vertex.
-  bool choose_move(const Run& run, bool is_pinned, std::size_t& nearest, bool& moving)
+  // passes through the vertex anyway (pinned: it is forced there, as at the vertex ends of a link
+  // path; or one of its items snaps) needs none: all its items snap to the vertex. A run that holds
+  // an end of an open curve on an edge (`holds_free_end`) is never pinned, so that a short curve
+  // between two boundaries keeps its crossings and a vertex inside.
+  bool choose_move(const Run& run, bool is_pinned, bool holds_free_end, std::size_t& nearest, bool& moving)
   {
     const std::vector<Item>& its = m_items[run.curve];
     const std::size_t n = its.size();
@@ -581,7 +583,8 @@ private:
       has_far_item |= d >= m_options.snap_tolerance;
       if(d < nearest_distance) { nearest_distance = d; nearest = idx; }
     }
-    const bool needs_move = has_far_item && !is_pinned && nearest_distance >= m_options.snap_tolerance;
+    const bool needs_move =
+        has_far_item && (holds_free_end || (!is_pinned && nearest_distance >= m_options.snap_tolerance));
     if(m_options.move_tolerance > 0. && !is_pinned && nearest < n && !is_border(run.v, m_tm) &&
        has_only_run_points_at_vertex(run))
     {
