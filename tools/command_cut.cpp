@@ -722,6 +722,59 @@ std::size_t run_family(const Cut_job& job, Family& family, Result& result, std::
   return selected;
 }
 
+// The picture of the Reeb graph of f (--svg-reeb).
+template <class ReebGraph>
+std::string reeb_graph_svg(const Cut_job& job, const ReebGraph& reeb, long genus)
+{
+  std::ostringstream svg;
+  svg.precision(6);
+  SMCG::IO::write_reeb_graph_svg(svg, reeb, {std::filesystem::path(job.path).filename().string() + ": the Reeb graph of f = " +
+                                               job.function + ", " + std::to_string(reeb.number_of_nodes()) + " nodes, " +
+                                               std::to_string(reeb.number_of_arcs()) + " arcs, " +
+                                               std::to_string(reeb.number_of_loops()) + " loops (blue), genus " +
+                                               std::to_string(genus),
+                                             "black: minima and maxima, red: branchings, white: contours; "
+                                             "f grows upwards"});
+  return svg.str();
+}
+
+// The summary of a connected mesh on standard output: one line per stage.
+template <class ReebGraph>
+void print_summary(const Cut_job& job, const ReebGraph& reeb, const Result& result, const SMCG::Cut_graph_options& options,
+                   const SMCG::Cut_measures& measures, std::size_t selected, std::size_t members,
+                   std::chrono::steady_clock::time_point start)
+{
+  const auto& in = result.input_topology;
+  const auto& statistics = result.cut_graph.statistics;
+  std::cout << job.path << ": " << in.vertices << " vertices, genus " << in.genus << ", " << in.boundaries
+            << " boundaries\n"
+            << "  f = " << job.function << "; Reeb graph: " << reeb.number_of_nodes() << " nodes, "
+            << reeb.number_of_arcs() << " arcs, " << reeb.number_of_loops() << " loops\n"
+            << "  " << result.handle_cuts.size() << " handle cuts -> M*: genus " << result.genus0_topology.genus
+            << ", " << result.genus0_topology.boundaries << " boundaries\n"
+            << "  " << statistics.link_paths << " link paths (" << SMCG::link_variant_name(options.join)
+            << ", " << statistics.bifurcations << " bifurcations), cut length " << statistics.cut_length << "\n"
+            << "  polygonal schema (" << result.schema.number_of_sides()
+            << " sides): " << abbreviated(result.schema.to_string()) << "\n"
+            << "  disk: Euler characteristic " << result.disk_topology.euler_characteristic << ", "
+            << result.disk_topology.boundaries << " boundary\n"
+            << "  cut measures: turning " << measures.turning_per_diagonal << " deg per diagonal, "
+            << 100. * measures.near_straight_share << "% near-straight vertices, " << measures.cut_edges
+            << " edges, " << measures.branch_vertices << " branch vertices, smallest angle "
+            << measures.smallest_angle << " deg (" << measures.smallest_angle_at_cut << " at the cut)\n"
+            << "  unfolding (" << SMCG::parameterization_method_name(result.unfolding.method) << "): L2 stretch "
+            << result.unfolding.distortion.l2_stretch << ", Linf stretch " << result.unfolding.distortion.linf_stretch
+            << ", " << result.unfolding.distortion.flipped_triangles << " flipped triangles\n"
+            << (result.unfolding.has_fallen_back() ? "  note: " + result.unfolding.fallback_reason + "\n" : "")
+            << (statistics.cotangent_fallbacks > 0 ? "  note: " + cotangent_fallback_note(statistics) + "\n" : "")
+            << (job.select ? "  selected member " + std::to_string(selected) + " of " + std::to_string(members) +
+                               " by " + SMCG::member_criterion_name(job.selection.criterion) + " (" +
+                               SMCG::to_string(options.meridian) + " meridians, " +
+                               SMCG::embedding_schedule_name(options.schedule) + " schedule)\n"
+                           : std::string())
+            << "  total " << SMCG::internal::milliseconds_since(start) << " ms\n";
+}
+
 // One connected component: the cut-graph family of the whole mesh, one disk.
 int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
                std::chrono::steady_clock::time_point start, const Progress& progress)
@@ -785,20 +838,7 @@ int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
   views.legend = member_legend(job, result, refined.number_of_faces());
   if(job.svg_stretch) views.face_stretch = face_stretches(refined, uv);
   if(!job.seam_ply.empty()) views.vertex_field = field_on_refined_mesh(mesh, f, refined);
-  if(!job.svg_reeb.empty())
-  {
-    const auto& reeb = family->reeb_graph();
-    std::ostringstream svg;
-    svg.precision(6);
-    SMCG::IO::write_reeb_graph_svg(svg, reeb, {std::filesystem::path(path).filename().string() + ": the Reeb graph of f = " +
-                                                 job.function + ", " + std::to_string(reeb.number_of_nodes()) + " nodes, " +
-                                                 std::to_string(reeb.number_of_arcs()) + " arcs, " +
-                                                 std::to_string(reeb.number_of_loops()) + " loops (blue), genus " +
-                                                 std::to_string(result.input_topology.genus),
-                                               "black: minima and maxima, red: branchings, white: contours; "
-                                               "f grows upwards"});
-    views.reeb_svg = svg.str();
-  }
+  if(!job.svg_reeb.empty()) views.reeb_svg = reeb_graph_svg(job, family->reeb_graph(), result.input_topology.genus);
 
   Json report = Json::object();
   add_versions(report);
@@ -816,39 +856,7 @@ int run_single(const Cut_job& job, Surface_mesh& mesh, const Input_notes& notes,
   }
   write_outputs(job, refined, uv, result.cut_graph.polylines, views, report, result.input_topology.vertices, gallery);
 
-  if(!job.quiet)
-  {
-    const auto& in = result.input_topology;
-    const auto& reeb = family->reeb_graph();
-    const auto& statistics = result.cut_graph.statistics;
-    std::cout << path << ": " << in.vertices << " vertices, genus " << in.genus << ", " << in.boundaries
-              << " boundaries\n"
-              << "  f = " << job.function << "; Reeb graph: " << reeb.number_of_nodes() << " nodes, "
-              << reeb.number_of_arcs() << " arcs, " << reeb.number_of_loops() << " loops\n"
-              << "  " << result.handle_cuts.size() << " handle cuts -> M*: genus " << result.genus0_topology.genus
-              << ", " << result.genus0_topology.boundaries << " boundaries\n"
-              << "  " << statistics.link_paths << " link paths (" << SMCG::link_variant_name(options.join)
-              << ", " << statistics.bifurcations << " bifurcations), cut length " << statistics.cut_length << "\n"
-              << "  polygonal schema (" << result.schema.number_of_sides()
-              << " sides): " << abbreviated(result.schema.to_string()) << "\n"
-              << "  disk: Euler characteristic " << result.disk_topology.euler_characteristic << ", "
-              << result.disk_topology.boundaries << " boundary\n"
-              << "  cut measures: turning " << measures.turning_per_diagonal << " deg per diagonal, "
-              << 100. * measures.near_straight_share << "% near-straight vertices, " << measures.cut_edges
-              << " edges, " << measures.branch_vertices << " branch vertices, smallest angle "
-              << measures.smallest_angle << " deg (" << measures.smallest_angle_at_cut << " at the cut)\n"
-              << "  unfolding (" << SMCG::parameterization_method_name(result.unfolding.method) << "): L2 stretch "
-              << result.unfolding.distortion.l2_stretch << ", Linf stretch " << result.unfolding.distortion.linf_stretch
-              << ", " << result.unfolding.distortion.flipped_triangles << " flipped triangles\n"
-              << (result.unfolding.has_fallen_back() ? "  note: " + result.unfolding.fallback_reason + "\n" : "")
-              << (statistics.cotangent_fallbacks > 0 ? "  note: " + cotangent_fallback_note(statistics) + "\n" : "")
-              << (job.select ? "  selected member " + std::to_string(selected) + " of " + std::to_string(members.size()) +
-                                 " by " + SMCG::member_criterion_name(job.selection.criterion) + " (" +
-                                 SMCG::to_string(options.meridian) + " meridians, " +
-                                 SMCG::embedding_schedule_name(options.schedule) + " schedule)\n"
-                             : std::string())
-              << "  total " << SMCG::internal::milliseconds_since(start) << " ms\n";
-  }
+  if(!job.quiet) print_summary(job, family->reeb_graph(), result, options, measures, selected, members.size(), start);
   return success;
 }
 
@@ -886,30 +894,52 @@ Json chart_json(const SMCG::Cut_graph_chart<Surface_mesh>& chart, const Cut_job&
   return j;
 }
 
+// Why the options do not apply to a mesh of several components (each cut on its own), or "".
+std::string atlas_refusal(const Cut_job& job, const std::string& components)
+{
+  if(!job.svg_reeb.empty())
+    return "--svg-reeb draws the Reeb graph of a connected mesh, and this one has " + components +
+           " (cut_graph reeb draws the graph of them all)";
+  if(job.family_size > 0 || job.search || !job.gallery.empty() || job.selection.criterion == SMCG::Member_criterion::mix)
+    return "the mesh has " + components + ", each cut on its own: --family, --search, --gallery and --select "
+           "mix:LAMBDA apply to a connected mesh (--select length, l2 or linf picks the best standard member of each "
+           "component)";
+  if(names_vertices(job.function) || job.options.join == SMCG::Link_variant::source_point)
+    return "the mesh has " + components + ", each cut on its own: vertex indices in --function or --join source: "
+           "would name a vertex of one component only (use the defaults, or --function file:PATH with one value per "
+           "vertex)";
+  return std::string();
+}
+
+// The summary of an atlas on standard output: one line per chart.
+void print_atlas_summary(const Cut_job& job, const SMCG::Cut_graph_atlas<Surface_mesh>& atlas, std::size_t vertices,
+                         const std::string& components, std::chrono::steady_clock::time_point start)
+{
+  std::cout << job.path << ": " << vertices << " vertices, " << components << ": an atlas of " << atlas.charts.size()
+            << " charts in the unit square (margin " << job.margin << ")\n";
+  for(std::size_t c = 0; c < atlas.charts.size(); ++c)
+  {
+    const Result& r = atlas.charts[c]->result;
+    std::cout << "  component " << c << ": " << r.input_topology.faces << " faces, genus " << r.input_topology.genus
+              << ", " << r.input_topology.boundaries << " boundaries; " << r.handle_cuts.size()
+              << " handle cuts, cut length " << r.cut_graph.statistics.cut_length << ", schema ("
+              << r.schema.number_of_sides() << " sides) " << abbreviated(r.schema.to_string()) << "; L2 stretch "
+              << r.unfolding.distortion.l2_stretch << ", " << r.unfolding.distortion.flipped_triangles
+              << " flipped triangles\n";
+  }
+  std::cout << "  total " << SMCG::internal::milliseconds_since(start) << " ms\n";
+}
+
 // Several connected components: each cut and unfolded on its own, the charts packed (the atlas).
 int run_atlas(const Cut_job& job, const Surface_mesh& mesh, const SMCG::Mesh_topology& topology,
               const Input_notes& notes, std::chrono::steady_clock::time_point start, const Progress& progress)
 {
   const std::string& path = job.path;
   const std::string components = std::to_string(topology.components) + " connected components";
-  if(!job.svg_reeb.empty())
+  const std::string refusal = atlas_refusal(job, components);
+  if(!refusal.empty())
   {
-    std::cerr << "cut_graph: " << path << ": --svg-reeb draws the Reeb graph of a connected mesh, and this one has "
-              << components << " (cut_graph reeb draws the graph of them all)\n";
-    return bad_input;
-  }
-  if(job.family_size > 0 || job.search || !job.gallery.empty() || job.selection.criterion == SMCG::Member_criterion::mix)
-  {
-    std::cerr << "cut_graph: " << path << ": the mesh has " << components << ", each cut on its own: --family, "
-              << "--search, --gallery and --select mix:LAMBDA apply to a connected mesh (--select length, l2 or "
-              << "linf picks the best standard member of each component)\n";
-    return bad_input;
-  }
-  if(names_vertices(job.function) || job.options.join == SMCG::Link_variant::source_point)
-  {
-    std::cerr << "cut_graph: " << path << ": the mesh has " << components << ", each cut on its own: "
-              << "vertex indices in --function or --join source: would name a vertex of one component only "
-              << "(use the defaults, or --function file:PATH with one value per vertex)\n";
+    std::cerr << "cut_graph: " << path << ": " << refusal << "\n";
     return bad_input;
   }
   // file:PATH gives one value per vertex of the whole mesh: read once, each component takes its own.
@@ -977,22 +1007,7 @@ int run_atlas(const Cut_job& job, const Surface_mesh& mesh, const SMCG::Mesh_top
   if(job.svg_stretch) views.face_stretch = face_stretches(atlas.refined_mesh, uv);
   write_outputs(job, atlas.refined_mesh, uv, atlas.polylines, views, report, topology.vertices);
 
-  if(!job.quiet)
-  {
-    std::cout << path << ": " << topology.vertices << " vertices, " << components << ": an atlas of "
-              << atlas.charts.size() << " charts in the unit square (margin " << job.margin << ")\n";
-    for(std::size_t c = 0; c < atlas.charts.size(); ++c)
-    {
-      const Result& r = atlas.charts[c]->result;
-      std::cout << "  component " << c << ": " << r.input_topology.faces << " faces, genus " << r.input_topology.genus
-                << ", " << r.input_topology.boundaries << " boundaries; " << r.handle_cuts.size()
-                << " handle cuts, cut length " << r.cut_graph.statistics.cut_length << ", schema ("
-                << r.schema.number_of_sides() << " sides) " << abbreviated(r.schema.to_string()) << "; L2 stretch "
-                << r.unfolding.distortion.l2_stretch << ", " << r.unfolding.distortion.flipped_triangles
-                << " flipped triangles\n";
-    }
-    std::cout << "  total " << SMCG::internal::milliseconds_since(start) << " ms\n";
-  }
+  if(!job.quiet) print_atlas_summary(job, atlas, topology.vertices, components, start);
   return success;
 }
 

@@ -789,14 +789,21 @@ private:
                       "the link paths through the source point, a tree of shortest paths side by side, cross " +
                           std::to_string(crossings) + " edges of M*");
     const Clock::time_point t1 = Clock::now();
-    internal::Surgery_options surgery;
-    surgery.snap_tolerance = options.snap_tolerance;
-    surgery.move_tolerance = options.vertex_move_tolerance;
-    surgery.move_deviation = options.vertex_move_deviation;
+    internal::Surgery_options surgery = surgery_options(options);
     surgery.open_curves_may_share_ends = true;
     disk.insert_and_cut(curves, surgery);
     stats.surgery_ms += internal::milliseconds_since(t1);
     return true;
+  }
+
+  // How the link paths are inserted: the snapping and moving tolerances of the options.
+  static internal::Surgery_options surgery_options(const Options& options)
+  {
+    internal::Surgery_options surgery;
+    surgery.snap_tolerance = options.snap_tolerance;
+    surgery.move_tolerance = options.vertex_move_tolerance;
+    surgery.move_deviation = options.vertex_move_deviation;
+    return surgery;
   }
 
   // The growth guard (`Cut_graph_builder_options::maximum_growth`) on a disk of `size` vertices
@@ -893,9 +900,7 @@ void Cut_graph_builder<TriangleMesh, VertexPointMap>::build(const Options& optio
     linker_options.embed_before_every_link = options.schedule == Embedding_schedule::paper;
     linker_options.straighten_links = options.straighten_links;
     linker_options.geodesic_links = options.geodesic_links;
-    linker_options.snap_tolerance = options.snap_tolerance;
-    linker_options.move_tolerance = options.vertex_move_tolerance;
-    linker_options.move_deviation = options.vertex_move_deviation;
+    linker_options.surgery = surgery_options(options);
     auto embed = [&](std::size_t loop_index, bool first, bool& solved) {
       return embed_disk(disk, disk_vertex, loop_index, first, options.weights, solved);
     };

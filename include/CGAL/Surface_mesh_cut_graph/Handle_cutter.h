@@ -402,8 +402,7 @@ private:
     void after_split_edge(vertex_descriptor v, vertex_descriptor a, vertex_descriptor b, double t)
     {
       TriangleMesh& tm = *self->work_;
-      put(self->values_, v, (1. - t) * get(self->values_, a) + t * get(self->values_, b));
-      put(self->locations_, v, self->interpolate(get(self->locations_, a), get(self->locations_, b), t));
+      set_between(v, a, b, t);
       // A split border edge: the new border piece inherits the label and partner of the old one.
       std::vector<halfedge_descriptor> border;
       for(halfedge_descriptor h : halfedges_around_target(v, tm))
@@ -420,8 +419,11 @@ private:
     }
     void before_vertex_move(vertex_descriptor v, halfedge_descriptor e, double t)
     {
-      const TriangleMesh& tm = *self->work_;
-      const vertex_descriptor a = source(e, tm), b = target(e, tm);
+      set_between(v, source(e, *self->work_), target(e, *self->work_), t);
+    }
+    // f and the input location of v: those of the point (1 - t) a + t b.
+    void set_between(vertex_descriptor v, vertex_descriptor a, vertex_descriptor b, double t)
+    {
       put(self->values_, v, (1. - t) * get(self->values_, a) + t * get(self->values_, b));
       put(self->locations_, v, self->interpolate(get(self->locations_, a), get(self->locations_, b), t));
     }

@@ -567,8 +567,8 @@ private:
   // needs a move (an item beyond the snapping tolerance) that it cannot make. A run whose curve
   // passes through the vertex anyway (pinned: it is forced there, as at the vertex ends of a link
   // path; or one of its items snaps) needs none: all its items snap to the vertex. A run that holds
-  // an end of an open curve on an edge (`holds_free_end`) is never pinned, so that a short curve
-  // between two boundaries keeps its crossings and a vertex inside.
+  // an end of an open curve on an edge (`holds_free_end`) pins only if it holds less than half of the
+  // curve, so that a short curve between two boundaries keeps a vertex inside.
   bool choose_move(const Run& run, bool is_pinned, bool holds_free_end, std::size_t& nearest, bool& moving)
   {
     const std::vector<Item>& its = m_items[run.curve];
@@ -583,8 +583,11 @@ private:
       has_far_item |= d >= m_options.snap_tolerance;
       if(d < nearest_distance) { nearest_distance = d; nearest = idx; }
     }
+    // An end run that takes less than half of its curve pins: the run at the other end cannot take
+    // the rest, so a crossing is left inside.
+    const bool pinned_end = holds_free_end && 2 * run.size < n;
     const bool needs_move =
-        has_far_item && (holds_free_end || (!is_pinned && nearest_distance >= m_options.snap_tolerance));
+        has_far_item && (holds_free_end ? !pinned_end : !is_pinned && nearest_distance >= m_options.snap_tolerance);
     if(m_options.move_tolerance > 0. && !is_pinned && nearest < n && !is_border(run.v, m_tm) &&
        has_only_run_points_at_vertex(run))
     {

@@ -38,11 +38,7 @@ struct Segment_linker_options
   bool embed_before_every_link = true;            // the paper's schedule
   bool straighten_links = true;
   bool geodesic_links = true; // flips over interior vertices (see `Straightening_options::flip_rounds`)
-  double snap_tolerance = default_snap_tolerance;
-  /// See `Surgery_options::move_tolerance`.
-  double move_tolerance = 0.;
-  /// See `Surgery_options::move_deviation`.
-  double move_deviation = 0.;
+  Surgery_options surgery;     // of the inserted link paths
 };
 
 /// Links the loops of the working disk one by one: embed the disk in the plane when the schedule
@@ -146,16 +142,12 @@ private:
     if(m_options.straighten_links)
     {
       Straightening_options straightening;
-      straightening.border_clearance = (std::max)(straightening.border_clearance, 1.01 * m_options.snap_tolerance);
+      straightening.border_clearance = (std::max)(straightening.border_clearance, 1.01 * m_options.surgery.snap_tolerance);
       if(!m_options.geodesic_links) straightening.flip_rounds = 0;
       if(straighten_curve(m_tm, m_disk.vertex_point_map(), link.curve, straightening)) ++m_stats.straightened_links;
     }
     const Clock::time_point t1 = Clock::now();
-    Surgery_options surgery;
-    surgery.snap_tolerance = m_options.snap_tolerance;
-    surgery.move_tolerance = m_options.move_tolerance;
-    surgery.move_deviation = m_options.move_deviation;
-    m_disk.insert_and_cut(std::vector<Surface_curve<TriangleMesh> >(1, link.curve), surgery);
+    m_disk.insert_and_cut(std::vector<Surface_curve<TriangleMesh> >(1, link.curve), m_options.surgery);
     m_uv_fresh = false;
     if(m_options.embed_before_every_link) m_uv_valid = false;
     m_stats.surgery_ms += milliseconds_since(t1);
@@ -189,7 +181,7 @@ private:
   {
     vertex_descriptor vp_other = GT::null_vertex(), vq_other = GT::null_vertex();
     find_closest_pair(link, vp_other, vq_other);
-    Segment_tracer<TriangleMesh, LabelMap> tracer(m_disk, m_options.snap_tolerance);
+    Segment_tracer<TriangleMesh, LabelMap> tracer(m_disk, m_options.surgery.snap_tolerance);
     // Two copies of one point of the surface (a meridian vertex on both sides of its cut) would make
     // the link a closed loop: such a pair is never linked.
     auto distinct = [&](vertex_descriptor a, vertex_descriptor b) { return m_disk.uncut_point(a) != m_disk.uncut_point(b); };
