@@ -1,11 +1,11 @@
-// The whole pipeline (Cut_graph_family) on degenerate geometry generated here: ties in f (plateaus
-// of a quantised height), contours through vertices and along edges (explicit levels equal to f at
-// rings of vertices), meridians that touch a boundary (levels through the vertices of holes on the
-// handle), holes that are one triangle, very thin handles, and near-coplanar folds (a torus squashed
-// flat, a strip folded onto itself). For each, with the planar and the Dijkstra linker: one disk,
-// the refined surface keeps the input's genus, boundaries and area, the schema glues back to the
-// input's Euler characteristic, and no UV triangle is flipped or degenerate (counted here from the
-// corner UVs).
+// Tests of Cut_graph_family.h, the whole pipeline, on degenerate geometry generated here: ties in f
+// (plateaus of a quantised height), contours through vertices and along edges (explicit levels
+// equal to f at rings of vertices), meridians that touch a boundary (levels through the vertices of
+// holes on the handle), holes that are one triangle, very thin handles, and near-coplanar folds (a
+// torus squashed flat, a strip folded onto itself). For each, with the planar and the Dijkstra
+// linker: one disk, the refined surface keeps the input's genus, boundaries and area, the schema
+// glues back to the input's Euler characteristic, and no UV triangle is flipped or degenerate
+// (counted here from the corner UVs).
 
 // The mesh types first: CGAL::Seam_mesh (in unfold.h) sees only the graph functions declared before.
 #include <Surface_mesh_cut_graph_test/meshes.h>
@@ -137,7 +137,7 @@ bool has_one_of(const std::vector<double>& levels, const std::vector<double>& wa
 
 } // namespace
 
-TEST(Degenerate_geometry, ties_in_f_plateaus_of_a_quantised_height)
+TEST(Degenerate_geometry, TiesInFPlateausOfAQuantisedHeight)
 {
   for(int genus : {1, 2})
   {
@@ -157,7 +157,7 @@ TEST(Degenerate_geometry, ties_in_f_plateaus_of_a_quantised_height)
   }
 }
 
-TEST(Degenerate_geometry, contours_through_vertices_and_along_edges)
+TEST(Degenerate_geometry, ContoursThroughVerticesAndAlongEdges)
 {
   // f = z on a torus lying around the z axis: each ring of constant angle across the tube is a circle
   // of vertices at one height, so a level equal to f there passes through all its vertices and along
@@ -174,7 +174,7 @@ TEST(Degenerate_geometry, contours_through_vertices_and_along_edges)
   check_pipeline(mesh, f, "torus, f = z, default levels");
 }
 
-TEST(Degenerate_geometry, meridians_that_touch_a_boundary)
+TEST(Degenerate_geometry, MeridiansThatTouchABoundary)
 {
   // Holes punched in the tube of a torus at several angles: the levels pass through the holes'
   // boundary vertices, so the meridian contours the handle cutter can choose meet the boundaries.
@@ -195,7 +195,7 @@ TEST(Degenerate_geometry, meridians_that_touch_a_boundary)
   check_pipeline(mesh, height_field(mesh), "torus with 3 holes, default levels");
 }
 
-TEST(Degenerate_geometry, holes_that_are_one_triangle)
+TEST(Degenerate_geometry, HolesThatAreOneTriangle)
 {
   for(int genus : {0, 2})
   {
@@ -220,7 +220,7 @@ TEST(Degenerate_geometry, holes_that_are_one_triangle)
   }
 }
 
-TEST(Degenerate_geometry, very_thin_handles)
+TEST(Degenerate_geometry, VeryThinHandles)
 {
   // Tubes of radius 1/100 and 1/1000 of the torus' radius; on the thinnest, a triangle's sides
   // differ by a factor of about 150.
@@ -231,7 +231,7 @@ TEST(Degenerate_geometry, very_thin_handles)
   }
 }
 
-TEST(Degenerate_geometry, near_coplanar_folds)
+TEST(Degenerate_geometry, NearCoplanarFolds)
 {
   // A torus squashed to a flat ring 10^-4 (then 10^-6) of its width thick: two near-coplanar sheets
   // joined by folds of almost 180 degrees at the inner and outer rims.

@@ -71,12 +71,12 @@ bool on_row_2(const Point_3& p) { return p.y() == 2.; }
 bool on_column_3(const Point_3& p) { return p.x() == 3.; }
 
 template <class TriangleMesh>
-class Measure_cut_test : public ::testing::Test {};
+class measure_cut_typed : public ::testing::Test {};
 
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Measure_cut_test, Mesh_types);
+TYPED_TEST_SUITE(measure_cut_typed, Mesh_types);
 
-TYPED_TEST(Measure_cut_test, RegularPolygonTurnsOnceAround)
+TYPED_TEST(measure_cut_typed, RegularPolygonTurnsOnceAround)
 {
   const int n = 12;
   const TypeParam mesh = convert<TypeParam>(ring_mesh(n));
@@ -114,7 +114,7 @@ TYPED_TEST(Measure_cut_test, RegularPolygonTurnsOnceAround)
   EXPECT_EQ(SMCG::measure_cut(mesh, std::vector<typename boost::graph_traits<TypeParam>::edge_descriptor>()).smallest_angle_at_cut, 180.);
 }
 
-TYPED_TEST(Measure_cut_test, StraightCutDoesNotTurnAndBranchesAreCounted)
+TYPED_TEST(measure_cut_typed, StraightCutDoesNotTurnAndBranchesAreCounted)
 {
   const TypeParam mesh = convert<TypeParam>(generate_strip(6, 4));
   const auto row = edges_where(mesh, {on_row_2});
@@ -148,7 +148,7 @@ TYPED_TEST(Measure_cut_test, StraightCutDoesNotTurnAndBranchesAreCounted)
   EXPECT_EQ(SMCG::cut_edges_of(mesh, marked).size(), corner.size());
 }
 
-TYPED_TEST(Measure_cut_test, DistanceToItselfIsZeroAndToATranslateIsTheTranslation)
+TYPED_TEST(measure_cut_typed, DistanceToItselfIsZeroAndToATranslateIsTheTranslation)
 {
   const TypeParam mesh = convert<TypeParam>(ring_mesh(16));
   const auto cut = edges_where(mesh, {on_unit_circle});
@@ -225,7 +225,11 @@ TEST(Tree_cotree_cut, DataSetMeshesOfGenusOneToMoreThanFourOpenIntoOneDisk)
   }
 }
 
-TYPED_TEST(Measure_cut_test, TreeCotreeCutOpensGeneratedSurfacesWithBoundariesIntoOneDisk)
+template <class TriangleMesh>
+class Tree_cotree_cut_typed : public ::testing::Test {};
+TYPED_TEST_SUITE(Tree_cotree_cut_typed, Mesh_types);
+
+TYPED_TEST(Tree_cotree_cut_typed, GeneratedSurfacesWithBoundariesOpenIntoOneDisk)
 {
   for(int genus : {0, 1, 2, 5})
     for(int boundaries : {0, 1, 3})

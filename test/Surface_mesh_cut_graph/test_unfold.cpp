@@ -1,30 +1,23 @@
-// Tests of unfold.h and of the writers in IO/: Sander stretch on analytic maps, unfoldings of
-// generated surfaces (flat patch, cylinder, torus) and of real disk-like meshes, input
-// validation, the OBJ / SVG outputs re-read and checked, and the sparse LU of the unfolding's
-// systems (internal::Multifrontal_lu).
+// Tests of unfold.h: Sander stretch on analytic maps, unfoldings of generated surfaces (flat patch,
+// cylinder, torus) and of real disk-like meshes, input validation; and of the internal units that
+// solve the unfolding's systems: the solver traits given to SMP's parameterizers and the sparse LU
+// (internal::Multifrontal_lu).
 
 // The mesh types come first: CGAL::Seam_mesh calls CGAL::num_edges(tm) etc. with qualified
 // names, which only see the overloads declared before it.
 #include <Surface_mesh_cut_graph_test/meshes.h>
+#include <Surface_mesh_cut_graph_test/grid_meshes.h>
 
 #include <CGAL/Surface_mesh_cut_graph/unfold.h>
-#include <CGAL/Surface_mesh_cut_graph/IO/write_unfolded_obj.h>
-#include <CGAL/Surface_mesh_cut_graph/IO/write_unfolding_svg.h>
 #include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Random.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <map>
 #include <set>
-#include <typeinfo>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,109 +33,6 @@ namespace {
 
 const double pi = std::acos(-1.);
 
-// A grid mesh of (n x m) quads split into triangles; vertex (i, j) is at position(i, j), and
-// vertex ids wrap around when wrap_i / wrap_j (cylinder, torus).
-template <class TriangleMesh>
-struct Grid
-{
-  TriangleMesh mesh;
-  int n = 0, m = 0;
-  bool wrap_i = false, wrap_j = false;
-  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertex_of;
-
-  int columns() const { return wrap_i ? n : n + 1; }
-  std::size_t id(int i, int j) const
-  {
-    if(wrap_i) i %= n;
-    if(wrap_j) j %= m;
-    return static_cast<std::size_t>(j * columns() + i);
-  }
-  typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex(int i, int j) const { return vertex_of[id(i, j)]; }
-  typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_between(int i0, int j0, int i1, int j1) const
-  {
-    auto e = CGAL::edge(vertex(i0, j0), vertex(i1, j1), mesh);
-    if(!e.second) throw std::logic_error("grid: no such edge");
-    return e.first;
-  }
-};
-
-template <class TriangleMesh, class Position>
-Grid<TriangleMesh> make_grid(int n, int m, bool wrap_i, bool wrap_j, Position position)
-{
-  Grid<TriangleMesh> grid;
-  grid.n = n; grid.m = m; grid.wrap_i = wrap_i; grid.wrap_j = wrap_j;
-  std::vector<Point_3> points;
-  const int rows = wrap_j ? m : m + 1;
-  for(int j = 0; j < rows; ++j)
-    for(int i = 0; i < grid.columns(); ++i)
-      points.push_back(position(i, j));
-  std::vector<std::vector<std::size_t> > triangles;
-  for(int j = 0; j < m; ++j)
-    for(int i = 0; i < n; ++i)
-    {
-      triangles.push_back({grid.id(i, j), grid.id(i + 1, j), grid.id(i + 1, j + 1)});
-      triangles.push_back({grid.id(i, j), grid.id(i + 1, j + 1), grid.id(i, j + 1)});
-    }
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, grid.mesh);
-  for(auto v : vertices(grid.mesh)) grid.vertex_of.push_back(v);
-  if(grid.vertex_of.size() != points.size())
-    throw std::logic_error("grid: vertex count changed");
-  for(std::size_t k = 0; k < points.size(); ++k)
-    if(get(CGAL::vertex_point, grid.mesh, grid.vertex_of[k]) != points[k])
-      throw std::logic_error("grid: vertices were reordered");
-  return grid;
-}
-
-// A flat square [0, 1]^2 with its interior vertices moved, so that the map is not trivially regular.
-template <class TriangleMesh>
-Grid<TriangleMesh> make_flat_patch(int n)
-{
-  return make_grid<TriangleMesh>(n, n, false, false, [n](int i, int j) {
-    double x = double(i) / n, y = double(j) / n;
-    if(i > 0 && i < n && j > 0 && j < n)
-    {
-      x += 0.25 / n * std::sin(12.9898 * i + 78.233 * j);
-      y += 0.25 / n * std::cos(4.1414 * i + 1.618 * j);
-    }
-    return Point_3(x, y, 0.);
-  });
-}
-
-// An open cylinder of radius 1 and height 2 (two boundaries).
-template <class TriangleMesh>
-Grid<TriangleMesh> make_cylinder(int n, int m)
-{
-  return make_grid<TriangleMesh>(n, m, true, false, [n, m](int i, int j) {
-    const double u = 2 * pi * i / n;
-    return Point_3(std::cos(u), std::sin(u), 2. * j / m);
-  });
-}
-
-template <class TriangleMesh>
-Grid<TriangleMesh> make_torus(int n, int m, double R = 3., double r = 1.)
-{
-  return make_grid<TriangleMesh>(n, m, true, true, [=](int i, int j) {
-    const double u = 2 * pi * i / n, v = 2 * pi * j / m;
-    return Point_3((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
-  });
-}
-
-template <class TriangleMesh>
-typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<bool> >::const_type
-no_seam(const TriangleMesh& mesh)
-{
-  auto seam = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
-  for(auto e : edges(mesh)) put(seam, e, false);
-  return seam;
-}
-
-template <class TriangleMesh>
-typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<Point_2> >::const_type
-corner_uv_map(const TriangleMesh& mesh)
-{
-  return get(CGAL::dynamic_halfedge_property_t<Point_2>(), mesh);
-}
-
 const Parameterization_method all_methods[] = {
   Parameterization_method::mean_value, Parameterization_method::symmetric_mean_value,
   Parameterization_method::tutte_barycentric,
@@ -156,72 +46,12 @@ Unfolding_options with_method(Parameterization_method method)
   return options;
 }
 
-// An OBJ file read back: positions, texture coordinates, faces as (v, vt) index lists (0-based).
-struct Obj_file
-{
-  std::vector<Point_3> positions;
-  std::vector<Point_3> texture; // (u, v, 0)
-  std::vector<std::vector<std::size_t> > faces_v, faces_vt;
-  std::vector<std::vector<std::size_t> > lines;
-};
-
-Obj_file read_obj(const std::string& path)
-{
-  Obj_file obj;
-  std::ifstream in(path);
-  if(!in) throw std::runtime_error("cannot read " + path);
-  std::string line;
-  while(std::getline(in, line))
-  {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if(tag == "v") { double x, y, z; s >> x >> y >> z; obj.positions.emplace_back(x, y, z); }
-    else if(tag == "vt") { double u, v; s >> u >> v; obj.texture.emplace_back(u, v, 0.); }
-    else if(tag == "f")
-    {
-      std::vector<std::size_t> fv, ft;
-      std::string corner;
-      while(s >> corner)
-      {
-        const std::size_t slash = corner.find('/');
-        fv.push_back(std::stoul(corner.substr(0, slash)) - 1);
-        ft.push_back(std::stoul(corner.substr(slash + 1)) - 1);
-      }
-      obj.faces_v.push_back(fv);
-      obj.faces_vt.push_back(ft);
-    }
-    else if(tag == "l")
-    {
-      std::vector<std::size_t> l;
-      std::size_t k;
-      while(s >> k) l.push_back(k - 1);
-      obj.lines.push_back(l);
-    }
-  }
-  return obj;
-}
-
-SMCG::Mesh_topology topology_of_soup(const std::vector<Point_3>& points,
-                                     const std::vector<std::vector<std::size_t> >& faces)
-{
-  Surface_mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, mesh);
-  return SMCG::compute_mesh_topology(mesh);
-}
-
-std::string output_path(const std::string& name)
-{
-  std::filesystem::create_directories(SMCG_TEST_OUTPUT_DIR);
-  return std::string(SMCG_TEST_OUTPUT_DIR) + "/" + name;
-}
-
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Sander stretch on analytic maps.
 
-TEST(Distortion, analytic_maps_of_a_flat_patch)
+TEST(compute_distortion, AnalyticMapsOfAFlatPatch)
 {
   const Grid<Surface_mesh> grid = make_flat_patch<Surface_mesh>(8);
   const Surface_mesh& mesh = grid.mesh;
@@ -259,7 +89,7 @@ TEST(Distortion, analytic_maps_of_a_flat_patch)
   EXPECT_EQ(d.flipped_triangles, num_faces(mesh));
 }
 
-TEST(Distortion, cylinder_unrolled_isometrically)
+TEST(compute_distortion, CylinderUnrolledIsometrically)
 {
   // Unrolling a polygonal cylinder by its chord length maps every (right) triangle isometrically.
   const int n = 20, m = 6;
@@ -297,11 +127,11 @@ TEST(Distortion, cylinder_unrolled_isometrically)
 // Unfoldings of generated surfaces, on both mesh models.
 
 template <class TriangleMesh>
-class Unfold : public ::testing::Test {};
+class unfold_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Unfold, Mesh_types);
+TYPED_TEST_SUITE(unfold_typed, Mesh_types);
 
-TYPED_TEST(Unfold, flat_patch_free_border_methods_reproduce_the_plane)
+TYPED_TEST(unfold_typed, FlatPatchFreeBorderMethodsReproduceThePlane)
 {
   const Grid<TypeParam> grid = make_flat_patch<TypeParam>(12);
   auto uv = corner_uv_map(grid.mesh);
@@ -321,7 +151,7 @@ TYPED_TEST(Unfold, flat_patch_free_border_methods_reproduce_the_plane)
   }
 }
 
-TYPED_TEST(Unfold, planar_disk_on_the_unit_circle)
+TYPED_TEST(unfold_typed, PlanarDiskOnTheUnitCircle)
 {
   const Grid<TypeParam> grid = make_flat_patch<TypeParam>(12);
   auto uv = corner_uv_map(grid.mesh);
@@ -372,7 +202,7 @@ struct Generic_symmetric_mean_value : SMCG::internal::Symmetric_mean_value_param
   }
 };
 
-TYPED_TEST(Unfold, mean_value_schemes_match_SMP_and_symmetric_one_is_one_to_one)
+TYPED_TEST(unfold_typed, MeanValueSchemesMatchSmpAndTheSymmetricOneIsOneToOne)
 {
   namespace SMP = CGAL::Surface_mesh_parameterization;
   typedef SMP::Circular_border_arc_length_parameterizer_3<TypeParam> Border;
@@ -416,12 +246,11 @@ TYPED_TEST(Unfold, mean_value_schemes_match_SMP_and_symmetric_one_is_one_to_one)
   EXPECT_LT(r.distortion.l2_stretch, 2.);
 }
 
-TYPED_TEST(Unfold, cylinder_cut_along_a_generator)
+TYPED_TEST(unfold_typed, CylinderCutAlongAGenerator)
 {
   const int n = 32, m = 10;
   const Grid<TypeParam> grid = make_cylinder<TypeParam>(n, m);
-  auto seam = no_seam(grid.mesh);
-  for(int j = 0; j < m; ++j) put(seam, grid.edge_between(0, j, 0, j + 1), true);
+  auto seam = seam_along_grid_lines(grid, false); // a generator
   auto uv = corner_uv_map(grid.mesh);
   for(Parameterization_method method : all_methods)
   {
@@ -440,13 +269,11 @@ TYPED_TEST(Unfold, cylinder_cut_along_a_generator)
   }
 }
 
-TYPED_TEST(Unfold, torus_cut_along_meridian_and_longitude)
+TYPED_TEST(unfold_typed, TorusCutAlongMeridianAndLongitude)
 {
   const int n = 40, m = 16;
   const Grid<TypeParam> grid = make_torus<TypeParam>(n, m);
-  auto seam = no_seam(grid.mesh);
-  for(int j = 0; j < m; ++j) put(seam, grid.edge_between(0, j, 0, j + 1), true);   // meridian i = 0
-  for(int i = 0; i < n; ++i) put(seam, grid.edge_between(i, 0, i + 1, 0), true);   // longitude j = 0
+  auto seam = seam_along_grid_lines(grid, true); // a meridian and a longitude
   auto uv = corner_uv_map(grid.mesh);
   for(Parameterization_method method : {Parameterization_method::mean_value, Parameterization_method::symmetric_mean_value,
                                         Parameterization_method::tutte_barycentric, Parameterization_method::lscm})
@@ -464,14 +291,12 @@ TYPED_TEST(Unfold, torus_cut_along_meridian_and_longitude)
   }
 }
 
-TYPED_TEST(Unfold, arap_on_a_cut_torus_is_its_own_unfolded_map_and_stretches_less_than_mean_value)
+TYPED_TEST(unfold_typed, ArapOnACutTorusIsItsOwnUnfoldedMapAndStretchesLessThanMeanValue)
 {
   // ARAP starts from the mean-value map on the circle and keeps its last iterate without folds: on a
   // cut torus it needs no fallback, and it lowers the stretch of its start.
   const Grid<TypeParam> grid = make_torus<TypeParam>(40, 16);
-  auto seam = no_seam(grid.mesh);
-  for(int j = 0; j < 16; ++j) put(seam, grid.edge_between(0, j, 0, j + 1), true);
-  for(int i = 0; i < 40; ++i) put(seam, grid.edge_between(i, 0, i + 1, 0), true);
+  auto seam = seam_along_grid_lines(grid, true); // a meridian and a longitude
   auto uv = corner_uv_map(grid.mesh);
   Unfolding_options options = with_method(Parameterization_method::arap);
   options.on_fold = SMCG::Fold_policy::fail;
@@ -485,7 +310,7 @@ TYPED_TEST(Unfold, arap_on_a_cut_torus_is_its_own_unfolded_map_and_stretches_les
   EXPECT_LT(arap.distortion.l2_stretch, mean_value.distortion.l2_stretch);
 }
 
-TEST(Unfold_fold_check, simple_and_self_crossing_polygons)
+TEST(is_simple_polygon, SimpleAndSelfCrossingPolygons)
 {
   using Eigen::Vector2d;
   EXPECT_TRUE(SMCG::internal::is_simple_polygon({Vector2d(0, 0), Vector2d(1, 0), Vector2d(1, 1), Vector2d(0, 1)}));
@@ -501,7 +326,7 @@ TEST(Unfold_fold_check, simple_and_self_crossing_polygons)
   EXPECT_FALSE(SMCG::internal::is_simple_polygon({Vector2d(0, 0), Vector2d(2, 0), Vector2d(1, 0), Vector2d(1, 1)}));
 }
 
-TYPED_TEST(Unfold, a_slit_ending_inside_the_surface)
+TYPED_TEST(unfold_typed, ASlitEndingInsideTheSurface)
 {
   // A seam from the border to the centre of a flat patch (a dangling seam end): still a disk,
   // with the 6 slit vertices other than the tip doubled. A seam mark on a border edge is ignored.
@@ -524,7 +349,7 @@ TYPED_TEST(Unfold, a_slit_ending_inside_the_surface)
   EXPECT_EQ(uvs_of_slit_vertex.size(), 2u);
 }
 
-TYPED_TEST(Unfold, rejects_what_is_not_a_disk)
+TYPED_TEST(unfold_typed, RejectsWhatIsNotADisk)
 {
   const Grid<TypeParam> cylinder = make_cylinder<TypeParam>(16, 4);
   auto uv = corner_uv_map(cylinder.mesh);
@@ -554,7 +379,7 @@ TYPED_TEST(Unfold, rejects_what_is_not_a_disk)
   EXPECT_EQ(SMCG::unfold(empty, no_seam(empty), empty_uv).status, Unfolding_status::empty_mesh);
 }
 
-TEST(Unfold_input, quads_and_several_components_are_rejected)
+TEST(unfold, QuadsAndSeveralComponentsAreRejected)
 {
   Surface_mesh quads;
   const auto a = quads.add_vertex(Point_3(0, 0, 0)), b = quads.add_vertex(Point_3(1, 0, 0)),
@@ -574,7 +399,7 @@ TEST(Unfold_input, quads_and_several_components_are_rejected)
   EXPECT_EQ(r.status, Unfolding_status::several_components);
 }
 
-TEST(Unfold_input, method_names_round_trip)
+TEST(unfold, MethodNamesRoundTrip)
 {
   for(Parameterization_method method : all_methods)
     EXPECT_EQ(SMCG::parameterization_method_from_name(SMCG::parameterization_method_name(method)), method);
@@ -584,7 +409,7 @@ TEST(Unfold_input, method_names_round_trip)
 // ---------------------------------------------------------------------------------------------
 // Real meshes of CGAL's data set that are disks (genus 0, one boundary).
 
-TEST(Unfold_real_meshes, disk_like_meshes_unfold_without_flips)
+TEST(unfold, DiskLikeMeshesUnfoldWithoutFlips)
 {
   for(const std::string name : {"mannequin-devil.off", "nefertiti.off", "lion-head.off", "mushroom.off", "three_peaks.off"})
   {
@@ -611,7 +436,7 @@ TEST(Unfold_real_meshes, disk_like_meshes_unfold_without_flips)
   }
 }
 
-TEST(Unfold_real_meshes, generated_genus_0_surface_with_one_hole)
+TEST(unfold, GeneratedGenusZeroSurfaceWithOneHole)
 {
   // The test generator's closed genus-0 block with one hole punched: a (smoothed, curved) disk.
   const Surface_mesh mesh = generate_surface(0, 1, 6);
@@ -627,7 +452,7 @@ TEST(Unfold_real_meshes, generated_genus_0_surface_with_one_hole)
   }
 }
 
-TEST(Unfold_real_meshes, polyhedron_twin)
+TEST(unfold, PolyhedronTwin)
 {
   Polyhedron mesh;
   ASSERT_TRUE(read_mesh(cgal_data_path("nefertiti.off"), mesh));
@@ -636,105 +461,6 @@ TEST(Unfold_real_meshes, polyhedron_twin)
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(r.topology.is_disk());
   EXPECT_EQ(r.distortion.flipped_triangles, 0u);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Writers.
-
-TYPED_TEST(Unfold, obj_output_reads_back_as_the_surface_and_the_disk)
-{
-  const int n = 24, m = 12;
-  const Grid<TypeParam> grid = make_torus<TypeParam>(n, m);
-  auto seam = no_seam(grid.mesh);
-  for(int j = 0; j < m; ++j) put(seam, grid.edge_between(0, j, 0, j + 1), true);
-  for(int i = 0; i < n; ++i) put(seam, grid.edge_between(i, 0, i + 1, 0), true);
-  auto uv = corner_uv_map(grid.mesh);
-  const Unfolding_result r = SMCG::unfold(grid.mesh, seam, uv);
-  ASSERT_TRUE(r.ok()) << r.message;
-
-  const std::string path = output_path(std::string("unfolded_torus_") + typeid(TypeParam).name() + ".obj");
-  SMCG::IO::write_unfolded_obj(path, grid.mesh, uv);
-  const Obj_file obj = read_obj(path);
-  EXPECT_EQ(obj.positions.size(), static_cast<std::size_t>(n * m));
-  EXPECT_EQ(obj.texture.size(), r.topology.vertices);
-  ASSERT_EQ(obj.faces_v.size(), num_faces(grid.mesh));
-  // Over v: the torus. Over vt: one disk.
-  const SMCG::Mesh_topology surface = topology_of_soup(obj.positions, obj.faces_v);
-  EXPECT_EQ(surface.genus, 1);
-  EXPECT_EQ(surface.boundaries, 0u);
-  EXPECT_EQ(surface.components, 1u);
-  const SMCG::Mesh_topology disk = topology_of_soup(obj.texture, obj.faces_vt);
-  EXPECT_TRUE(disk.is_disk()) << "chi " << disk.euler_characteristic << ", " << disk.boundaries << " boundaries";
-  // The vt of the file are the UVs of the unfolding, with no flipped face.
-  for(const auto& f : obj.faces_vt)
-  {
-    const Point_3 &a = obj.texture[f[0]], &b = obj.texture[f[1]], &c = obj.texture[f[2]];
-    EXPECT_GT((b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y()), 0.);
-  }
-  // Seam vertices have several vt: the crossing of the two seams has four.
-  std::map<std::size_t, std::set<std::size_t> > vt_of_v;
-  for(std::size_t k = 0; k < obj.faces_v.size(); ++k)
-    for(std::size_t c = 0; c < 3; ++c) vt_of_v[obj.faces_v[k][c]].insert(obj.faces_vt[k][c]);
-  std::size_t most = 0;
-  for(const auto& v : vt_of_v) most = std::max(most, v.second.size());
-  EXPECT_EQ(most, 4u);
-}
-
-TEST(Writers, polylines_obj)
-{
-  std::vector<std::vector<Point_3> > polylines = {
-    {Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(1, 1, 0)},
-    {Point_3(0, 0, 1), Point_3(0, 1, 1), Point_3(1, 1, 1), Point_3(0, 0, 1)}};
-  const std::string path = output_path("cut_polylines.obj");
-  SMCG::IO::write_polylines_obj(path, polylines);
-  const Obj_file obj = read_obj(path);
-  ASSERT_EQ(obj.positions.size(), 7u);
-  ASSERT_EQ(obj.lines.size(), 2u);
-  EXPECT_EQ(obj.lines[0], (std::vector<std::size_t>{0, 1, 2}));
-  EXPECT_EQ(obj.lines[1], (std::vector<std::size_t>{3, 4, 5, 6}));
-  EXPECT_EQ(obj.positions[5], Point_3(1, 1, 1));
-}
-
-TEST(Writers, svg_picture_and_atomic_writes)
-{
-  const int n = 24, m = 8;
-  const Grid<Surface_mesh> grid = make_cylinder<Surface_mesh>(n, m);
-  auto seam = no_seam(grid.mesh);
-  for(int j = 0; j < m; ++j) put(seam, grid.edge_between(0, j, 0, j + 1), true);
-  auto uv = corner_uv_map(grid.mesh);
-  ASSERT_TRUE(SMCG::unfold(grid.mesh, seam, uv).ok());
-
-  const std::string path = output_path("unfolded_cylinder.svg");
-  SMCG::IO::write_unfolding_svg(path, grid.mesh, uv);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string svg = text.str();
-  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
-  EXPECT_NE(svg.find("</svg>"), std::string::npos);
-  std::size_t polygons = 0, red = 0, blue = 0;
-  for(std::size_t at = svg.find("<polygon"); at != std::string::npos; at = svg.find("<polygon", at + 1)) ++polygons;
-  for(std::size_t at = svg.find("#d62728"); at != std::string::npos; at = svg.find("#d62728", at + 1)) ++red;
-  for(std::size_t at = svg.find("#1f4fbf"); at != std::string::npos; at = svg.find("#1f4fbf", at + 1)) ++blue;
-  EXPECT_EQ(polygons, num_faces(grid.mesh));
-  EXPECT_EQ(red, static_cast<std::size_t>(2 * m));   // both sides of the generator
-  EXPECT_EQ(blue, static_cast<std::size_t>(2 * n));  // the two boundary circles
-
-  // A writer that fails half-way leaves the previous file untouched and no temporary file.
-  auto failing = [](typename boost::graph_traits<Surface_mesh>::halfedge_descriptor) -> std::string {
-    throw std::runtime_error("colour failure");
-  };
-  EXPECT_THROW(SMCG::IO::write_unfolding_svg(path, grid.mesh, uv, failing, SMCG::IO::Svg_options()),
-               std::runtime_error);
-  std::ifstream again(path);
-  std::stringstream text2;
-  text2 << again.rdbuf();
-  EXPECT_EQ(text2.str(), svg);
-  for(const auto& entry : std::filesystem::directory_iterator(SMCG_TEST_OUTPUT_DIR))
-    EXPECT_EQ(entry.path().filename().string().find(".unfolded_cylinder.svg.tmp"), std::string::npos);
-  // An unwritable destination is an error, not a silent skip.
-  EXPECT_THROW(SMCG::IO::write_unfolded_obj(std::string(SMCG_TEST_OUTPUT_DIR) + "/no/such/dir/x.obj",
-                                            grid.mesh, uv), std::runtime_error);
 }
 
 // The solver traits given to SMP's fixed-border parameterizers: border rows "x_i = c" are
@@ -784,7 +510,7 @@ void expect_solves(CGAL::Eigen_sparse_matrix<double>& A, bool expect_cholesky)
 
 } // namespace
 
-TEST(Factor_once_solver_traits, symmetric_systems_go_to_cholesky_others_to_lu)
+TEST(Factor_once_solver_traits, SymmetricSystemsGoToCholeskyOthersToLu)
 {
   for(double sign : {1., -1.})
   {
@@ -826,7 +552,7 @@ SMCG::internal::Sparse_matrix random_dominant_matrix(int n, int per_row, unsigne
 
 } // namespace
 
-TEST(Multifrontal_lu, agrees_with_a_dense_lu_on_dominant_unsymmetric_matrices)
+TEST(Multifrontal_lu, AgreesWithADenseLuOnDominantUnsymmetricMatrices)
 {
   for(int n : {1, 2, 7, 60, 400})
   {
@@ -842,7 +568,7 @@ TEST(Multifrontal_lu, agrees_with_a_dense_lu_on_dominant_unsymmetric_matrices)
   }
 }
 
-TEST(Multifrontal_lu, large_fronts_solve_a_mean_value_like_system)
+TEST(Multifrontal_lu, LargeFrontsSolveAMeanValueLikeSystem)
 {
   // The plate's Laplacian with rows scaled at random (unsymmetric values on a symmetric pattern),
   // big enough for fronts of a few hundred rows (several blocks of the pivot-block LU).
@@ -868,7 +594,7 @@ TEST(Multifrontal_lu, large_fronts_solve_a_mean_value_like_system)
   EXPECT_TRUE(again.solve(B) == X);
 }
 
-TEST(Multifrontal_lu, a_zero_pivot_is_reported_and_the_general_solver_falls_back_to_umfpack)
+TEST(Multifrontal_lu, AZeroPivotIsReportedAndTheGeneralSolverFallsBackToUmfpack)
 {
   // A permutation matrix with a zero diagonal: no diagonal pivot exists.
   const int n = 50;
@@ -890,7 +616,7 @@ TEST(Multifrontal_lu, a_zero_pivot_is_reported_and_the_general_solver_falls_back
   EXPECT_LT((A * x - b).norm(), 1e-13 * b.norm());
 }
 
-TEST(Multifrontal_lu, the_general_solver_keeps_it_for_diagonally_dominant_matrices)
+TEST(Multifrontal_lu, TheGeneralSolverKeepsItForDiagonallyDominantMatrices)
 {
   // dominant by rows: the package's LU; the same matrix with its diagonal shrunk below the
   // off-diagonal sums of some rows and columns (nonsingular, but no stability guarantee without
