@@ -17,7 +17,7 @@ set(SMCG_TEST_GROUP_unfolding test_unfold test_measure_cut test_fit_uv_to_unit_s
   test_write_unfolded_obj test_write_unfolded_ply test_write_unfolding_svg test_write_cut_views
   test_write_surface_view_svg test_write_reeb_graph_svg test_degenerate_geometry)
 set(SMCG_TEST_GROUP_pipeline test_compute_cut_graph test_compute_cut_graph_atlas test_Cut_graph_family
-  test_compute_homology_basis)
+  test_compute_homology_basis test_compute_canonical_schema test_Boundary_label)
 set(SMCG_TEST_GROUPS_NAMES surfaces cuts unfolding pipeline)
 
 # The include path, libraries, definitions and -O1 of every test executable.

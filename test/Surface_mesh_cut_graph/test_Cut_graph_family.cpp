@@ -1,8 +1,9 @@
-// The family of cut-graphs (Cut_graph_family.h): the selected member is the valid one with the
-// smallest score of its criterion, it is a disk that glues back to the input, members that cannot be
-// built are recorded, not fatal; on data-set meshes of genus >= 1 the enumerated members (the meridian
-// of each handle, join, weights, linker, unfolding) are disks and differ, and the handle-by-handle
-// search ends no worse than where it started; members run on two threads give what one thread gives.
+// Tests of Cut_graph_family.h, the family of cut-graphs: the selected member is the valid one with
+// the smallest score of its criterion, it is a disk that glues back to the input, members that
+// cannot be built are recorded, not fatal; on data-set meshes of genus >= 1 the enumerated members
+// (the meridian of each handle, join, weights, linker, unfolding) are disks and differ, and the
+// handle-by-handle search ends no worse than where it started; members run on two threads give what
+// one thread gives.
 
 // The mesh types first: CGAL::Seam_mesh (in unfold.h) sees only the graph functions declared before.
 #include <Surface_mesh_cut_graph_test/meshes.h>
@@ -80,7 +81,7 @@ void expect_disk_of(const SMCG::Cut_graph_result<Surface_mesh>& result, const SM
 
 } // namespace
 
-TEST(Cut_graph_family_selection, every_criterion_picks_the_smallest_valid_member)
+TEST(Cut_graph_family_selection, EveryCriterionPicksTheSmallestValidMember)
 {
   Surface_mesh mesh = generate_surface(2, 1, 5);
   const Function_map f = height_field(mesh);
@@ -102,7 +103,7 @@ TEST(Cut_graph_family_selection, every_criterion_picks_the_smallest_valid_member
   }
 }
 
-TEST(Cut_graph_family_selection, a_member_that_cannot_be_built_is_recorded_and_skipped)
+TEST(Cut_graph_family_selection, AMemberThatCannotBeBuiltIsRecordedAndSkipped)
 {
   Surface_mesh mesh = generate_surface(1, 0, 5);
   const Function_map f = height_field(mesh);
@@ -154,7 +155,7 @@ void check_members(Family& family, const std::vector<SMCG::Cut_graph_options>& m
 
 } // namespace
 
-TEST(Cut_graph_family_enumeration, the_first_member_is_the_base_and_the_draw_is_deterministic)
+TEST(Cut_graph_family_enumeration, TheFirstMemberIsTheBaseAndTheDrawIsDeterministic)
 {
   Surface_mesh mesh = data_set_mesh("eight.off");
   const Function_map f = height_field(mesh);
@@ -196,7 +197,7 @@ TEST(Cut_graph_family_enumeration, the_first_member_is_the_base_and_the_draw_is_
   EXPECT_EQ(family.enumerate_members(base, vary, 100000).size(), product);
 }
 
-TEST(Cut_graph_family_enumeration, members_of_data_set_meshes_are_different_disks)
+TEST(Cut_graph_family_enumeration, MembersOfDataSetMeshesAreDifferentDisks)
 {
   for(const char* name : {"eight.off", "rotor.off"})
   {
@@ -212,7 +213,7 @@ TEST(Cut_graph_family_enumeration, members_of_data_set_meshes_are_different_disk
   }
 }
 
-TEST(Cut_graph_family_enumeration, the_selected_member_is_the_best_of_the_listed_measures)
+TEST(Cut_graph_family_enumeration, TheSelectedMemberIsTheBestOfTheListedMeasures)
 {
   Surface_mesh mesh = data_set_mesh("eight.off");
   const Function_map f = height_field(mesh);
@@ -245,7 +246,7 @@ TEST(Cut_graph_family_enumeration, the_selected_member_is_the_best_of_the_listed
   }
 }
 
-TEST(Cut_graph_family_search, ends_no_worse_than_its_start_and_no_single_change_helps)
+TEST(Cut_graph_family_search, EndsNoWorseThanItsStartAndNoSingleChangeHelps)
 {
   Surface_mesh mesh = data_set_mesh("eight.off");
   const Function_map f = height_field(mesh);
@@ -279,7 +280,7 @@ TEST(Cut_graph_family_search, ends_no_worse_than_its_start_and_no_single_change_
     }
 }
 
-TEST(Cut_graph_family_parallel, the_same_members_and_selection_on_one_and_two_threads)
+TEST(Cut_graph_family_parallel, TheSameMembersAndSelectionOnOneAndTwoThreads)
 {
   Surface_mesh mesh = data_set_mesh("eight.off");
   const Function_map f = height_field(mesh);
@@ -314,7 +315,7 @@ TEST(Cut_graph_family_parallel, the_same_members_and_selection_on_one_and_two_th
 // One derivation of the stages' options: the snapping tolerance and the Reeb graph options reach the
 // handle cutter (and the Reeb graphs it rebuilds after a merging cut), and changing either makes
 // another M*.
-TEST(Cut_graph_family_options, snap_tolerance_and_reeb_options_reach_the_stages)
+TEST(Cut_graph_family_options, SnapToleranceAndReebOptionsReachTheStages)
 {
   SMCG::Cut_graph_options options;
   options.snap_tolerance = 0.1;

@@ -1,8 +1,10 @@
-// The whole pipeline (compute_cut_graph.h) on every mesh of CGAL's data set that the topology
-// check accepts and on generated meshes of genus 0..12 with 0..6 boundaries, for each join variant:
-// one disk, no flipped triangle in the unfolding, the refined surface keeps the input's genus,
-// boundaries and area, and the polygonal schema has the sides section 2.2 predicts and glues back to
-// the input's topology. Also the main CLI job's OBJ output and its errors.
+// Tests of compute_cut_graph.h, the whole pipeline, on every mesh of CGAL's data set that the
+// topology check accepts and on generated meshes of genus 0..12 with 0..6 boundaries, for each join
+// variant: one disk, no flipped triangle in the unfolding, the refined surface keeps the input's
+// genus, boundaries and area, and the polygonal schema has the sides section 2.2 predicts and glues
+// back to the input's topology; with the cut along the input's edges only and with both schedules.
+// The facades write the refined mesh, its seam and a UV map that a CGAL::Seam_mesh reads; every
+// unfolding method maps a pipeline disk.
 
 // The mesh types first: CGAL::Seam_mesh (in unfold.h) sees only the graph functions declared before.
 #include <Surface_mesh_cut_graph_test/meshes.h>
@@ -185,11 +187,11 @@ void check_all_variants(const TriangleMesh& tm, const std::string& name,
 } // namespace
 
 template <class TriangleMesh>
-class Compute_cut_graph_test : public ::testing::Test {};
+class compute_cut_graph_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Compute_cut_graph_test, Mesh_types);
+TYPED_TEST_SUITE(compute_cut_graph_typed, Mesh_types);
 
-TYPED_TEST(Compute_cut_graph_test, generated_meshes_of_genus_0_to_3_with_0_to_3_boundaries)
+TYPED_TEST(compute_cut_graph_typed, GeneratedMeshesOfGenus0To3With0To3Boundaries)
 {
   for(int genus = 0; genus <= 3; ++genus)
     for(int boundaries = 0; boundaries <= 3; ++boundaries)
@@ -199,7 +201,7 @@ TYPED_TEST(Compute_cut_graph_test, generated_meshes_of_genus_0_to_3_with_0_to_3_
     }
 }
 
-TEST(Compute_cut_graph, generated_meshes_of_genus_up_to_12_with_up_to_6_boundaries)
+TEST(compute_cut_graph, GeneratedMeshesOfGenusUpTo12WithUpTo6Boundaries)
 {
   for(int genus : {4, 6, 9, 12})
     for(int boundaries : {0, 2, 4, 6})
@@ -211,7 +213,7 @@ TEST(Compute_cut_graph, generated_meshes_of_genus_up_to_12_with_up_to_6_boundari
 
 // The whole cut along input edges (Cut_graph_options::edges_only, the Dijkstra linker): every check
 // of the other members, and the refined surface is the input where the handles are cut along edges.
-TEST(Compute_cut_graph, edges_only_gives_a_disk_on_the_input_mesh)
+TEST(compute_cut_graph, EdgesOnlyGivesADiskOnTheInputMesh)
 {
   for(int genus = 0; genus <= 4; ++genus)
     for(int boundaries : {0, 1, 3})
@@ -227,13 +229,13 @@ TEST(Compute_cut_graph, edges_only_gives_a_disk_on_the_input_mesh)
   }
 }
 
-TEST(Compute_cut_graph, both_schedules_give_a_disk)
+TEST(compute_cut_graph, BothSchedulesGiveADisk)
 {
   const Surface_mesh mesh = generate_surface(3, 2, 5);
   check_all_variants(mesh, "generated g3 b2 (paper schedule)", SMCG::Embedding_schedule::paper);
 }
 
-TEST(Compute_cut_graph, every_accepted_mesh_of_the_data_set)
+TEST(compute_cut_graph, EveryAcceptedMeshOfTheDataSet)
 {
   // Rejected meshes (their checks are tested by test_cut_graph_info) and meshes over 60k vertices (for
   // the suite's time) are skipped, each said with its reason.
@@ -261,7 +263,7 @@ TEST(Compute_cut_graph, every_accepted_mesh_of_the_data_set)
   EXPECT_GT(checked, 90u);
 }
 
-TEST(Compute_cut_graph, facade_writes_the_refined_mesh_and_its_seam)
+TEST(compute_cut_graph, FacadeWritesTheRefinedMeshAndItsSeam)
 {
   const Surface_mesh mesh = generate_surface(2, 1, 5);
   auto f = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
@@ -278,7 +280,7 @@ TEST(Compute_cut_graph, facade_writes_the_refined_mesh_and_its_seam)
   EXPECT_NEAR(PMP::area(refined), PMP::area(mesh), 1e-9 * PMP::area(mesh));
 }
 
-TEST(Compute_cut_graph, facade_writes_a_uv_map_that_a_seam_mesh_reads)
+TEST(compute_cut_graph, FacadeWritesAUvMapThatASeamMeshReads)
 {
   // Genus 2 with a boundary: the seam mesh's vertices on the input's boundary are border halfedges.
   typedef Surface_mesh::Halfedge_index Halfedge_index;
@@ -351,7 +353,7 @@ TEST(Compute_cut_graph, facade_writes_a_uv_map_that_a_seam_mesh_reads)
   EXPECT_EQ(long(disk_vertices.size()) - long(3 * disk_faces + border) / 2 + long(disk_faces), 1);
 }
 
-TEST(Compute_cut_graph, every_unfolding_method_on_a_pipeline_disk)
+TEST(compute_cut_graph, EveryUnfoldingMethodOnAPipelineDisk)
 {
   // A folded map is never returned as a success: with Fold_policy::fail it is refused with a message,
   // with the default policy it is replaced by mean-value and the result says so. The flips are

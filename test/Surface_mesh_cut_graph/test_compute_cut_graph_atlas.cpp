@@ -1,7 +1,8 @@
-// compute_cut_graph_atlas.h: a mesh of several components (generated ones of genus 0, 1 and 2 with
-// and without boundary, one lone triangle; CGAL's blobby_3cc) becomes one chart per component, each
-// a disk with the component's topology and no flipped triangle, packed into the unit square with
-// the margin between charts, each chart scaled to its 3D area. On Surface_mesh and Polyhedron_3.
+// Tests of compute_cut_graph_atlas.h: a mesh of several components (generated ones of genus 0, 1
+// and 2 with and without boundary, one lone triangle; CGAL's blobby_3cc) becomes one chart per
+// component, each a disk with the component's topology and no flipped triangle, packed into the
+// unit square with the margin between charts, each chart scaled to its 3D area. On Surface_mesh and
+// Polyhedron_3.
 
 // The mesh types first: CGAL::Seam_mesh (in unfold.h) sees only the graph functions declared before.
 #include <Surface_mesh_cut_graph_test/meshes.h>
@@ -164,14 +165,14 @@ void check_atlas(const TriangleMesh& input, const SMCG::Cut_graph_atlas<Triangle
 }
 
 template <class TriangleMesh>
-class Atlas_test : public ::testing::Test {};
+class compute_cut_graph_atlas_typed : public ::testing::Test {};
 
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Atlas_test, Mesh_types);
+TYPED_TEST_SUITE(compute_cut_graph_atlas_typed, Mesh_types);
 
 } // namespace
 
-TYPED_TEST(Atlas_test, generated_components_of_genus_0_1_2_and_a_lone_triangle)
+TYPED_TEST(compute_cut_graph_atlas_typed, GeneratedComponentsOfGenusZeroOneTwoAndALoneTriangle)
 {
   typedef TypeParam Mesh;
   const Surface_mesh parts = disjoint_union({generate_surface(1, 0, 4), generate_surface(2, 1, 4),
@@ -188,7 +189,7 @@ TYPED_TEST(Atlas_test, generated_components_of_genus_0_1_2_and_a_lone_triangle)
   }
 }
 
-TYPED_TEST(Atlas_test, blobby_3cc_and_a_field_given_on_the_whole_mesh)
+TYPED_TEST(compute_cut_graph_atlas_typed, BlobbyWithThreeComponentsAndAFieldGivenOnTheWholeMesh)
 {
   typedef TypeParam Mesh;
   Mesh input;
@@ -209,7 +210,7 @@ TYPED_TEST(Atlas_test, blobby_3cc_and_a_field_given_on_the_whole_mesh)
   }
 }
 
-TEST(Atlas, a_bad_margin_and_a_failing_component_are_named)
+TEST(compute_cut_graph_atlas, ABadMarginAndAFailingComponentAreNamed)
 {
   const Surface_mesh input = disjoint_union({generate_surface(1, 0, 3), one_triangle()});
   SMCG::Cut_graph_atlas<Surface_mesh> atlas;
@@ -232,7 +233,7 @@ TEST(Atlas, a_bad_margin_and_a_failing_component_are_named)
   }
 }
 
-TEST(Atlas, a_mesh_its_components_cannot_be_split_from_is_refused_with_the_vertex)
+TEST(compute_cut_graph_atlas, AMeshItsComponentsCannotBeSplitFromIsRefusedWithTheVertex)
 {
   // Two triangles on one vertex (a bow tie): the vertex belongs to two fans, which a component
   // rebuilt from its polygons cannot hold.
