@@ -30,14 +30,14 @@ using namespace Surface_mesh_cut_graph_test;
 // Planar embedding
 
 template <class TM>
-class Planar_embedding_test : public ::testing::Test {};
+class Planar_embedding_typed : public ::testing::Test {};
 template <class TM>
-class Cut_graph_builder_test : public ::testing::Test {};
+class Cut_graph_builder_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Planar_embedding_test, Mesh_types);
-TYPED_TEST_SUITE(Cut_graph_builder_test, Mesh_types);
+TYPED_TEST_SUITE(Planar_embedding_typed, Mesh_types);
+TYPED_TEST_SUITE(Cut_graph_builder_typed, Mesh_types);
 
-TYPED_TEST(Planar_embedding_test, BijectiveWithSeveralHolesForEveryWeight)
+TYPED_TEST(Planar_embedding_typed, BijectiveWithSeveralHolesForEveryWeight)
 {
   typedef TypeParam TM;
   typedef SMCG::internal::Embedding_weights W;
@@ -82,7 +82,7 @@ TYPED_TEST(Planar_embedding_test, BijectiveWithSeveralHolesForEveryWeight)
   }
 }
 
-TYPED_TEST(Planar_embedding_test, GenericEntryWritesAUvMap)
+TYPED_TEST(Planar_embedding_typed, GenericEntryWritesAUvMap)
 {
   typedef TypeParam TM;
   typedef Kernel::Point_2 Point_2;
@@ -109,7 +109,7 @@ TYPED_TEST(Planar_embedding_test, GenericEntryWritesAUvMap)
 // ---------------------------------------------------------------------------------------------
 // Builder on generated genus-0 surfaces with 0..6 boundaries
 
-TYPED_TEST(Cut_graph_builder_test, GeneratedGenusZeroEveryVariantAndSchedule)
+TYPED_TEST(Cut_graph_builder_typed, GeneratedGenusZeroEveryVariantAndSchedule)
 {
   typedef TypeParam TM;
   for(int boundaries = 0; boundaries <= 6; ++boundaries)
@@ -120,7 +120,7 @@ TYPED_TEST(Cut_graph_builder_test, GeneratedGenusZeroEveryVariantAndSchedule)
   }
 }
 
-TYPED_TEST(Cut_graph_builder_test, OneBoundaryNeedsNoLink)
+TYPED_TEST(Cut_graph_builder_typed, OneBoundaryNeedsNoLink)
 {
   typedef TypeParam TM;
   const TM m_star = convert<TM>(generate_surface(0, 1, 5));
@@ -134,7 +134,7 @@ TYPED_TEST(Cut_graph_builder_test, OneBoundaryNeedsNoLink)
   EXPECT_EQ(out.statistics.number_of_embeddings, 0u); // nothing to link: no solve
 }
 
-TYPED_TEST(Cut_graph_builder_test, EmbeddingWeightsAndCachedEmbedding)
+TYPED_TEST(Cut_graph_builder_typed, EmbeddingWeightsAndCachedEmbedding)
 {
   typedef TypeParam TM;
   const TM m_star = convert<TM>(generate_surface(0, 4, 6));
@@ -160,7 +160,7 @@ TYPED_TEST(Cut_graph_builder_test, EmbeddingWeightsAndCachedEmbedding)
   }
 }
 
-TYPED_TEST(Cut_graph_builder_test, InvalidOptionsThrow)
+TYPED_TEST(Cut_graph_builder_typed, InvalidOptionsThrow)
 {
   typedef TypeParam TM;
   const TM m_star = convert<TM>(generate_surface(0, 3, 5));
@@ -176,7 +176,7 @@ TYPED_TEST(Cut_graph_builder_test, InvalidOptionsThrow)
 }
 
 // The caller's outer boundary is the one on the circle; link paths start there.
-TYPED_TEST(Cut_graph_builder_test, CallerChoosesTheOuterBoundary)
+TYPED_TEST(Cut_graph_builder_typed, CallerChoosesTheOuterBoundary)
 {
   typedef TypeParam TM;
   const TM m_star = convert<TM>(generate_surface(0, 5, 6));
@@ -202,7 +202,7 @@ TYPED_TEST(Cut_graph_builder_test, CallerChoosesTheOuterBoundary)
 // ---------------------------------------------------------------------------------------------
 // Real genus-0 meshes with several boundaries from CGAL's data set
 
-TEST(Cut_graph_builder_real, CgalDataSetGenusZeroWithHoles)
+TEST(Cut_graph_builder_data_set, CgalDataSetGenusZeroWithHoles)
 {
   const std::vector<std::pair<std::string, std::size_t> > meshes = {
       {"mech-holes-shark.off", 4}, {"lion.off", 5}, {"holes.off", 7}, {"pig.off", 7}, {"head.off", 3}};
@@ -221,7 +221,7 @@ TEST(Cut_graph_builder_real, CgalDataSetGenusZeroWithHoles)
 // Link paths kept in the faces they cross (no flips over vertices) against geodesic link paths (the
 // default): both give valid cuts on real meshes, and with one link to make (two boundaries, so the
 // same pair of ends) the geodesic one is no longer.
-TEST(Cut_graph_builder_real, GeodesicAndStripLinkPaths)
+TEST(Cut_graph_builder_data_set, GeodesicAndStripLinkPaths)
 {
   const std::vector<std::string> names = {"mech-holes-shark.off", "lion.off", "head.off", "generated (0, 2)"};
   for(const std::string& name : names)
@@ -271,7 +271,7 @@ std::size_t faces_with_three_corners_on_the_cut(const Surface_mesh& disk)
 // Faces with all three corners on the cut are split: after the build no face of the disk has three
 // border corners (but a lone face), the surface is the same (area of the refined mesh), and without
 // the option such faces are there on these meshes.
-TEST(Cut_graph_builder_real, NoDiskFaceHasThreeCornersOnTheCut)
+TEST(Cut_graph_builder_data_set, NoDiskFaceHasThreeCornersOnTheCut)
 {
   const std::vector<std::string> names = {"mech-holes-shark.off", "lion.off", "head.off", "generated (0, 5)"};
   std::size_t splits = 0, left_without = 0;
@@ -311,7 +311,7 @@ TEST(Cut_graph_builder_real, NoDiskFaceHasThreeCornersOnTheCut)
 // vertices and the cut stay the same (area, vertex count, cut length), the cut is still valid, no
 // face has three corners on the cut, and the smallest angles and the count of faces under 5 degrees
 // are no worse than without the flips (and better somewhere).
-TEST(Cut_graph_builder_real, FlatFlipsRaiseTheSmallestAngleWithoutMovingTheSurface)
+TEST(Cut_graph_builder_data_set, FlatFlipsRaiseTheSmallestAngleWithoutMovingTheSurface)
 {
   const std::vector<std::string> names = {"mech-holes-shark.off", "lion.off", "head.off", "generated (0, 5)"};
   auto face_angles = [](const Surface_mesh& tm, double& smallest, std::size_t& under_5) {
@@ -368,7 +368,7 @@ TEST(Cut_graph_builder_real, FlatFlipsRaiseTheSmallestAngleWithoutMovingTheSurfa
   EXPECT_GT(fewer_slivers, 0u);
 }
 
-TEST(Cut_graph_builder_real, PolyhedronOnARealMesh)
+TEST(Cut_graph_builder_data_set, PolyhedronOnARealMesh)
 {
   Polyhedron m_star;
   ASSERT_TRUE(read_mesh(cgal_data_path("mech-holes-shark.off"), m_star));
@@ -380,7 +380,7 @@ TEST(Cut_graph_builder_real, PolyhedronOnARealMesh)
 // meridian gluing, so that the refined mesh is the input surface again.
 
 
-TYPED_TEST(Cut_graph_builder_test, ChainedWithTheHandleCutter)
+TYPED_TEST(Cut_graph_builder_typed, ChainedWithTheHandleCutter)
 {
   typedef TypeParam TM;
   for(int genus = 1; genus <= 3; ++genus)
@@ -648,11 +648,11 @@ inline Surface_mesh plate_behind_a_channel(int n, int length)
   return mesh;
 }
 
-// Through a source point at the mouth of a channel without interior vertices (issue 6, the
-// cheese.off case in small): every link path must cross the channel's faces. One path after the
-// other, each crossed every edge the earlier ones had left across the channel; the tree of paths
-// side by side crosses each face of M* once per path through it.
-TYPED_TEST(Cut_graph_builder_test, SourceInAStripWithoutInteriorVertices)
+// Through a source point at the mouth of a channel without interior vertices (the cheese.off case
+// in small): every link path must cross the channel's faces. Paths laid one after the other would
+// each cross every edge the earlier ones left across the channel; the tree of paths side by side
+// crosses each face of M* once per path through it.
+TYPED_TEST(Cut_graph_builder_typed, SourceInAStripWithoutInteriorVertices)
 {
   typedef TypeParam TM;
   typedef boost::graph_traits<TM> GT;
@@ -689,7 +689,7 @@ TYPED_TEST(Cut_graph_builder_test, SourceInAStripWithoutInteriorVertices)
 
 // Closed genus-0 meshes with 4 vertices: the farthest vertex is a neighbour, so the slit used to
 // be one edge, and the disk a digon (two border edges), which the seam-mesh unfolding rejects.
-TYPED_TEST(Cut_graph_builder_test, TetrahedronSlitHasTwoEdges)
+TYPED_TEST(Cut_graph_builder_typed, TetrahedronSlitHasTwoEdges)
 {
   typedef TypeParam TM;
   for(const std::string name : {"tetrahedron.off", "reference_tetrahedron.off"})
@@ -717,7 +717,7 @@ TYPED_TEST(Cut_graph_builder_test, TetrahedronSlitHasTwoEdges)
 // ---------------------------------------------------------------------------------------------
 // A result that is copied or moved reads its own meshes: the original is destroyed first.
 
-TYPED_TEST(Cut_graph_builder_test, CopiesAndMovesReadTheirOwnMeshes)
+TYPED_TEST(Cut_graph_builder_typed, CopiesAndMovesReadTheirOwnMeshes)
 {
   typedef TypeParam TM;
   typedef SMCG::Cut_graph<TM> Cut_graph;

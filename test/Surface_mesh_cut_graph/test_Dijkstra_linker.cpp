@@ -47,11 +47,11 @@ void check_unrefined(const TM& m_star, SMCG::Linker linker, double lambda, const
 } // namespace
 
 template <class TM>
-class Dijkstra_linker_test : public ::testing::Test {};
+class Dijkstra_linker_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Dijkstra_linker_test, Mesh_types);
+TYPED_TEST_SUITE(Dijkstra_linker_typed, Mesh_types);
 
-TYPED_TEST(Dijkstra_linker_test, GeneratedGenusZeroEveryVariant)
+TYPED_TEST(Dijkstra_linker_typed, GeneratedGenusZeroEveryVariant)
 {
   typedef TypeParam TM;
   for(SMCG::Linker linker : dijkstra_linkers)
@@ -62,7 +62,7 @@ TYPED_TEST(Dijkstra_linker_test, GeneratedGenusZeroEveryVariant)
     }
 }
 
-TYPED_TEST(Dijkstra_linker_test, CutsAlongTheEdgesOfMStar)
+TYPED_TEST(Dijkstra_linker_typed, CutsAlongTheEdgesOfMStar)
 {
   typedef TypeParam TM;
   const TM m_star = convert<TM>(generate_surface(0, 5, 6));
@@ -73,7 +73,7 @@ TYPED_TEST(Dijkstra_linker_test, CutsAlongTheEdgesOfMStar)
 // With λ = 1 the hybrid linker weighs edges by length alone, from the same (longest) boundary, so
 // it must make the same cut as the variant without parameterization, and solve nothing; with
 // λ = 0 it follows the stretch, solves one embedding, and its cut is no shorter.
-TYPED_TEST(Dijkstra_linker_test, LengthOnlyIsTheVariantWithoutParameterization)
+TYPED_TEST(Dijkstra_linker_typed, LengthOnlyIsTheVariantWithoutParameterization)
 {
   typedef TypeParam TM;
   const TM m_star = convert<TM>(generate_surface(0, 4, 6));
@@ -93,7 +93,7 @@ TYPED_TEST(Dijkstra_linker_test, LengthOnlyIsTheVariantWithoutParameterization)
   EXPECT_EQ(length_only.statistics.number_of_embeddings, 0u);
 }
 
-TYPED_TEST(Dijkstra_linker_test, ChainedWithTheHandleCutter)
+TYPED_TEST(Dijkstra_linker_typed, ChainedWithTheHandleCutter)
 {
   typedef TypeParam TM;
   for(SMCG::Linker linker : dijkstra_linkers)
@@ -103,7 +103,7 @@ TYPED_TEST(Dijkstra_linker_test, ChainedWithTheHandleCutter)
                     "generate_surface(" + std::to_string(genus) + ", " + std::to_string(boundaries) + ")", linker);
 }
 
-TEST(Dijkstra_linker_real, CgalDataSetGenusZeroWithHoles)
+TEST(Dijkstra_linker_data_set, CgalDataSetGenusZeroWithHoles)
 {
   for(const char* name : {"mech-holes-shark.off", "lion.off", "holes.off", "pig.off", "head.off"})
   {

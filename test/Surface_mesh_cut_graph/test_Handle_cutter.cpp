@@ -17,8 +17,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -185,13 +183,13 @@ std::vector<std::size_t> contour_path(const ReebGraph& reeb, std::size_t start)
 }
 
 template <class TM>
-class Handle_cutter_test : public ::testing::Test {};
+class Handle_cutter_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Handle_cutter_test, Mesh_types);
+TYPED_TEST_SUITE(Handle_cutter_typed, Mesh_types);
 
 // Generated meshes, genus 1..12 with 0..4 boundaries (all of them on Surface_mesh, a selection on
 // Polyhedron_3 to keep the run time moderate).
-TYPED_TEST(Handle_cutter_test, GeneratedMeshes)
+TYPED_TEST(Handle_cutter_typed, GeneratedMeshes)
 {
   const bool all = std::is_same<TypeParam, Surface_mesh>::value;
   for(int genus = 1; genus <= 12; ++genus)
@@ -205,7 +203,7 @@ TYPED_TEST(Handle_cutter_test, GeneratedMeshes)
 }
 
 // The three choices of meridian give valid results, and they are reported.
-TYPED_TEST(Handle_cutter_test, MeridianChoices)
+TYPED_TEST(Handle_cutter_typed, MeridianChoices)
 {
   const TypeParam tm = convert<TypeParam>(generate_surface(3, 1, 5));
   for(SMCG::Meridian_choice choice : {SMCG::Meridian_choice::shortest, SMCG::Meridian_choice::sliced_shortest,
@@ -365,7 +363,7 @@ TEST_P(Handle_cutter_meridian, LevelSearchFindsTheShortestContour)
 }
 
 // In place: the caller's mesh becomes M*.
-TYPED_TEST(Handle_cutter_test, InPlace)
+TYPED_TEST(Handle_cutter_typed, InPlace)
 {
   TypeParam tm = convert<TypeParam>(generate_surface(2, 2, 4));
   const SMCG::Mesh_topology input = SMCG::compute_mesh_topology(tm);
@@ -379,7 +377,7 @@ TYPED_TEST(Handle_cutter_test, InPlace)
 }
 
 // A Reeb graph that misses the handle (one level, no refinement): a clear error, not a wrong cut.
-TYPED_TEST(Handle_cutter_test, NoUsableContourIsAnError)
+TYPED_TEST(Handle_cutter_typed, NoUsableContourIsAnError)
 {
   const TypeParam tm = convert<TypeParam>(generate_surface(1, 0, 4));
   auto f = height(tm);
@@ -497,28 +495,3 @@ TEST(Handle_cutter_data_set, PolyhedronRealMeshes)
 }
 
 } // namespace
-
-#ifdef SMCG_CUT_GRAPH_EXECUTABLE
-// The CLI: `cut_graph handles` writes a genus-0 M* with 2g + b boundaries; a failure writes nothing.
-TEST(Handle_cutter_cli, HandlesCommand)
-{
-  const std::string out = std::string(SMCG_TEST_OUTPUT_DIR) + "/handles_eight.off";
-  std::remove(out.c_str());
-  const std::string command = std::string(SMCG_CUT_GRAPH_EXECUTABLE) + " handles " + cgal_data_path("eight.off") +
-                              " --meridian middle --out " + out + " --json > " + out + ".json";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  Surface_mesh m;
-  ASSERT_TRUE(read_mesh(out, m));
-  const SMCG::Mesh_topology t = SMCG::compute_mesh_topology(m);
-  EXPECT_EQ(t.genus, 0);
-  EXPECT_EQ(t.boundaries, 4u);
-  EXPECT_EQ(t.components, 1u);
-
-  const std::string missing = std::string(SMCG_TEST_OUTPUT_DIR) + "/handles_missing.off";
-  std::remove(missing.c_str());
-  const std::string bad = std::string(SMCG_CUT_GRAPH_EXECUTABLE) + " handles " + SMCG_TEST_OUTPUT_DIR +
-                          "/no_such_mesh.off --out " + missing + " 2> /dev/null";
-  EXPECT_NE(std::system(bad.c_str()), 0);
-  EXPECT_EQ(std::fopen(missing.c_str(), "r"), nullptr);
-}
-#endif

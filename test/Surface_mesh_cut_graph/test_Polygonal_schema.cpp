@@ -112,7 +112,7 @@ void expect_surface(const Glued_surface& s, long genus, std::size_t boundaries, 
 
 } // namespace
 
-TEST(Polygonal_schema, torus_and_sphere)
+TEST(Polygonal_schema, TorusAndSphere)
 {
   expect_surface(glue("g1+ G1+ g1- G1-"), 1, 0, "torus");
   expect_surface(glue("g1 g2 g1^-1 g2^-1"), 1, 0, "torus in the paper's notation");
@@ -124,7 +124,7 @@ TEST(Polygonal_schema, torus_and_sphere)
   EXPECT_EQ(Polygonal_schema::from_string("g1+ G1+ g1- G1-").number_of_redundant_edges(), 0);
 }
 
-TEST(Polygonal_schema, canonical_schema_of_equation_1)
+TEST(Polygonal_schema, CanonicalSchemaOfEquationOne)
 {
   for(int g = 0; g <= 5; ++g)
     for(int b = 0; b <= 4; ++b)
@@ -138,7 +138,7 @@ TEST(Polygonal_schema, canonical_schema_of_equation_1)
     }
 }
 
-TEST(Polygonal_schema, no_bifurcation_word_has_4b_minus_4_sides)
+TEST(Polygonal_schema, NoBifurcationWordHas4bMinus4Sides)
 {
   for(int g = 0; g <= 4; ++g)
     for(int b = 0; b <= 4; ++b)
@@ -167,7 +167,7 @@ TEST(Polygonal_schema, no_bifurcation_word_has_4b_minus_4_sides)
     }
 }
 
-TEST(Polygonal_schema, source_point_words)
+TEST(Polygonal_schema, SourcePointWords)
 {
   for(int g = 0; g <= 4; ++g)
     for(int b = 0; b <= 4; ++b)
@@ -188,7 +188,7 @@ TEST(Polygonal_schema, source_point_words)
     }
 }
 
-TEST(Polygonal_schema, split_copies_and_bifurcations)
+TEST(Polygonal_schema, SplitCopiesAndBifurcations)
 {
   // Genus 1, link G1 joins g1+ to g1-, a link G2 bifurcates from G1+ and reaches input boundary a1:
   // G1+ is split in two pieces, ranked along the link.
@@ -222,7 +222,7 @@ Polygonal_schema shift_closed_ranks(Polygonal_schema schema, unsigned mask)
   return schema;
 }
 
-TEST(Polygonal_schema, closed_link_paths_do_not_pinch_the_meridians)
+TEST(Polygonal_schema, ClosedLinkPathsDoNotPinchTheMeridians)
 {
   // Read from the disk of the generated genus-6 plate (height field, bifurcation and
   // no-bifurcation joins): G1 (g2- to g2+) and G3 (g1- to g1+) close into longitudes. Their ends
@@ -255,7 +255,7 @@ TEST(Polygonal_schema, closed_link_paths_do_not_pinch_the_meridians)
   }
 }
 
-TEST(Polygonal_schema, malformed_words)
+TEST(Polygonal_schema, MalformedWords)
 {
   EXPECT_THROW(glue("g1+ G1+ g1- "), std::invalid_argument);          // G1 unpaired
   EXPECT_THROW(glue("a1 G2+"), std::invalid_argument);                // G2 unpaired
@@ -282,7 +282,7 @@ TEST(Polygonal_schema, malformed_words)
   EXPECT_FALSE(glue("g1+ g1-").is_manifold);
 }
 
-TEST(Polygonal_schema, printing_and_canonical_rotation)
+TEST(Polygonal_schema, PrintingAndCanonicalRotation)
 {
   Polygonal_schema a = Polygonal_schema::from_string("G1+ g1- G1- a1 g1+");
   Polygonal_schema b = Polygonal_schema::from_string("a1 g1+ G1+ g1- G1-");
@@ -360,11 +360,11 @@ Boundary_label label(Boundary_label::Kind kind, std::size_t index, bool reversed
 } // namespace
 
 template <class TriangleMesh>
-class Polygonal_schema_of_mesh : public ::testing::Test {};
+class Polygonal_schema_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Polygonal_schema_of_mesh, Mesh_types);
+TYPED_TEST_SUITE(Polygonal_schema_typed, Mesh_types);
 
-TYPED_TEST(Polygonal_schema_of_mesh, torus_cut_along_meridian_and_longitude)
+TYPED_TEST(Polygonal_schema_typed, TorusCutAlongMeridianAndLongitude)
 {
   const int n = 24, m = 12;
   const double R = 3., r = 1., pi = std::acos(-1.);
@@ -392,7 +392,7 @@ TYPED_TEST(Polygonal_schema_of_mesh, torus_cut_along_meridian_and_longitude)
   EXPECT_EQ(schema.number_of_redundant_edges(), 0);
 }
 
-TYPED_TEST(Polygonal_schema_of_mesh, cylinder_and_split_boundary)
+TYPED_TEST(Polygonal_schema_typed, CylinderAndSplitBoundary)
 {
   // A cylinder (two input boundaries) cut along a generator: a1 G1+ a2 G1-.
   const int n = 16, m = 5;
@@ -430,7 +430,7 @@ TYPED_TEST(Polygonal_schema_of_mesh, cylinder_and_split_boundary)
   expect_surface(schema2.glue(), 0, 2, "cut cylinder, two link paths");
 }
 
-TYPED_TEST(Polygonal_schema_of_mesh, rejects_meshes_that_are_not_disks)
+TYPED_TEST(Polygonal_schema_typed, RejectsMeshesThatAreNotDisks)
 {
   const int n = 8, m = 4;
   const double pi = std::acos(-1.);
@@ -526,7 +526,7 @@ void expect_word_glues_like_the_mesh(const TriangleMesh& tm, const std::string& 
 
 } // namespace
 
-TEST(Polygonal_schema_of_pipeline, generated_plates_glue_like_the_mesh)
+TEST(Polygonal_schema_of_pipeline, GeneratedPlatesGlueLikeTheMesh)
 {
   // Genus 6 closed was the failing case (closed link paths G1 and G3 pinched the meridians).
   for(int genus : {1, 3, 6, 9})

@@ -1,7 +1,12 @@
 // The cut_graph program's outputs read back, and its sub-commands' options checked by their effects:
 // the SVG picture and the cut OBJ against the report, the whole pipeline run twice in separate
-// processes giving the same bytes, the `reeb` sub-command against the topology (loops = genus), and
-// `handles --snap` and `--meridian index:K` against what they promise.
+// processes giving the same bytes, the `reeb` sub-command against the topology (loops = genus), the
+// `handles` sub-command's M* read back (genus 0, 2g + b boundaries; nothing written on a failure),
+// and `handles --snap` and `--meridian index:K` against what they promise.
+
+#include <Surface_mesh_cut_graph_test/meshes.h>
+
+#include <CGAL/Surface_mesh_cut_graph/Mesh_topology.h>
 
 #include <gtest/gtest.h>
 
@@ -298,6 +303,24 @@ TEST(cut_graph_outputs, reeb_has_genus_loops_and_a_connected_graph)
   }
   EXPECT_EQ(run_cut_graph("reeb \"" + std::string(SMCG_DEFAULT_MESH) + "\" --levels none"), 2);
   EXPECT_EQ(run_cut_graph("reeb /nonexistent.off"), 1);
+}
+
+TEST(cut_graph_outputs, handles_writes_a_genus_0_surface_and_nothing_on_failure)
+{
+  const std::string out = output_directory + "/handles_eight.off";
+  std::remove(out.c_str());
+  ASSERT_EQ(run_cut_graph("handles \"" + data_directory + "/eight.off\" --meridian middle --out \"" + out + "\" --json"), 0);
+  Surface_mesh_cut_graph_test::Surface_mesh m;
+  ASSERT_TRUE(Surface_mesh_cut_graph_test::read_mesh(out, m));
+  const CGAL::Surface_mesh_cut_graph::Mesh_topology t = CGAL::Surface_mesh_cut_graph::compute_mesh_topology(m);
+  EXPECT_EQ(t.genus, 0);
+  EXPECT_EQ(t.boundaries, 4u);
+  EXPECT_EQ(t.components, 1u);
+
+  const std::string missing = output_directory + "/handles_missing.off";
+  std::remove(missing.c_str());
+  EXPECT_EQ(run_cut_graph("handles \"" + output_directory + "/no_such_mesh.off\" --out \"" + missing + "\""), 1);
+  EXPECT_EQ(std::fopen(missing.c_str(), "r"), nullptr);
 }
 
 TEST(cut_graph_outputs, handles_meridian_index_and_snap_have_their_effect)
