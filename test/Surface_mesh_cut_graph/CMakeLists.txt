@@ -10,7 +10,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(SMCG_TEST_GROUP_surfaces test_Mesh_topology test_Mesh_surgery test_Mesh_input test_scalar_functions
-  test_Reeb_graph_2_manifold test_concepts)
+  test_Reeb_graph_2_manifold test_Surface_curve test_concepts)
 set(SMCG_TEST_GROUP_cuts test_Handle_cutter test_Closed_surface_slit test_Curve_straightening
   test_Edge_path_router test_Source_tree_linker test_Dijkstra_linker test_Cut_graph_builder test_Polygonal_schema)
 set(SMCG_TEST_GROUP_unfolding test_unfold test_measure_cut test_fit_uv_to_unit_square test_seam_side_labels

@@ -1,7 +1,8 @@
-// The input path of the cut_graph program (tools/Mesh_input.h and its flat readers): the same mesh
-// written by CGAL's writers to OFF, OBJ, PLY (ASCII, binary) and STL (ASCII, binary) reads back with
-// the same topology; hand-written big endian PLY, OBJ relative indices; every refusal names the file,
-// the element and the problem; the repairs (unreferenced points, pinched vertices, orientation).
+// Tests of tools/Mesh_input.h, the input path of the cut_graph program, and its flat readers: the
+// same mesh written by CGAL's writers to OFF, OBJ, PLY (ASCII, binary) and STL (ASCII, binary)
+// reads back with the same topology; hand-written big endian PLY, OBJ relative indices; every
+// refusal names the file, the element and the problem; the repairs (unreferenced points, pinched
+// vertices, orientation).
 
 #include "../../tools/Mesh_input.h"
 
@@ -75,7 +76,7 @@ const char* tetrahedron_off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n
 
 } // namespace
 
-TEST(Mesh_input, every_format_gives_the_same_topology)
+TEST(Mesh_input, EveryFormatGivesTheSameTopology)
 {
   for(const char* name : {"elephant-with-holes.off", "mech-holes-shark.off", "cube_quad.off"})
   {
@@ -106,7 +107,7 @@ TEST(Mesh_input, every_format_gives_the_same_topology)
   }
 }
 
-TEST(Mesh_input, the_flat_path_builds_what_cgal_builds_on_the_data_set)
+TEST(Mesh_input, TheFlatPathBuildsWhatCgalBuildsOnTheDataSet)
 {
   for(const char* name : {"elephant.off", "cheese.off", "couplingdown.off", "elephant-with-holes.off"})
   {
@@ -124,7 +125,7 @@ TEST(Mesh_input, the_flat_path_builds_what_cgal_builds_on_the_data_set)
   }
 }
 
-TEST(Mesh_input, big_endian_ply_and_relative_obj_indices)
+TEST(Mesh_input, BigEndianPlyAndRelativeObjIndices)
 {
   std::string ply = "ply\nformat binary_big_endian 1.0\ncomment a tetrahedron\nelement vertex 4\n"
                     "property double x\nproperty double y\nproperty double z\nproperty uchar red\n"
@@ -161,7 +162,7 @@ TEST(Mesh_input, big_endian_ply_and_relative_obj_indices)
   }
 }
 
-TEST(Mesh_input, every_refusal_names_the_file_the_element_and_the_problem)
+TEST(Mesh_input, EveryRefusalNamesTheFileTheElementAndTheProblem)
 {
   expect_refusal(write_file("non_manifold_edge.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n"
                                                      "3 0 1 2\n3 1 0 3\n3 0 1 4\n"),
@@ -211,7 +212,7 @@ TEST(Mesh_input, every_refusal_names_the_file_the_element_and_the_problem)
                  {"not orientable", "faces"});
 }
 
-TEST(Mesh_input, repairs_are_reported)
+TEST(Mesh_input, RepairsAreReported)
 {
   // The tetrahedron with an unused point, one face reversed, and a second tetrahedron touching it at
   // vertex 0 (a pinched vertex).
@@ -233,7 +234,7 @@ TEST(Mesh_input, repairs_are_reported)
   EXPECT_EQ(topology.genus, 0);
 }
 
-TEST(Mesh_input, weld_merges_coincident_points_and_without_it_the_message_proposes_it)
+TEST(Mesh_input, WeldMergesCoincidentPointsAndWithoutItTheMessageProposesIt)
 {
   // Two squares of two triangles each, side by side, every patch with its own vertex records (a CAD
   // export): the shared side has two coincident pairs; point 9 lies 1e-7 from point 1.
@@ -277,7 +278,7 @@ TEST(Mesh_input, weld_merges_coincident_points_and_without_it_the_message_propos
   EXPECT_EQ(SMCG::compute_mesh_topology(mesh).faces, 2u);
 }
 
-TEST(Mesh_input, repair_splits_non_manifold_edges_and_removes_degenerate_faces)
+TEST(Mesh_input, RepairSplitsNonManifoldEdgesAndRemovesDegenerateFaces)
 {
   // Three triangles on the edge (0, 1): refused, proposing --repair; repaired, the third triangle
   // gets its own copy of the edge (and of its two ends, pinched then).
@@ -313,7 +314,7 @@ TEST(Mesh_input, repair_splits_non_manifold_edges_and_removes_degenerate_faces)
   EXPECT_TRUE(SMCG::check_mesh(mesh, false).empty());
 }
 
-TEST(Mesh_input, a_split_that_leaves_two_edges_between_two_points_is_refused_with_a_message)
+TEST(Mesh_input, ASplitThatLeavesTwoEdgesBetweenTwoPointsIsRefusedWithAMessage)
 {
   // Found by fuzz/fuzz_mesh_input (fuzz/regressions/two_pillows.off): two triangles, each twice in
   // opposite orientations, on one edge. --repair splits that edge of four faces; one pillow keeps

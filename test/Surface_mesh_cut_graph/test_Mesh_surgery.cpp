@@ -258,12 +258,12 @@ void insert_and_cut(TM& tm, const std::vector<SMCG::Surface_curve<TM> >& curves,
 }
 
 template <class TM>
-class Mesh_surgery_test : public ::testing::Test {};
+class Mesh_surgery_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Mesh_surgery_test, Mesh_types);
+TYPED_TEST_SUITE(Mesh_surgery_typed, Mesh_types);
 
 // One meridian of a generated torus: closed, non-separating.
-TYPED_TEST(Mesh_surgery_test, ClosedMeridianOfGeneratedTorus)
+TYPED_TEST(Mesh_surgery_typed, ClosedMeridianOfGeneratedTorus)
 {
   TypeParam tm = convert<TypeParam>(generate_surface(1, 0, 6));
   auto curves = extract_contours(tm, 0, pick_level(tm, 0, 0.5));
@@ -279,7 +279,7 @@ TYPED_TEST(Mesh_surgery_test, ClosedMeridianOfGeneratedTorus)
 
 // Every contour of several levels at once, two of them close together so that edges carry
 // points of several curves and the snapping rules meet each other.
-TYPED_TEST(Mesh_surgery_test, SeveralLevelsAtOnceOnGeneratedGenus3)
+TYPED_TEST(Mesh_surgery_typed, SeveralLevelsAtOnceOnGeneratedGenus3)
 {
   TypeParam tm = convert<TypeParam>(generate_surface(3, 0, 5));
   std::vector<SMCG::Surface_curve<TypeParam> > curves;
@@ -290,7 +290,7 @@ TYPED_TEST(Mesh_surgery_test, SeveralLevelsAtOnceOnGeneratedGenus3)
 }
 
 // Open contours ending on the boundary of a generated mesh with holes.
-TYPED_TEST(Mesh_surgery_test, OpenContoursOnBorderedMesh)
+TYPED_TEST(Mesh_surgery_typed, OpenContoursOnBorderedMesh)
 {
   TypeParam tm = convert<TypeParam>(generate_surface(2, 3, 8));
   auto all = extract_contours(tm, 0, pick_level(tm, 0, 0.1));
@@ -301,7 +301,7 @@ TYPED_TEST(Mesh_surgery_test, OpenContoursOnBorderedMesh)
 }
 
 // Real meshes of CGAL's data set: closed (eight: genus 2) and with boundaries (elephant-with-holes).
-TYPED_TEST(Mesh_surgery_test, RealMeshes)
+TYPED_TEST(Mesh_surgery_typed, RealMeshes)
 {
   for(const std::string name : {"eight.off", "elephant-with-holes.off", "knot1.off", "couplingdown.off"})
   {
@@ -320,7 +320,7 @@ TYPED_TEST(Mesh_surgery_test, RealMeshes)
 
 // Snapping: a contour through a level just above the vertex values of a generated grid, so every
 // crossing is near a vertex; the curve must stay simple and the triangles fat.
-TYPED_TEST(Mesh_surgery_test, SnappingNearVertices)
+TYPED_TEST(Mesh_surgery_typed, SnappingNearVertices)
 {
   TypeParam tm = convert<TypeParam>(generate_surface(1, 0, 4));
   auto vpm = get(CGAL::vertex_point, tm);
@@ -357,7 +357,7 @@ struct Moving_visitor : SMCGI::Surgery_visitor_base<TM>
   }
 };
 
-TYPED_TEST(Mesh_surgery_test, MovingVerticesOntoTheCurveKeepsItsShape)
+TYPED_TEST(Mesh_surgery_typed, MovingVerticesOntoTheCurveKeepsItsShape)
 {
   std::size_t total_moves = 0, off_level[2] = {0, 0}, under_5[2] = {0, 0};
   double deviation[2] = {0., 0.}; // summed distance of the inserted vertices to the level
@@ -418,7 +418,7 @@ TYPED_TEST(Mesh_surgery_test, MovingVerticesOntoTheCurveKeepsItsShape)
 // surface (an AABB tree of the result, independent of the surgery's own estimate), the mesh keeps
 // its topology and nearly its area, no more faces along the curves have an angle under 5 degrees,
 // and some vertex moves where the flat rule moves none.
-TYPED_TEST(Mesh_surgery_test, CurvedMovesStayWithinTheirDeviation)
+TYPED_TEST(Mesh_surgery_typed, CurvedMovesStayWithinTheirDeviation)
 {
   typedef boost::graph_traits<TypeParam> GT;
   typedef CGAL::Simple_cartesian<double> K;
@@ -496,7 +496,7 @@ TYPED_TEST(Mesh_surgery_test, CurvedMovesStayWithinTheirDeviation)
   EXPECT_LE(under_5[1], under_5[0]);
 }
 
-TYPED_TEST(Mesh_surgery_test, CutAlongTree)
+TYPED_TEST(Mesh_surgery_typed, CutAlongTree)
 {
   typedef boost::graph_traits<TypeParam> GT;
   TypeParam tm = convert<TypeParam>(generate_surface(2, 0, 4));
@@ -532,7 +532,7 @@ TYPED_TEST(Mesh_surgery_test, CutAlongTree)
 // Open curves that share an end vertex (the link paths through a source point): rejected by
 // default, inserted side by side with `open_curves_may_share_ends`, each from v across the edge
 // opposite v in one of its faces to the far corner beyond; cut open, they are one slit through v.
-TYPED_TEST(Mesh_surgery_test, OpenCurvesMayShareAnEnd)
+TYPED_TEST(Mesh_surgery_typed, OpenCurvesMayShareAnEnd)
 {
   typedef boost::graph_traits<TypeParam> GT;
   TypeParam tm = convert<TypeParam>(generate_surface(2, 0, 4));
@@ -580,7 +580,7 @@ TYPED_TEST(Mesh_surgery_test, OpenCurvesMayShareAnEnd)
 }
 
 // Bad input is reported, not silently accepted.
-TYPED_TEST(Mesh_surgery_test, TouchingCurvesAreRejected)
+TYPED_TEST(Mesh_surgery_typed, TouchingCurvesAreRejected)
 {
   TypeParam tm = convert<TypeParam>(generate_surface(1, 0, 4));
   auto curves = extract_contours(tm, 0, pick_level(tm, 0, 0.5));

@@ -17,11 +17,11 @@ using namespace Surface_mesh_cut_graph_test;
 namespace SMCG = CGAL::Surface_mesh_cut_graph;
 
 template <class TriangleMesh>
-class Mesh_topology_test : public ::testing::Test {};
+class Mesh_topology_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Mesh_topology_test, Mesh_types);
+TYPED_TEST_SUITE(Mesh_topology_typed, Mesh_types);
 
-TYPED_TEST(Mesh_topology_test, generated_meshes_have_the_chosen_genus_and_boundaries)
+TYPED_TEST(Mesh_topology_typed, GeneratedMeshesHaveTheChosenGenusAndBoundaries)
 {
   for(int genus = 0; genus <= 5; ++genus)
     for(int boundaries = 0; boundaries <= 4; ++boundaries)
@@ -42,7 +42,7 @@ TYPED_TEST(Mesh_topology_test, generated_meshes_have_the_chosen_genus_and_bounda
     }
 }
 
-TYPED_TEST(Mesh_topology_test, several_components_are_counted_separately)
+TYPED_TEST(Mesh_topology_typed, SeveralComponentsAreCountedSeparately)
 {
   TypeParam mesh = convert<TypeParam>(generate_surface(2, 1, 4));
   const TypeParam second = convert<TypeParam>(generate_surface(1, 3, 4));
@@ -60,7 +60,7 @@ TYPED_TEST(Mesh_topology_test, several_components_are_counted_separately)
   EXPECT_TRUE(SMCG::check_mesh(mesh, false).empty());
 }
 
-TYPED_TEST(Mesh_topology_test, a_single_triangle_is_a_disk)
+TYPED_TEST(Mesh_topology_typed, ASingleTriangleIsADisk)
 {
   TypeParam mesh;
   CGAL::make_triangle(Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0, 1, 0), mesh);
@@ -69,7 +69,7 @@ TYPED_TEST(Mesh_topology_test, a_single_triangle_is_a_disk)
   EXPECT_EQ(topology.genus, 0);
 }
 
-TYPED_TEST(Mesh_topology_test, unsupported_input_is_reported_with_its_element)
+TYPED_TEST(Mesh_topology_typed, UnsupportedInputIsReportedWithItsElement)
 {
   {
     TypeParam empty;

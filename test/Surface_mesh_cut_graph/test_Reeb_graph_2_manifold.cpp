@@ -266,7 +266,7 @@ const double directions[][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.6, -0.3, 0.7
 // --------------------------------------------------------------------------------------------------
 // Generated meshes: genus 0..12, boundaries 0..4, height along four directions, several level counts.
 
-TEST(Reeb_graph_2_manifold, generated_meshes_height)
+TEST(Reeb_graph_2_manifold, GeneratedMeshesHeight)
 {
   for(int g = 0; g <= 12; ++g)
     for(int b = 0; b <= 4; ++b)
@@ -287,7 +287,7 @@ TEST(Reeb_graph_2_manifold, generated_meshes_height)
     }
 }
 
-TEST(Reeb_graph_2_manifold, refinement_finds_hidden_handles)
+TEST(Reeb_graph_2_manifold, RefinementFindsHiddenHandles)
 {
   // Height along the long axis with 2 levels: most handles lie inside one strip, and are found by
   // the Euler formula and refinement.
@@ -311,7 +311,7 @@ TEST(Reeb_graph_2_manifold, refinement_finds_hidden_handles)
   EXPECT_EQ(refined.number_of_unresolved_strips(), 0u);
 }
 
-TEST(Reeb_graph_2_manifold, torus_with_one_level)
+TEST(Reeb_graph_2_manifold, TorusWithOneLevel)
 {
   // A genus-1 plate standing along x, one level through the hole: two contours (one on each side of
   // the hole), the strip below and the strip above each join them: a loop of two parallel arcs.
@@ -337,7 +337,7 @@ TEST(Reeb_graph_2_manifold, torus_with_one_level)
   EXPECT_NE(rg.arc(0).strip, rg.arc(1).strip);
 }
 
-TEST(Reeb_graph_2_manifold, sphere_is_a_path)
+TEST(Reeb_graph_2_manifold, SphereIsAPath)
 {
   // Genus 0, closed: a tree; the strips below the first and above the last level hold the minimum
   // and the maximum as terminal strip nodes.
@@ -361,7 +361,7 @@ TEST(Reeb_graph_2_manifold, sphere_is_a_path)
 // --------------------------------------------------------------------------------------------------
 // The fields of scalar_functions.h on generated meshes and a few real ones.
 
-TEST(Reeb_graph_2_manifold, scalar_functions_generated)
+TEST(Reeb_graph_2_manifold, ScalarFunctionsGenerated)
 {
   const std::vector<std::string> specifications = {"height", "geodesic", "integral-geodesic:8", "harmonic",
                                                    "eigen:2", "eigen:4", "curvature-geodesic:gaussian,0.5"};
@@ -387,7 +387,7 @@ TEST(Reeb_graph_2_manifold, scalar_functions_generated)
     }
 }
 
-TEST(Reeb_graph_2_manifold, scalar_functions_real_meshes)
+TEST(Reeb_graph_2_manifold, ScalarFunctionsRealMeshes)
 {
   const std::vector<std::string> names = {"double-torus-example.off", "3torus.off", "elephant.off", "knot1.off",
                                           "mushroom.off"};
@@ -419,7 +419,7 @@ TEST(Reeb_graph_2_manifold, scalar_functions_real_meshes)
 // --------------------------------------------------------------------------------------------------
 // Every mesh of CGAL's data set.
 
-TEST(Reeb_graph_2_manifold, cgal_data_set)
+TEST(Reeb_graph_2_manifold, CgalDataSet)
 {
   std::size_t tested = 0, closed = 0, skipped = 0, several = 0;
   std::vector<std::string> unreadable;
@@ -495,11 +495,11 @@ TEST(Reeb_graph_2_manifold, cgal_data_set)
 // Typed tests: Surface_mesh and Polyhedron_3.
 
 template <class TM>
-class Reeb_graph_typed : public ::testing::Test {};
+class Reeb_graph_2_manifold_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Reeb_graph_typed, Mesh_types);
+TYPED_TEST_SUITE(Reeb_graph_2_manifold_typed, Mesh_types);
 
-TYPED_TEST(Reeb_graph_typed, genus_and_boundaries)
+TYPED_TEST(Reeb_graph_2_manifold_typed, GenusAndBoundaries)
 {
   typedef TypeParam TM;
   for(int g = 0; g <= 6; g += 2)
@@ -512,7 +512,7 @@ TYPED_TEST(Reeb_graph_typed, genus_and_boundaries)
     }
 }
 
-TYPED_TEST(Reeb_graph_typed, same_graph_on_both_models)
+TYPED_TEST(Reeb_graph_2_manifold_typed, SameGraphOnBothModels)
 {
   typedef TypeParam TM;
   const Surface_mesh reference = generate_surface(3, 2, 4);
@@ -525,7 +525,7 @@ TYPED_TEST(Reeb_graph_typed, same_graph_on_both_models)
   EXPECT_EQ(a.levels(), b.levels());
 }
 
-TYPED_TEST(Reeb_graph_typed, real_mesh)
+TYPED_TEST(Reeb_graph_2_manifold_typed, RealMesh)
 {
   typedef TypeParam TM;
   TM mesh;
@@ -539,7 +539,7 @@ TYPED_TEST(Reeb_graph_typed, real_mesh)
 // --------------------------------------------------------------------------------------------------
 // Degenerate fields.
 
-TEST(Reeb_graph_2_manifold, quantised_height)
+TEST(Reeb_graph_2_manifold, QuantisedHeight)
 {
   // Many equal values: height rounded to a grid finer than the holes, levels on the grid values
   // themselves (contours then touch vertices: t == 1) and default ones.
@@ -562,7 +562,7 @@ TEST(Reeb_graph_2_manifold, quantised_height)
     }
 }
 
-TEST(Reeb_graph_2_manifold, constant_on_a_boundary)
+TEST(Reeb_graph_2_manifold, ConstantOnABoundary)
 {
   // f = 0 on the border loops (all of them at once), the distance along the edge graph elsewhere:
   // every border vertex has the same value, the minimum.
@@ -612,7 +612,7 @@ TEST(Reeb_graph_2_manifold, constant_on_a_boundary)
     }
 }
 
-TEST(Reeb_graph_2_manifold, constant_function_is_a_plateau)
+TEST(Reeb_graph_2_manifold, ConstantFunctionIsAPlateau)
 {
   // No level can split a constant field: one strip per component, its genus reported as unresolved.
   const Surface_mesh mesh = generate_surface(2, 0, 4);
@@ -635,7 +635,7 @@ TEST(Reeb_graph_2_manifold, constant_function_is_a_plateau)
   EXPECT_EQ(rg2.number_of_loops(), 2u);
 }
 
-TEST(Reeb_graph_2_manifold, several_components)
+TEST(Reeb_graph_2_manifold, SeveralComponents)
 {
   Surface_mesh mesh = generate_surface(2, 0, 4);
   Surface_mesh other = generate_surface(3, 1, 4);
@@ -653,7 +653,7 @@ TEST(Reeb_graph_2_manifold, several_components)
   }
 }
 
-TEST(Reeb_graph_2_manifold, bad_input)
+TEST(Reeb_graph_2_manifold, BadInput)
 {
   Surface_mesh quads;
   ASSERT_TRUE(read_mesh(cgal_data_path("cube_quad.off"), quads));
@@ -680,7 +680,7 @@ TEST(Reeb_graph_2_manifold, bad_input)
 // --------------------------------------------------------------------------------------------------
 // internal/Iso_contours.h on its own.
 
-TEST(Iso_contours, agree_with_the_reeb_graph)
+TEST(Iso_contours, AgreeWithTheReebGraph)
 {
   const Surface_mesh mesh = generate_surface(4, 2, 4);
   auto f = height(mesh, 1, 0.2, 0.1);

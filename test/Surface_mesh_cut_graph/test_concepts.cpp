@@ -1,8 +1,9 @@
-// The concepts of doc/Surface_mesh_cut_graph/Concepts against minimal archetypes: property maps that
-// offer only what a concept page promises (`get` on the documented key, and `put` where the package
-// writes), run through the pipeline on the bundled genus-2 mesh. Each gives what the mesh's own
-// property maps give; a template that asked for more (operator[], a reference, another key) would not
-// compile. CutGraphTriangleMesh has its two models in the typed tests of the other files.
+// Tests of the concepts of doc/Surface_mesh_cut_graph/Concepts against minimal archetypes: property
+// maps that offer only what a concept page promises (`get` on the documented key, and `put` where
+// the package writes), run through the pipeline on the bundled genus-2 mesh. Each gives what the
+// mesh's own property maps give; a template that asked for more (operator[], a reference, another
+// key) would not compile. CutGraphTriangleMesh has its two models in the typed tests of the other
+// files.
 
 // The mesh types first: CGAL::Seam_mesh (in unfold.h) sees only the graph functions declared before.
 #include <Surface_mesh_cut_graph_test/meshes.h>
@@ -75,7 +76,7 @@ struct Concepts : ::testing::Test
 } // namespace
 
 // VertexScalarMap, written: the scalar functions need `put` and nothing else.
-TEST_F(Concepts, a_writable_vertex_scalar_map_receives_the_field)
+TEST_F(Concepts, AWritableVertexScalarMapReceivesTheField)
 {
   Archetype_map<vertex_descriptor, double, true> f;
   SMCG::height_function(mesh, f);
@@ -84,7 +85,7 @@ TEST_F(Concepts, a_writable_vertex_scalar_map_receives_the_field)
 }
 
 // VertexScalarMap, read, through the whole pipeline; the seam map is written only.
-TEST_F(Concepts, a_readable_vertex_scalar_map_serves_the_pipeline)
+TEST_F(Concepts, AReadableVertexScalarMapServesThePipeline)
 {
   Surface_mesh refined;
   auto seam = refined.add_property_map<edge_descriptor, bool>("e:seam", false).first;
@@ -111,7 +112,7 @@ TEST_F(Concepts, a_readable_vertex_scalar_map_serves_the_pipeline)
 }
 
 // CornerUVMap, read: the distortion and the OBJ writer take a map that has `get` only.
-TEST_F(Concepts, a_readable_corner_uv_map_serves_the_measures_and_the_writer)
+TEST_F(Concepts, AReadableCornerUvMapServesTheMeasuresAndTheWriter)
 {
   Surface_mesh refined;
   auto seam = refined.add_property_map<edge_descriptor, bool>("e:seam", false).first;
@@ -137,7 +138,7 @@ TEST_F(Concepts, a_readable_corner_uv_map_serves_the_measures_and_the_writer)
 }
 
 // BorderLabelMap, read on the border halfedges only: the schema of the disk.
-TEST_F(Concepts, a_border_label_map_read_on_the_border_only_gives_the_schema)
+TEST_F(Concepts, ABorderLabelMapReadOnTheBorderOnlyGivesTheSchema)
 {
   Surface_mesh refined;
   auto seam = refined.add_property_map<edge_descriptor, bool>("e:seam", false).first;

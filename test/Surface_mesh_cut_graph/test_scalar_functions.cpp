@@ -1,5 +1,5 @@
-// Tests of scalar_functions.h (issue 3): analytic values on spheres and cylinders, invariants of the
-// harmonic field and the Laplacian spectrum, determinism on real meshes, and error cases.
+// Tests of scalar_functions.h: analytic values on spheres and cylinders, invariants of the harmonic
+// field and the Laplacian spectrum, determinism on real meshes, and error cases.
 
 #include <CGAL/Surface_mesh_cut_graph/scalar_functions.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Cotangent_laplacian.h>
@@ -132,9 +132,9 @@ std::vector<SMCG::Geodesic_distance_method> all_geodesic_methods()
 }
 
 template <class TriangleMesh>
-class Scalar_functions_typed : public ::testing::Test {};
+class scalar_functions_typed : public ::testing::Test {};
 typedef ::testing::Types<Surface_mesh, Polyhedron> Mesh_types;
-TYPED_TEST_SUITE(Scalar_functions_typed, Mesh_types);
+TYPED_TEST_SUITE(scalar_functions_typed, Mesh_types);
 
 // One sphere per mesh type, built once (Loop subdivision is not free).
 template <class TriangleMesh>
@@ -183,7 +183,7 @@ Surface_mesh make_perturbed_rectangle(int nx, int ny)
 
 } // namespace
 
-TYPED_TEST(Scalar_functions_typed, CotangentLaplacianIsSymmetricWithLinearPrecision)
+TYPED_TEST(scalar_functions_typed, CotangentLaplacianIsSymmetricWithLinearPrecision)
 {
   TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(make_perturbed_rectangle(12, 7));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
@@ -211,7 +211,7 @@ TYPED_TEST(Scalar_functions_typed, CotangentLaplacianIsSymmetricWithLinearPrecis
 // The face-by-face assembly puts each half cotangent into the entries of its edge: against weights
 // computed edge by edge from the two opposite angles (by atan2, another formula), on a mesh with
 // boundary; one entry per edge direction and per vertex, and nothing else.
-TYPED_TEST(Scalar_functions_typed, CotangentLaplacianMatchesEdgeByEdgeCotangents)
+TYPED_TEST(scalar_functions_typed, CotangentLaplacianMatchesEdgeByEdgeCotangents)
 {
   TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(make_perturbed_rectangle(9, 6));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
@@ -240,7 +240,7 @@ TYPED_TEST(Scalar_functions_typed, CotangentLaplacianMatchesEdgeByEdgeCotangents
   for(Eigen::Index i = 0; i < L.rows(); ++i) ASSERT_NEAR(L.coeff(i, i), diagonal[i], 1e-12) << "vertex " << i;
 }
 
-TEST(Scalar_functions, DegenerateTrianglesAreCountedNotHidden)
+TEST(scalar_functions, DegenerateTrianglesAreCountedNotHidden)
 {
   Surface_mesh tm = make_perturbed_rectangle(4, 4);
   // move an interior vertex onto the midpoint of the opposite edge of one of its faces
@@ -263,7 +263,7 @@ TEST(Scalar_functions, DegenerateTrianglesAreCountedNotHidden)
   EXPECT_LT((L * Eigen::VectorXd::Ones(L.rows())).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-TEST(Scalar_functions, VertexPointMapNamedParameter)
+TEST(scalar_functions, VertexPointMapNamedParameter)
 {
   Surface_mesh tm = make_unit_sphere(2);
   auto scaled = tm.add_property_map<Surface_mesh::Vertex_index, Point_3>("v:scaled").first;
@@ -286,7 +286,7 @@ TEST(Scalar_functions, VertexPointMapNamedParameter)
 // ---------------------------------------------------------------------------------------------
 // Height
 
-TYPED_TEST(Scalar_functions_typed, HeightIsExactAlongGivenDirection)
+TYPED_TEST(scalar_functions_typed, HeightIsExactAlongGivenDirection)
 {
   TypeParam& tm = sphere<TypeParam>(3);
   Vertex_field<TypeParam> f(tm);
@@ -305,7 +305,7 @@ TYPED_TEST(Scalar_functions_typed, HeightIsExactAlongGivenDirection)
     ASSERT_NEAR(values2[i], (p[i][0] - 2 * p[i][1] + 2 * p[i][2]) / 3, 1e-15) << "vertex " << i;
 }
 
-TYPED_TEST(Scalar_functions_typed, HeightDefaultsToPrincipalAxis)
+TYPED_TEST(scalar_functions_typed, HeightDefaultsToPrincipalAxis)
 {
   TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(make_open_cylinder(10, 16, 40));
   Vertex_field<TypeParam> f(tm);
@@ -322,7 +322,7 @@ TYPED_TEST(Scalar_functions_typed, HeightDefaultsToPrincipalAxis)
 // ---------------------------------------------------------------------------------------------
 // Geodesic distance
 
-TYPED_TEST(Scalar_functions_typed, GeodesicDistanceOnUnitSphereMatchesGreatCircle)
+TYPED_TEST(scalar_functions_typed, GeodesicDistanceOnUnitSphereMatchesGreatCircle)
 {
   TypeParam& tm = sphere<TypeParam>(5); // 10242 vertices
   const std::size_t north = nearest_vertex(tm, 0, 0, 1);
@@ -350,7 +350,7 @@ TYPED_TEST(Scalar_functions_typed, GeodesicDistanceOnUnitSphereMatchesGreatCircl
   }
 }
 
-TYPED_TEST(Scalar_functions_typed, PackageHeatMethodAgreesWithCgalDirectMode)
+TYPED_TEST(scalar_functions_typed, PackageHeatMethodAgreesWithCgalDirectMode)
 {
   // the same discretisation (cotangent Laplacian, t = h^2 on these sizes), so a few percent at most;
   // elephant.off has 0.2% negative cotangent weights, the generated plate 15-18%
@@ -385,7 +385,7 @@ TYPED_TEST(Scalar_functions_typed, PackageHeatMethodAgreesWithCgalDirectMode)
   }
 }
 
-TYPED_TEST(Scalar_functions_typed, HeatMethodDoesNotUnderflowAlongALongStrip)
+TYPED_TEST(scalar_functions_typed, HeatMethodDoesNotUnderflowAlongALongStrip)
 {
   // 3000 edge rings from end to end: with t = h^2 the heat would be about exp(-3000) at the far end,
   // far below the double range; the distance from the whole left end is exactly x
@@ -425,7 +425,7 @@ TYPED_TEST(Scalar_functions_typed, HeatMethodDoesNotUnderflowAlongALongStrip)
   EXPECT_THROW(cgal_field.compute(left_end, f.map), std::runtime_error);
 }
 
-TEST(Scalar_functions, HeatMethodGivesNoNanWhereTheGradientVanishes)
+TEST(scalar_functions, HeatMethodGivesNoNanWhereTheGradientVanishes)
 {
   // a sphere, a separate triangle (no source: its heat is exactly 0), an isolated vertex, and a
   // degenerate face; then every vertex a source (zero gradient everywhere)
@@ -453,7 +453,7 @@ TEST(Scalar_functions, HeatMethodGivesNoNanWhereTheGradientVanishes)
   }
 }
 
-TEST(Scalar_functions, AutomaticMethodFallsBackWhereTheHeatIsNotPositive)
+TEST(scalar_functions, AutomaticMethodFallsBackWhereTheHeatIsNotPositive)
 {
   // mech-holes-shark.off has obtuse triangles along its boundaries: from boundary vertex 0 the heat
   // of the package's method goes negative, and CGAL's intrinsic Delaunay mode takes over
@@ -475,7 +475,7 @@ TEST(Scalar_functions, AutomaticMethodFallsBackWhereTheHeatIsNotPositive)
   EXPECT_EQ(forced.method(), SMCG::Geodesic_distance_method::heat_method);
 }
 
-TYPED_TEST(Scalar_functions_typed, GeodesicFieldSharesFactorizationAcrossSources)
+TYPED_TEST(scalar_functions_typed, GeodesicFieldSharesFactorizationAcrossSources)
 {
   TypeParam& tm = sphere<TypeParam>(4);
   const auto p = positions(tm);
@@ -498,7 +498,7 @@ TYPED_TEST(Scalar_functions_typed, GeodesicFieldSharesFactorizationAcrossSources
 
 // compute_each solves blocks of single-source fields at once (several right-hand sides per
 // back-solve); each field must be the one compute() gives for its source alone, to round-off.
-TYPED_TEST(Scalar_functions_typed, ComputeEachMatchesOneSourceAtATime)
+TYPED_TEST(scalar_functions_typed, ComputeEachMatchesOneSourceAtATime)
 {
   TypeParam& tm = sphere<TypeParam>(3);
   typedef typename boost::graph_traits<TypeParam>::vertex_descriptor vertex_descriptor;
@@ -524,7 +524,7 @@ TYPED_TEST(Scalar_functions_typed, ComputeEachMatchesOneSourceAtATime)
 
 // Where the package's heat is not positive, compute_each falls back to CGAL's intrinsic Delaunay
 // mode for that source, as compute() does.
-TEST(Scalar_functions, ComputeEachFallsBackAsComputeDoes)
+TEST(scalar_functions, ComputeEachFallsBackAsComputeDoes)
 {
   Surface_mesh tm;
   ASSERT_TRUE(Surface_mesh_cut_graph_test::read_mesh(Surface_mesh_cut_graph_test::cgal_data_path("mech-holes-shark.off"), tm));
@@ -543,7 +543,7 @@ TEST(Scalar_functions, ComputeEachFallsBackAsComputeDoes)
 
 // Farthest-point sampling: distinct samples, each the farthest vertex (edge-graph distance) from
 // the ones before it, checked against full Dijkstra runs.
-TYPED_TEST(Scalar_functions_typed, FarthestPointSamplingPicksTheFarthestVertexEachTime)
+TYPED_TEST(scalar_functions_typed, FarthestPointSamplingPicksTheFarthestVertexEachTime)
 {
   TypeParam& tm = sphere<TypeParam>(3);
   const auto vpm = get(CGAL::vertex_point, tm);
@@ -565,7 +565,7 @@ TYPED_TEST(Scalar_functions_typed, FarthestPointSamplingPicksTheFarthestVertexEa
 
 // The two threads of the package's method (analysis beside the operators, the two simplicial
 // factorizations at once) change when things run, not what is computed: the same bits either way.
-TYPED_TEST(Scalar_functions_typed, HeatMethodOnTwoThreadsGivesTheSameBits)
+TYPED_TEST(scalar_functions_typed, HeatMethodOnTwoThreadsGivesTheSameBits)
 {
   TypeParam& tm = sphere<TypeParam>(4);
   const auto by_index = SMCG::internal::vertices_by_index(tm, CGAL::get_initialized_vertex_index_map(tm));
@@ -588,7 +588,7 @@ TYPED_TEST(Scalar_functions_typed, HeatMethodOnTwoThreadsGivesTheSameBits)
 // its steps I and II, which solve through the heat factor without the BLAS (Heat_method::
 // factorize): the fields agree with the one-thread order to round-off, for the first source, for a
 // later one and for a block of sources (which keeps the supernodal solves of the Poisson factor).
-TEST(Scalar_functions, HeatMethodFactorsTheSecondMatrixBesideTheFirstFieldAboveTheSupernodalThreshold)
+TEST(scalar_functions, HeatMethodFactorsTheSecondMatrixBesideTheFirstFieldAboveTheSupernodalThreshold)
 {
   const Surface_mesh tm = Surface_mesh_cut_graph_test::generate_surface(
       1, 0, Surface_mesh_cut_graph_test::resolution_for_vertices(1, 60000.));
@@ -622,7 +622,7 @@ TEST(Scalar_functions, HeatMethodFactorsTheSecondMatrixBesideTheFirstFieldAboveT
 // distances as the precomputation kept for several fields (to round-off: other solves), the same
 // bits on one thread and two, and the object is spent afterwards. Below and above the supernodal
 // threshold.
-TEST(Scalar_functions, HeatMethodSingleFieldAgreesWithTheKeptFactors)
+TEST(scalar_functions, HeatMethodSingleFieldAgreesWithTheKeptFactors)
 {
   for(double target : {600., 30000.})
   {
@@ -669,7 +669,7 @@ TEST(Scalar_functions, HeatMethodSingleFieldAgreesWithTheKeptFactors)
 // runs beside the second factorization) agrees with CHOLMOD's own solve: to round-off on arbitrary
 // right-hand sides, and entry by entry to a relative 1e-12 on the heat of one source, whose far
 // field is tens of orders of magnitude below its peak. A factor that is not supernodal is refused.
-TEST(Scalar_functions, HeatMethodSolveWithoutBlasAgreesWithCholmodEntryByEntry)
+TEST(scalar_functions, HeatMethodSolveWithoutBlasAgreesWithCholmodEntryByEntry)
 {
   const Surface_mesh tm = Surface_mesh_cut_graph_test::generate_surface(
       1, 0, Surface_mesh_cut_graph_test::resolution_for_vertices(1, 20000.));
@@ -719,7 +719,7 @@ TEST(Scalar_functions, HeatMethodSolveWithoutBlasAgreesWithCholmodEntryByEntry)
 
 // CHOLMOD's OpenMP regions are kept on the calling thread inside the scope, and the setting of the
 // thread is restored after it (nested scopes included).
-TEST(Scalar_functions, SerialOpenmpScopeRestoresTheThreadSetting)
+TEST(scalar_functions, SerialOpenmpScopeRestoresTheThreadSetting)
 {
 #ifdef CGAL_SURFACE_MESH_CUT_GRAPH_HAS_OPENMP_RUNTIME
   if(std::getenv("SMCG_CHOLMOD_OPENMP")) GTEST_SKIP() << "SMCG_CHOLMOD_OPENMP is set";
@@ -739,7 +739,7 @@ TEST(Scalar_functions, SerialOpenmpScopeRestoresTheThreadSetting)
 #endif
 }
 
-TYPED_TEST(Scalar_functions_typed, IntegralGeodesicIsNormalisedAndSymmetricOnSphere)
+TYPED_TEST(scalar_functions_typed, IntegralGeodesicIsNormalisedAndSymmetricOnSphere)
 {
   TypeParam& tm = sphere<TypeParam>(4);
   Vertex_field<TypeParam> f(tm);
@@ -760,7 +760,7 @@ TYPED_TEST(Scalar_functions_typed, IntegralGeodesicIsNormalisedAndSymmetricOnSph
 // ---------------------------------------------------------------------------------------------
 // Curvature
 
-TYPED_TEST(Scalar_functions_typed, DiscreteCurvaturesOfUnitSphere)
+TYPED_TEST(scalar_functions_typed, DiscreteCurvaturesOfUnitSphere)
 {
   TypeParam& tm = sphere<TypeParam>(4);
   const SMCG::Discrete_curvatures c = SMCG::discrete_curvatures(tm);
@@ -781,7 +781,7 @@ TYPED_TEST(Scalar_functions_typed, DiscreteCurvaturesOfUnitSphere)
   EXPECT_NEAR(total_mean_area / areas.sum(), 1, 0.01);
 }
 
-TYPED_TEST(Scalar_functions_typed, CurvatureGeodesicStartsAtTheTipsOfAnEllipsoid)
+TYPED_TEST(scalar_functions_typed, CurvatureGeodesicStartsAtTheTipsOfAnEllipsoid)
 {
   // stretch the sphere to an ellipsoid: Gaussian curvature peaks at the two ends of the long axis
   TypeParam tm = sphere<TypeParam>(4);
@@ -829,7 +829,7 @@ void expect_harmonic(TriangleMesh& tm, const std::vector<double>& f, const std::
   }
 }
 
-TYPED_TEST(Scalar_functions_typed, HarmonicFieldOnSphere)
+TYPED_TEST(scalar_functions_typed, HarmonicFieldOnSphere)
 {
   TypeParam& tm = sphere<TypeParam>(4);
   SMCG::internal::Cotangent_laplacian_statistics statistics;
@@ -853,7 +853,7 @@ TYPED_TEST(Scalar_functions_typed, HarmonicFieldOnSphere)
   expect_harmonic(tm, values, {top}, {bottom}, true);
 }
 
-TYPED_TEST(Scalar_functions_typed, HarmonicFieldOnCylinderIsLinearInHeight)
+TYPED_TEST(scalar_functions_typed, HarmonicFieldOnCylinderIsLinearInHeight)
 {
   // Dirichlet at one vertex of each end ring, Neumann elsewhere: not linear, but with whole end rings
   // constrained the exact solution is z / length.
@@ -911,7 +911,7 @@ double m_orthonormality_error(const TriangleMesh& tm, const SMCG::Laplacian_spec
 
 } // namespace
 
-TYPED_TEST(Scalar_functions_typed, UnitSphereSpectrumHasMultiplicities_1_3_5)
+TYPED_TEST(scalar_functions_typed, UnitSphereSpectrumHasMultiplicitiesOneThreeAndFive)
 {
   TypeParam& tm = sphere<TypeParam>(4); // 2562 vertices
   for(SMCG::Laplacian_eigen_method method : eigen_methods)
@@ -929,7 +929,7 @@ TYPED_TEST(Scalar_functions_typed, UnitSphereSpectrumHasMultiplicities_1_3_5)
   }
 }
 
-TYPED_TEST(Scalar_functions_typed, BlockKrylovFindsAFiveFoldEigenvalueWithBlocksOfFive)
+TYPED_TEST(scalar_functions_typed, BlockKrylovFindsAFiveFoldEigenvalueWithBlocksOfFive)
 {
   // l = 2 on the icosphere: five-fold up to round-off (an irreducible representation of the
   // icosahedral group). A block of b vectors spans b directions of an eigenspace from the first
@@ -943,7 +943,7 @@ TYPED_TEST(Scalar_functions_typed, BlockKrylovFindsAFiveFoldEigenvalueWithBlocks
   EXPECT_LT(m_orthonormality_error(tm, spectrum), 1e-8);
 }
 
-TYPED_TEST(Scalar_functions_typed, FiedlerVectorOfLongCylinderIsMonotoneAlongAxis)
+TYPED_TEST(scalar_functions_typed, FiedlerVectorOfLongCylinderIsMonotoneAlongAxis)
 {
   TypeParam tm = Surface_mesh_cut_graph_test::convert<TypeParam>(make_open_cylinder(10, 24, 61));
   for(SMCG::Laplacian_eigen_method method : eigen_methods)
@@ -975,7 +975,7 @@ TYPED_TEST(Scalar_functions_typed, FiedlerVectorOfLongCylinderIsMonotoneAlongAxi
   }
 }
 
-TEST(Scalar_functions, EigenSolversAgreeWithRestartsAndOnSmallMeshes)
+TEST(scalar_functions, EigenSolversAgreeWithRestartsAndOnSmallMeshes)
 {
   // genus 2 with two boundaries: no symmetry, simple eigenvalues, so the eigenvectors agree too
   // (both are signed by their largest entry).
@@ -1013,7 +1013,7 @@ TEST(Scalar_functions, EigenSolversAgreeWithRestartsAndOnSmallMeshes)
 // ---------------------------------------------------------------------------------------------
 // Dispatcher, user fields, real meshes, errors
 
-TYPED_TEST(Scalar_functions_typed, DispatcherMatchesDirectCalls)
+TYPED_TEST(scalar_functions_typed, DispatcherMatchesDirectCalls)
 {
   TypeParam& tm = sphere<TypeParam>(3);
   Vertex_field<TypeParam> f(tm), g(tm);
@@ -1062,7 +1062,7 @@ TYPED_TEST(Scalar_functions_typed, DispatcherMatchesDirectCalls)
   EXPECT_EQ(f.values(), g.values());
 }
 
-TYPED_TEST(Scalar_functions_typed, UserFieldFromFile)
+TYPED_TEST(scalar_functions_typed, UserFieldFromFile)
 {
   TypeParam& tm = sphere<TypeParam>(1); // 42 vertices
   const std::string safe_path = std::string(SMCG_TEST_OUTPUT_DIR) + "/scalar_function_" +
@@ -1093,7 +1093,7 @@ TYPED_TEST(Scalar_functions_typed, UserFieldFromFile)
   EXPECT_THROW(SMCG::compute_scalar_function(tm, "file:/nonexistent/field.txt", f.map), std::invalid_argument);
 }
 
-TEST(Scalar_functions, DispatcherRejectsBadSpecifications)
+TEST(scalar_functions, DispatcherRejectsBadSpecifications)
 {
   Surface_mesh tm = make_unit_sphere(1);
   auto f = get(CGAL::dynamic_vertex_property_t<double>(), tm);
@@ -1109,7 +1109,7 @@ TEST(Scalar_functions, DispatcherRejectsBadSpecifications)
   }
 }
 
-TEST(Scalar_functions, ErrorCases)
+TEST(scalar_functions, ErrorCases)
 {
   Surface_mesh sphere_mesh = make_unit_sphere(1);
   auto f = get(CGAL::dynamic_vertex_property_t<double>(), sphere_mesh);
@@ -1162,11 +1162,11 @@ TEST(Scalar_functions, ErrorCases)
 
 namespace {
 
-class Scalar_functions_real : public ::testing::TestWithParam<const char*> {};
+class scalar_functions_data_set : public ::testing::TestWithParam<const char*> {};
 
 } // namespace
 
-TEST_P(Scalar_functions_real, AllFieldsFiniteAndDeterministic)
+TEST_P(scalar_functions_data_set, AllFieldsFiniteAndDeterministic)
 {
   Surface_mesh tm;
   ASSERT_TRUE(Surface_mesh_cut_graph_test::read_mesh(Surface_mesh_cut_graph_test::cgal_data_path(GetParam()), tm));
@@ -1192,7 +1192,7 @@ TEST_P(Scalar_functions_real, AllFieldsFiniteAndDeterministic)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(CgalMeshes, Scalar_functions_real,
+INSTANTIATE_TEST_SUITE_P(CgalMeshes, scalar_functions_data_set,
                          ::testing::Values("elephant.off", "mech-holes-shark.off", "cheese.off"),
                          [](const ::testing::TestParamInfo<const char*>& info) {
                            std::string s = info.param;
@@ -1200,7 +1200,7 @@ INSTANTIATE_TEST_SUITE_P(CgalMeshes, Scalar_functions_real,
                            return s;
                          });
 
-TEST(Scalar_functions, GeneratedSurfaceWithBoundary)
+TEST(scalar_functions, GeneratedSurfaceWithBoundary)
 {
   // genus 2, two boundaries: every field runs and the harmonic field keeps to [0, 1]
   Surface_mesh tm = Surface_mesh_cut_graph_test::generate_surface(2, 2, 4);
