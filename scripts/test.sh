@@ -26,7 +26,7 @@ if [ "${SMCG_MINIMAL:-1}" != 0 ]; then
     -DSMCG_WITH_SUITESPARSE=OFF -DSMCG_WITH_SPECTRA=OFF -DSMCG_WITH_TBB=OFF -DSMCG_TEST_GROUPS=OFF
   cmake --build "$minimal" -j"$(nproc)" --target minimal_tests
   # test_compute_cut_graph's sweep of the data set (over two minutes there) runs in the default build only
-  GTEST_FILTER='-Compute_cut_graph.every_accepted_mesh_of_the_data_set' \
+  GTEST_FILTER='-compute_cut_graph.EveryAcceptedMeshOfTheDataSet' \
     ctest --test-dir "$minimal" --output-on-failure -j"$(nproc)" -L minimal
 fi
 
