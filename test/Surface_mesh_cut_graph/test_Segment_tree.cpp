@@ -94,6 +94,33 @@ TEST(Segment_tree, BoundPrunesOnlyWhatIsFarther)
   EXPECT_GT(pruned, 100u);
 }
 
+// Erased segments are out of every query, and the tree counts them out.
+TEST(Segment_tree, ErasedSegmentsAreNeverFound)
+{
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> u(0., 1.);
+  std::vector<Segment_tree::Segment> segments = random_segments(1200, rng);
+  Segment_tree tree;
+  tree.build(segments);
+  std::vector<Segment_tree::Segment> kept;
+  for(std::size_t i = 0; i < segments.size(); ++i)
+    if(i % 3 != 0 || i > 900) kept.push_back(segments[i]); // whole runs of the list erased, as merged loops are
+    else tree.erase(segments[i].id);
+  tree.erase(segments[0].id); // twice: no effect
+  EXPECT_EQ(tree.size(), kept.size());
+  EXPECT_EQ(tree.built_size(), segments.size());
+  for(int q = 0; q < 400; ++q)
+  {
+    const std::array<double, 2> p{{u(rng), u(rng)}};
+    const Segment_tree::Nearest nearest = tree.nearest(p);
+    ASSERT_EQ(nearest.squared_distance, brute_force(kept, p));
+    ASSERT_TRUE(nearest.id % 21 != 3 || nearest.id / 7 > 900) << "an erased segment was found";
+  }
+  for(const Segment_tree::Segment& s : kept) tree.erase(s.id);
+  EXPECT_EQ(tree.size(), 0u);
+  EXPECT_EQ(tree.nearest({{0.5, 0.5}}).id, std::numeric_limits<std::size_t>::max());
+}
+
 TEST(Segment_tree, EmptyTreeFindsNothing)
 {
   Segment_tree tree;

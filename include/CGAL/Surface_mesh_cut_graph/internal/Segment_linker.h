@@ -8,6 +8,7 @@
 #define CGAL_SURFACE_MESH_CUT_GRAPH_INTERNAL_SEGMENT_LINKER_H
 
 #include <CGAL/Surface_mesh_cut_graph/Surface_curve.h>
+#include <CGAL/Surface_mesh_cut_graph/internal/Boundary_segments.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Curve_straightening.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Edge_path_router.h>
 #include <CGAL/Surface_mesh_cut_graph/internal/Segment_tracer.h>
@@ -77,7 +78,7 @@ public:
                  vertex_descriptor s, std::function<void(std::size_t)> check_growth)
     : m_disk(disk), m_tm(disk.mesh()), m_options(options), m_stats(stats), m_embed(std::move(embed)),
       m_outer_star(outer_star), m_s(s), m_check_growth(std::move(check_growth)),
-      m_source_variant(options.allowed_starts == Segment_linker_options::source_copies)
+      m_source_variant(options.allowed_starts == Segment_linker_options::source_copies), m_segments(disk)
   {
     // The cost of one face crossed by a routed source link (`Edge_path_router::source_route`):
     // twice the mean edge length of M*, so that running along k edges of free surface is cheaper
@@ -116,6 +117,7 @@ private:
     count_embedding(m_stats, report, solved, milliseconds_since(t0));
     m_uv_valid = true;
     m_uv_fresh = true;
+    ++m_generation;
   }
 
   void link_once(Clock::time_point t_link)
@@ -241,63 +243,59 @@ private:
 
   // Exact closest pair of two sets of disjoint segments: it is attained at an end point of one of
   // them, so each end point is queried against the other set. The ends are then put on the nearer
-  // vertex of their edge (the other one is kept as a second choice).
-  void find_closest_pair(Link& link, vertex_descriptor& vp_other, vertex_descriptor& vq_other) const
+  // vertex of their edge (the other one is kept as a second choice). The other loops' segments,
+  // and the base loop's when A is all of it, are kept from link to link (`Boundary_segments`).
+  void find_closest_pair(Link& link, vertex_descriptor& vp_other, vertex_descriptor& vq_other)
   {
-    std::vector<Segment_tree::Segment> a_segments, t_segments;
-    std::vector<halfedge_descriptor> a_halfedges, t_halfedges;
+    const bool whole_base = m_options.allowed_starts == Segment_linker_options::whole_base_loop;
+    m_segments.update(m_generation, whole_base);
+    std::vector<Segment_tree::Segment> a_segments;
+    std::vector<halfedge_descriptor> a_halfedges;
     std::vector<std::pair<Uv, vertex_descriptor> > a_points;
-    std::vector<std::size_t> t_loop_of_segment;
-    for(std::size_t r = 0; r < m_disk.loops().size(); ++r)
-    {
-      if(r == m_disk.base()) continue;
-      for(halfedge_descriptor b : halfedges_around_face(m_disk.loops()[r], m_tm))
-      {
-        t_segments.push_back(Segment_tree::Segment{m_disk.uv(source(b, m_tm)), m_disk.uv(target(b, m_tm)), t_segments.size()});
-        t_halfedges.push_back(b);
-        t_loop_of_segment.push_back(r);
-      }
-    }
     allowed_set(a_segments, a_halfedges, a_points);
     link.allowed_starts.clear();
     for(const auto& ap : a_points) link.allowed_starts.push_back(ap.second);
-    if(t_segments.empty()) throw std::runtime_error("Cut_graph_builder: internal error, no target boundary");
+    if(!m_segments.has_other_segments()) throw std::runtime_error("Cut_graph_builder: internal error, no target boundary");
     if(a_points.empty() && a_segments.empty())
       throw std::runtime_error("Cut_graph_builder: no allowed part of the outer boundary is left");
-    Segment_tree t_tree, a_tree;
-    t_tree.build(t_segments);
-    a_tree.build(a_segments);
+    Segment_tree a_tree;
+    if(!whole_base) a_tree.build(a_segments);
+    auto nearest_in_a = [&](const Uv& p, double bound) {
+      return whole_base ? m_segments.nearest_base(p, bound) : a_tree.nearest(p, bound);
+    };
     double best = std::numeric_limits<double>::infinity();
+    std::size_t target_segment = npos;
     link.vp = link.vq = GT::null_vertex();
     for(const auto& ap : a_points)
     {
-      const Segment_tree::Nearest nq = t_tree.nearest(ap.first, best);
-      if(nq.id >= t_segments.size()) continue;
+      const Segment_tree::Nearest nq = m_segments.nearest_other(ap.first, best);
+      if(nq.id == npos) continue;
       best = nq.squared_distance;
-      const halfedge_descriptor e = t_halfedges[nq.id];
+      const halfedge_descriptor e = m_segments.other_halfedge(nq.id);
       link.vp = ap.second;
       vp_other = GT::null_vertex();
       link.vq = (nq.t < 0.5) ? source(e, m_tm) : target(e, m_tm);
       vq_other = (nq.t < 0.5) ? target(e, m_tm) : source(e, m_tm);
-      link.target_loop = t_loop_of_segment[nq.id];
+      target_segment = nq.id;
     }
-    for(std::size_t k = 0; k < t_segments.size() && !a_tree.empty(); ++k)
-    {
-      const Segment_tree::Nearest np = a_tree.nearest(t_segments[k].b, best);
-      if(np.id >= a_segments.size()) continue;
-      best = np.squared_distance;
-      const halfedge_descriptor e = a_halfedges[np.id];
-      vertex_descriptor first = (np.t < 0.5) ? source(e, m_tm) : target(e, m_tm);
-      vertex_descriptor second = (np.t < 0.5) ? target(e, m_tm) : source(e, m_tm);
-      if(m_options.allowed_starts == Segment_linker_options::base_loop_without_links && m_disk.is_link_junction(first)) std::swap(first, second);
-      link.vp = first;
-      vp_other = second;
-      link.vq = target(t_halfedges[k], m_tm);
-      vq_other = GT::null_vertex();
-      link.target_loop = t_loop_of_segment[k];
-    }
+    if(whole_base || !a_tree.empty())
+      m_segments.for_each_other_segment([&](std::size_t id, const Uv& end) {
+        const Segment_tree::Nearest np = nearest_in_a(end, best);
+        if(np.id == npos) return;
+        best = np.squared_distance;
+        const halfedge_descriptor e = whole_base ? m_segments.base_halfedge(np.id) : a_halfedges[np.id];
+        vertex_descriptor first = (np.t < 0.5) ? source(e, m_tm) : target(e, m_tm);
+        vertex_descriptor second = (np.t < 0.5) ? target(e, m_tm) : source(e, m_tm);
+        if(m_options.allowed_starts == Segment_linker_options::base_loop_without_links && m_disk.is_link_junction(first)) std::swap(first, second);
+        link.vp = first;
+        vp_other = second;
+        link.vq = target(m_segments.other_halfedge(id), m_tm);
+        vq_other = GT::null_vertex();
+        target_segment = id;
+      });
     if(link.vp == GT::null_vertex() || link.vq == GT::null_vertex())
       throw std::runtime_error("Cut_graph_builder: no closest pair found");
+    link.target_loop = m_segments.other_loop(target_segment);
   }
 
   Disk& m_disk;
@@ -312,6 +310,8 @@ private:
   double m_crossing_penalty = 0.;
   bool m_uv_valid = false; // the uv map is an embedding of the disk, possibly with slits since
   bool m_uv_fresh = false; // the uv map is a solve of the current surface (no surgery since)
+  std::size_t m_generation = 0; // of the uv map: one more at each embedding
+  Boundary_segments<TriangleMesh, LabelMap> m_segments;
 };
 
 } // namespace internal

@@ -17,8 +17,9 @@ namespace CGAL {
 namespace Surface_mesh_cut_graph {
 namespace internal {
 
-/// A static bounding-volume hierarchy over 2D segments, for exact nearest-segment queries.
-/// Build O(m log m), query O(log m) on well-spread input.
+/// A static bounding-volume hierarchy over 2D segments, for exact nearest-segment queries, from
+/// which segments can be erased (their nodes then count them out, so that empty subtrees are
+/// skipped). Build O(m log m), query O(log m) on well-spread input, erase O(log m).
 class Segment_tree
 {
 public:
@@ -30,13 +31,24 @@ public:
     m_segments = std::move(segments);
     m_nodes.clear();
     m_nodes.reserve(m_segments.size() / 2 + 1);
-    if(!m_segments.empty()) build_node(0, m_segments.size());
+    if(!m_segments.empty()) build_node(0, m_segments.size(), npos);
+    m_erased.assign(m_segments.size(), 0);
+    m_position.clear();
+    m_leaf.assign(m_segments.size(), npos);
+    for(std::size_t node = 0; node < m_nodes.size(); ++node)
+      if(m_nodes[node].left == npos)
+        for(std::size_t k = m_nodes[node].begin; k < m_nodes[node].end; ++k) m_leaf[k] = node;
+    std::size_t largest = 0;
+    for(const Segment& seg : m_segments) largest = (std::max)(largest, seg.id + 1);
+    m_position.assign(largest, npos);
+    for(std::size_t k = 0; k < m_segments.size(); ++k) m_position[m_segments[k].id] = k;
+    m_size = m_segments.size();
   }
   bool empty() const { return m_segments.empty(); }
 
-  /// Nearest segment to p closer than sqrt(bound) (its `id`, parameter from a to b,
-  /// squared distance); `id` is `max()` if no segment is that close. A bound prunes the search, so
-  /// that closest-pair loops pass their best distance so far.
+  /// Nearest segment to p closer than sqrt(bound) (its `id`, parameter from a to b, squared
+  /// distance), of those not erased; `id` is `max()` if no segment is that close. A bound prunes the
+  /// search, so that closest-pair loops pass their best distance so far.
   Nearest nearest(const std::array<double, 2>& p,
                   double bound = std::numeric_limits<double>::infinity()) const
   {
@@ -50,11 +62,12 @@ public:
     while(top != 0)
     {
       const Node& node = m_nodes[stack[--top]];
-      if(box_distance(node, p) >= best.squared_distance) continue;
+      if(node.alive == 0 || box_distance(node, p) >= best.squared_distance) continue;
       if(node.left == npos)
       {
         for(std::size_t k = node.begin; k < node.end; ++k)
         {
+          if(m_erased[k]) continue;
           const Segment& s = m_segments[k];
           double t;
           const double d = point_segment(p, s.a, s.b, t);
@@ -69,6 +82,22 @@ public:
     return best;
   }
 
+  /// Takes the segment of id `id` out of the queries (the boxes stay). O(log m).
+  /// \pre `id` is the id of a segment of the tree.
+  void erase(std::size_t id)
+  {
+    const std::size_t k = m_position[id];
+    if(m_erased[k]) return;
+    m_erased[k] = 1;
+    --m_size;
+    for(std::size_t node = m_leaf[k]; node != npos; node = m_nodes[node].parent) --m_nodes[node].alive;
+  }
+
+  /// The number of segments not erased.
+  std::size_t size() const { return m_size; }
+  /// The number of segments the tree was built with.
+  std::size_t built_size() const { return m_segments.size(); }
+
   static double point_segment(const std::array<double, 2>& p, const std::array<double, 2>& a, const std::array<double, 2>& b, double& t)
   {
     const double dx = b[0] - a[0], dy = b[1] - a[1];
@@ -81,7 +110,7 @@ public:
 
 private:
   static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
-  struct Node { double lo[2], hi[2]; std::size_t begin, end, left = npos, right = npos; };
+  struct Node { double lo[2], hi[2]; std::size_t begin, end, left = npos, right = npos, parent = npos, alive = 0; };
 
   static double box_distance(const Node& n, const std::array<double, 2>& p)
   {
@@ -94,13 +123,15 @@ private:
     return d;
   }
 
-  std::size_t build_node(std::size_t begin, std::size_t end)
+  std::size_t build_node(std::size_t begin, std::size_t end, std::size_t parent)
   {
     const std::size_t index = m_nodes.size();
     m_nodes.push_back(Node());
     Node node;
     node.begin = begin;
     node.end = end;
+    node.parent = parent;
+    node.alive = end - begin;
     node.lo[0] = node.lo[1] = std::numeric_limits<double>::infinity();
     node.hi[0] = node.hi[1] = -std::numeric_limits<double>::infinity();
     for(std::size_t k = begin; k < end; ++k)
@@ -122,15 +153,19 @@ private:
                        [axis](const Segment& x, const Segment& y) {
                          return x.a[axis] + x.b[axis] < y.a[axis] + y.b[axis];
                        });
-      node.left = build_node(begin, middle);
-      node.right = build_node(middle, end);
+      node.left = build_node(begin, middle, index);
+      node.right = build_node(middle, end, index);
     }
     m_nodes[index] = node;
     return index;
   }
 
-  std::vector<Segment> m_segments;
+  std::vector<Segment> m_segments;   // in tree order
   std::vector<Node> m_nodes;
+  std::vector<char> m_erased;        // by position in m_segments
+  std::vector<std::size_t> m_leaf;   // the leaf of each position
+  std::vector<std::size_t> m_position; // the position of each id
+  std::size_t m_size = 0;
 };
 
 } // namespace internal
